@@ -1,0 +1,45 @@
+#pragma once
+/// \file Halfedge connectivity of an oriented manifold polygon mesh, kept apart from geometry.
+/// Every halfedge of a polygon remembers the input corner it leaves from, so results on
+/// halfedges go back to Blender loops. Boundary halfedges (face -1) close each hole.
+#include <vector>
+
+#include "manifold_uv/mesh/polygon_mesh.h"
+
+namespace manifold_uv {
+
+class HalfedgeMesh {
+ public:
+  /// Builds from polygons, reversing those with flip[f] set. Preconditions (checked by
+  /// topology analysis, which is how callers get here): manifold edges and vertices, faces
+  /// consistently oriented once flipped. Cost O(#corners).
+  HalfedgeMesh(const PolygonMesh& mesh, const std::vector<char>& flip);
+
+  int vertex_count() const { return static_cast<int>(vertex_halfedge_.size()); }
+  int face_count() const { return static_cast<int>(face_halfedge_.size()); }
+  int halfedge_count() const { return static_cast<int>(next_.size()); }
+
+  int next(int h) const { return next_[h]; }
+  int twin(int h) const { return twin_[h]; }
+  /// The vertex h leaves from.
+  int tail(int h) const { return tail_[h]; }
+  int head(int h) const { return tail_[next_[h]]; }
+  /// -1 for a boundary halfedge.
+  int face(int h) const { return face_[h]; }
+  /// Input corner of tail(h) in face(h); -1 for a boundary halfedge.
+  int corner(int h) const { return corner_[h]; }
+  bool is_boundary(int h) const { return face_[h] < 0; }
+
+  /// An outgoing halfedge of v, the boundary one if v is on the boundary; -1 if unreferenced.
+  int vertex_halfedge(int v) const { return vertex_halfedge_[v]; }
+  int face_halfedge(int f) const { return face_halfedge_[f]; }
+
+  /// Next outgoing halfedge of tail(h), turning counter-clockwise (against the face order).
+  int rotate(int h) const { return next_[twin_[h]]; }
+
+ private:
+  std::vector<int> next_, twin_, tail_, face_, corner_;
+  std::vector<int> vertex_halfedge_, face_halfedge_;
+};
+
+}  // namespace manifold_uv
