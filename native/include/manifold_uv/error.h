@@ -14,7 +14,7 @@ class InputError : public std::runtime_error {
   using std::runtime_error::runtime_error;
 };
 
-/// "N <what> (first: i, j, k)" for error messages: a count and the first few offenders.
+/// "<what>: N (first: i, j, k)" for error messages: a count and the first few offenders.
 std::string describe_offenders(const std::vector<long long>& offenders, const std::string& what,
                                std::size_t shown = 5);
 

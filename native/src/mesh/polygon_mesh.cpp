@@ -75,8 +75,15 @@ void validate(const PolygonMesh& mesh) {
       seen[v] = f;
     }
   }
-  if (!repeated.empty())
-    throw InputError(describe_offenders(repeated, "faces that repeat a vertex index"));
+  if (!repeated.empty()) {
+    const int f = static_cast<int>(repeated.front());
+    int twice = -1;
+    for (int k = mesh.face_start[f]; k < mesh.face_start[f + 1] && twice < 0; ++k)
+      for (int l = mesh.face_start[f]; l < k; ++l)
+        if (mesh.corner_vertex[l] == mesh.corner_vertex[k]) twice = mesh.corner_vertex[k];
+    throw InputError(describe_offenders(repeated, "faces that repeat a vertex index") + ": face " +
+                     std::to_string(f) + " uses vertex " + std::to_string(twice) + " twice");
+  }
   for (int v = 0; v < nv; ++v)
     if (!mesh.positions[v].allFinite()) not_finite.push_back(v);
   if (!not_finite.empty())

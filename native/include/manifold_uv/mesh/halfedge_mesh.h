@@ -1,9 +1,10 @@
 #pragma once
 /// \file Halfedge connectivity of an oriented manifold polygon mesh, kept apart from geometry.
-/// Every halfedge of a polygon remembers the input corner it leaves from, so results on
-/// halfedges go back to Blender loops. Boundary halfedges (face -1) close each hole.
+/// Halfedge h < #L is input corner h's side (so results on halfedges go back to Blender
+/// loops); halfedges from #L on are boundary halfedges (face -1), one per boundary edge.
 #include <vector>
 
+#include "manifold_uv/mesh/edge_table.h"
 #include "manifold_uv/mesh/polygon_mesh.h"
 
 namespace manifold_uv {
@@ -14,6 +15,8 @@ class HalfedgeMesh {
   /// topology analysis, which is how callers get here): manifold edges and vertices, faces
   /// consistently oriented once flipped. Cost O(#corners).
   HalfedgeMesh(const PolygonMesh& mesh, const std::vector<char>& flip);
+  /// The same, reusing the mesh's edge table.
+  HalfedgeMesh(const PolygonMesh& mesh, const std::vector<char>& flip, const EdgeTable& edges);
 
   int vertex_count() const { return static_cast<int>(vertex_halfedge_.size()); }
   int face_count() const { return static_cast<int>(face_halfedge_.size()); }
@@ -34,7 +37,8 @@ class HalfedgeMesh {
   int vertex_halfedge(int v) const { return vertex_halfedge_[v]; }
   int face_halfedge(int f) const { return face_halfedge_[f]; }
 
-  /// Next outgoing halfedge of tail(h), turning counter-clockwise (against the face order).
+  /// The outgoing halfedge of tail(h) in the face across h: one step around tail(h),
+  /// clockwise for counter-clockwise faces.
   int rotate(int h) const { return next_[twin_[h]]; }
 
  private:

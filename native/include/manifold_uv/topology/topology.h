@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "manifold_uv/atlas/atlas.h"
+#include "manifold_uv/mesh/edge_table.h"
 #include "manifold_uv/mesh/polygon_mesh.h"
 
 namespace manifold_uv {
@@ -51,6 +52,9 @@ struct Topology {
 /// edges (used by three or more faces) or vertices (whose faces form more than one fan),
 /// naming them. Cost O(#corners).
 Topology analyze(const PolygonMesh& mesh, CapHoles cap_holes = CapHoles::automatic);
+/// The same, given the mesh's edge table (build_edge_table(mesh) after validate(mesh)), for
+/// callers that go on to build a HalfedgeMesh from it.
+Topology analyze(const PolygonMesh& mesh, const EdgeTable& edges, CapHoles cap_holes);
 
 /// A polygon of zero area has area below this fraction of the squared bounding diagonal.
 constexpr double kZeroAreaTolerance = 1e-14;
