@@ -1,0 +1,30 @@
+#pragma once
+/// \file The sphere map with a guarantee (Steinitz's route): a Tutte embedding of the mesh in
+/// a triangle (one face outside), lifted by the Maxwell–Cremona correspondence to a convex
+/// polytope — positive symmetric weights are an equilibrium stress, so the lift is a convex
+/// bowl whose rim is the outer face — and projected centrally from an interior point onto
+/// the unit sphere. A convex polytope seen from inside is star-shaped, so every face projects
+/// with det(p0, p1, p2) > 0 and the solid angles add up to 4π: a bijection, in exact
+/// arithmetic. In doubles it holds while the Tutte embedding's squeeze stays resolvable: on
+/// meshes with long limbs (CGAL's man, camel, bull, diplodocus) the lift's creases fall below
+/// the rounding of the heights and some faces fold; callers must verify.
+#include <vector>
+
+#include "manifold_uv/mesh/halfedge_mesh.h"
+
+namespace manifold_uv {
+
+struct SphereMapResult {
+  /// #V points on the unit sphere.
+  std::vector<Eigen::Vector3d> position;
+  /// The face left outside the planar embedding (the polytope's lid).
+  int outer_face = -1;
+};
+
+/// Map of a closed genus-0 triangle mesh onto the unit sphere. weights: #H, positive and
+/// symmetric (see symmetric_weights.h). outer_face < 0 picks the face of largest area in
+/// `positions`. Cost: one sparse Cholesky factorisation and two solves.
+SphereMapResult convex_sphere_map(const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>& positions,
+                                  const std::vector<double>& weights, int outer_face = -1);
+
+}  // namespace manifold_uv
