@@ -25,11 +25,11 @@ int check(const std::uint8_t* data, std::size_t size, Parse parse) {
     return 0;
   }
   const PolygonMesh back = parse_obj(format_obj(mesh), "round trip");
-  const bool same =
-      back.corner_vertex == mesh.corner_vertex && back.face_start == mesh.face_start &&
-      back.positions.size() == mesh.positions.size() &&
-      std::memcmp(back.positions.data(), mesh.positions.data(),
-                  mesh.positions.size() * sizeof(mesh.positions[0])) == 0;
+  const bool same = back.corner_vertex == mesh.corner_vertex &&
+                    back.face_start == mesh.face_start &&
+                    back.positions.size() == mesh.positions.size() &&
+                    std::memcmp(back.positions.data(), mesh.positions.data(),
+                                mesh.positions.size() * sizeof(mesh.positions[0])) == 0;
   if (!same) {
     std::fprintf(stderr, "write_obj round trip changed the mesh\n");
     std::abort();

@@ -2,6 +2,7 @@
 #include "fuzz_check.h"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
-  return manifold_uv::fuzz::check(
-      data, size, [](const std::string& bytes) { return manifold_uv::parse_ply(bytes, "fuzz.ply"); });
+  return manifold_uv::fuzz::check(data, size, [](const std::string& bytes) {
+    return manifold_uv::parse_ply(bytes, "fuzz.ply");
+  });
 }
