@@ -17,10 +17,25 @@ std::string read_file(const std::string& path) {
     throw InputError("cannot read '" + path + "': it is a directory, expected a mesh file");
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError("cannot open '" + path + "': no such file or no permission");
-  std::ostringstream content;
-  content << in.rdbuf();
+  // One read of the whole file: a stringstream would copy it several times over.
+  std::string content;
+  in.seekg(0, std::ios::end);
+  const std::streamoff size = in.tellg();
+  if (size > 0) {
+    content.resize(static_cast<std::size_t>(size));
+    in.seekg(0, std::ios::beg);
+    in.read(content.data(), size);
+    content.resize(static_cast<std::size_t>(in.gcount()));
+  } else {
+    // Not seekable (a pipe): read it as a stream.
+    in.clear();
+    in.seekg(0, std::ios::beg);
+    std::ostringstream stream;
+    stream << in.rdbuf();
+    content = stream.str();
+  }
   if (in.bad()) throw InputError("cannot read '" + path + "'");
-  return content.str();
+  return content;
 }
 
 std::string lower_extension(const std::string& path) {
