@@ -81,6 +81,9 @@ class Atlas {
   /// Charts i and j overlap (U_ij non-empty), i != j.
   virtual bool adjacent(int i, int j) const = 0;
 
+  /// Throws InputError naming c and the valid range 0 .. chart_count() - 1 unless c is in it.
+  void require_chart(int c) const;
+
   /// Proto-blend of §6 in chart c's own coordinates, with derivatives: C^2 or smoother,
   /// positive inside the chart, vanishing with its derivatives on the chart's boundary where
   /// that boundary lies inside the manifold, positive on the manifold's own boundary.
