@@ -1,6 +1,6 @@
 #include "manifold_uv/atlas/sphere.h"
 
-#include <Eigen/LU>
+#include <Eigen/Geometry>
 #include <cmath>
 
 #include "manifold_uv/error.h"
@@ -152,21 +152,24 @@ Eigen::Vector3d SphereAtlas::triangle_barycentric(int c,
                                                   const std::array<Eigen::Vector2d, 3>& corners,
                                                   const Eigen::Vector2d& st) const {
   const auto p = corner_points(*this, c, corners);
-  Eigen::Matrix3d M;
-  M << p[0], p[1], p[2];
-  const double det = M.determinant();
-  if (!(std::abs(det) > 1e-14 * (p[1] - p[0]).norm() * (p[2] - p[0]).norm())) {
+  // Edge vectors rather than a 3 × 3 solve with the corners as columns: for a small triangle
+  // those columns are nearly equal, and the error would grow with 1 / size² instead of 1 / size.
+  const Eigen::Vector3d e1 = p[1] - p[0], e2 = p[2] - p[0], n = e1.cross(e2);
+  const double height = n.dot(p[0]);  // |n| times the plane's distance from the centre
+  if (!(std::abs(height) > 1e-14 * e1.norm() * e2.norm())) {
     throw InputError("the Gnomonic triangle " + detail::describe(corners[0]) + ", " +
                      detail::describe(corners[1]) + ", " + detail::describe(corners[2]) +
                      " in chart " + std::to_string(c) +
                      " is degenerate: its plane passes through the sphere's centre");
   }
   const Eigen::Vector3d P = canonical_value(c, st);
-  const Eigen::Vector3d x = M.partialPivLu().solve(P);
-  const double sum = x.sum();
-  // The triangle's plane meets the ray through P only when sum > 0; otherwise P faces away.
-  if (!(sum > 0.0)) return Eigen::Vector3d::Constant(std::nan(""));
-  return x / sum;
+  const double along = n.dot(P);
+  // The ray through P meets the triangle's plane only on the side the plane faces.
+  if (!(along / height > 0.0)) return Eigen::Vector3d::Constant(std::nan(""));
+  const Eigen::Vector3d r = P * (height / along) - p[0];
+  const double b1 = r.cross(e2).dot(n) / n.squaredNorm();
+  const double b2 = e1.cross(r).dot(n) / n.squaredNorm();
+  return Eigen::Vector3d(1.0 - b1 - b2, b1, b2);
 }
 
 }  // namespace manifold_uv
