@@ -1,0 +1,117 @@
+#include "manifold_uv/map/distortion.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "manifold_uv/error.h"
+#include "manifold_uv/topology/topology.h"
+
+namespace manifold_uv {
+namespace {
+
+// Corners 1 and 2 in an orthonormal frame of the triangle's plane with corner 0 at the
+// origin and corner 1 on the first axis, as the columns of a 2 by 2 matrix.
+Eigen::Matrix2d flatten(const std::array<Eigen::Vector3d, 3>& p) {
+  const Eigen::Vector3d e1 = p[1] - p[0], e2 = p[2] - p[0];
+  const double l1 = e1.norm();
+  Eigen::Matrix2d m = Eigen::Matrix2d::Zero();
+  if (l1 == 0) {
+    m(0, 1) = e2.norm();
+    return m;
+  }
+  const Eigen::Vector3d x = e1 / l1;
+  m(0, 0) = l1;
+  m(0, 1) = e2.dot(x);
+  m(1, 1) = (e2 - m(0, 1) * x).norm();
+  return m;
+}
+
+}  // namespace
+
+TriangleDistortion triangle_distortion(const std::array<Eigen::Vector3d, 3>& mesh,
+                                       const std::array<Eigen::Vector3d, 3>& image) {
+  TriangleDistortion out;
+  const Eigen::Matrix2d x = flatten(mesh), q = flatten(image);
+  out.mesh_area = 0.5 * std::abs(x.determinant());
+  out.image_area = 0.5 * std::abs(q.determinant());
+  if (out.mesh_area == 0) return out;
+  // J maps the mesh triangle's frame to the image's: J x = q.
+  const Eigen::Matrix2d j = q * x.inverse();
+  // Singular values of a 2 by 2 matrix in closed form (stable for tiny σ2 through |det|).
+  const double frob2 = j.squaredNorm(), det = std::abs(j.determinant());
+  const double disc = std::sqrt(std::max(0.0, frob2 * frob2 / 4 - det * det));
+  out.sigma1 = std::sqrt(frob2 / 2 + disc);
+  out.sigma2 = out.sigma1 > 0 ? det / out.sigma1 : 0.0;
+  return out;
+}
+
+Distortion distortion(const std::vector<std::array<Eigen::Vector3d, 3>>& mesh,
+                      const std::vector<std::array<Eigen::Vector3d, 3>>& image, double zero_area) {
+  if (mesh.size() != image.size())
+    throw InputError("distortion needs one image per mesh triangle, got " +
+                     std::to_string(image.size()) + " images for " + std::to_string(mesh.size()) +
+                     " triangles");
+  const std::size_t nt = mesh.size();
+  std::vector<TriangleDistortion> tri(nt);
+  Distortion out;
+  out.area_ratio.assign(nt, NAN);
+  out.conformal.assign(nt, NAN);
+  double mesh_total = 0, image_total = 0;
+  for (std::size_t t = 0; t < nt; ++t) {
+    tri[t] = triangle_distortion(mesh[t], image[t]);
+    if (!(tri[t].mesh_area > zero_area)) continue;
+    mesh_total += tri[t].mesh_area;
+    image_total += tri[t].image_area;
+    ++out.faces;
+  }
+  if (out.faces == 0) return out;
+  double log2_sum = 0, conformal_sum = 0, stretch2_sum = 0;
+  out.area_max = 1;
+  out.conformal_max = 1;
+  double sigma2_min = INFINITY;
+  for (std::size_t t = 0; t < nt; ++t) {
+    const TriangleDistortion& d = tri[t];
+    if (!(d.mesh_area > zero_area)) continue;
+    const double r = (d.image_area / image_total) / (d.mesh_area / mesh_total);
+    const double c = d.sigma2 > 0 ? d.sigma1 / d.sigma2 : INFINITY;
+    out.area_ratio[t] = r;
+    out.conformal[t] = c;
+    const double lr = std::log(r);
+    log2_sum += d.mesh_area * lr * lr;
+    out.area_max = std::max(out.area_max, std::max(r, 1 / r));
+    conformal_sum += d.mesh_area * c;
+    out.conformal_max = std::max(out.conformal_max, c);
+    // The image -> mesh map has singular values 1/σ2 ≥ 1/σ1; Sander weighs by image area.
+    if (d.image_area > 0)
+      stretch2_sum += d.image_area * (1 / (d.sigma1 * d.sigma1) + 1 / (d.sigma2 * d.sigma2)) / 2;
+    sigma2_min = std::min(sigma2_min, d.sigma2);
+  }
+  out.area_rms = std::sqrt(log2_sum / mesh_total);
+  out.conformal_mean = conformal_sum / mesh_total;
+  // Scaling the image by s = sqrt(ΣA^mesh / ΣA^image) makes the areas agree.
+  const double inv_s = std::sqrt(image_total / mesh_total);
+  out.stretch_l2 = image_total > 0 ? inv_s * std::sqrt(stretch2_sum / image_total) : INFINITY;
+  out.stretch_linf = sigma2_min > 0 ? inv_s / sigma2_min : INFINITY;
+  return out;
+}
+
+Distortion plane_distortion(const DiskMesh& disk, const Eigen::MatrixX2d& uv) {
+  if (uv.rows() != disk.vertex_count())
+    throw InputError("uv has " + std::to_string(uv.rows()) + " rows, expected one per vertex (" +
+                     std::to_string(disk.vertex_count()) + ")");
+  std::vector<std::array<Eigen::Vector3d, 3>> mesh(disk.triangle_count()), image(disk.triangle_count());
+  Eigen::AlignedBox3d box;
+  for (const auto& p : disk.positions) box.extend(p);
+  for (int t = 0; t < disk.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k) {
+      const int v = disk.triangles[t][k];
+      mesh[t][k] = disk.positions[v];
+      image[t][k] = Eigen::Vector3d(uv(v, 0), uv(v, 1), 0);
+    }
+  const double diagonal = box.diagonal().norm();
+  return distortion(mesh, image, kZeroAreaTolerance * diagonal * diagonal);
+}
+
+}  // namespace manifold_uv
