@@ -104,8 +104,9 @@ Array blend_weights(const Atlas& atlas, const Array& P) {
 }  // namespace
 
 void bind_atlas(py::module_& m) {
-  py::class_<Atlas>(m, "Atlas", "The atlas of one canonical manifold (charts, transitions, "
-                                "partition, blends); see docs/atlases.md.")
+  py::class_<Atlas>(m, "Atlas",
+                    "The atlas of one canonical manifold (charts, transitions, "
+                    "partition, blends); see docs/atlases.md.")
       .def(py::init([](const std::string& kind, int genus) {
              return make_atlas(manifold_kind_from_string(kind), genus);
            }),
@@ -113,11 +114,12 @@ void bind_atlas(py::module_& m) {
       .def_property_readonly("chart_count", &Atlas::chart_count)
       .def_property_readonly("kind", [](const Atlas& a) { return to_string(a.kind()); })
       .def_property_readonly("genus", &Atlas::genus)
-      .def("chart_shape",
-           [](const Atlas& a, int c) {
-             return a.chart_shape(c) == ChartShape::square ? "square" : "disk";
-           },
-           py::arg("c"))
+      .def(
+          "chart_shape",
+          [](const Atlas& a, int c) {
+            return a.chart_shape(c) == ChartShape::square ? "square" : "disk";
+          },
+          py::arg("c"))
       .def("chart_to_canonical", &chart_to_canonical, py::arg("c"), py::arg("st"))
       .def("canonical_to_charts", &canonical_to_charts, py::arg("P"))
       .def("transition", &transition, py::arg("i"), py::arg("j"), py::arg("st"))

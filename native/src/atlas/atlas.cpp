@@ -34,8 +34,8 @@ ManifoldKind manifold_kind_from_string(const std::string& word) {
 void Atlas::require_chart(int c) const {
   if (c >= 0 && c < chart_count()) return;
   std::ostringstream message;
-  message << "chart " << c << " is out of range: the " << to_string(kind()) << " atlas has charts 0 to "
-          << chart_count() - 1;
+  message << "chart " << c << " is out of range: the " << to_string(kind())
+          << " atlas has charts 0 to " << chart_count() - 1;
   throw InputError(message.str());
 }
 

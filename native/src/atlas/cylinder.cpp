@@ -47,9 +47,8 @@ std::optional<CanonicalJet> CylinderAtlas::canonical_to_chart(int c,
 }
 
 int CylinderAtlas::partition_chart(const Eigen::Vector3d& P) const {
-  return detail::partition_by_charts(*this, P, [](const Eigen::Vector2d& st) {
-    return std::max(0.25 - st.x(), st.x() - 0.75);
-  });
+  return detail::partition_by_charts(
+      *this, P, [](const Eigen::Vector2d& st) { return std::max(0.25 - st.x(), st.x() - 0.75); });
 }
 
 bool CylinderAtlas::in_partition(int c, const Eigen::Vector2d& st) const {

@@ -140,8 +140,9 @@ Eigen::Vector2d SphereAtlas::triangle_point(int c, const std::array<Eigen::Vecto
   const auto p = corner_points(*this, c, corners);
   const Eigen::Vector3d flat = bary(0) * p[0] + bary(1) * p[1] + bary(2) * p[2];
   if (!(flat.norm() > 0.0)) {
-    throw InputError("the barycentric point of the Gnomonic triangle is the sphere's centre: "
-                     "it has no projection");
+    throw InputError(
+        "the barycentric point of the Gnomonic triangle is the sphere's centre: "
+        "it has no projection");
   }
   // The point may leave the chart (its latitude band is not geodesically convex); the
   // extended chart coordinates still name it.

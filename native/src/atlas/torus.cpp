@@ -41,8 +41,7 @@ ChartJet<3> TorusAtlas::chart_to_canonical(int c, const Eigen::Vector2d& st) con
   return detail::to_chart_jet(ring * cos(phi), ring * sin(phi), sin(theta));
 }
 
-std::optional<CanonicalJet> TorusAtlas::canonical_to_chart(int c,
-                                                              const Eigen::Vector3d& P) const {
+std::optional<CanonicalJet> TorusAtlas::canonical_to_chart(int c, const Eigen::Vector3d& P) const {
   require_chart(c);
   if (!P.allFinite() || (P.x() == 0.0 && P.y() == 0.0)) return std::nullopt;
   const auto x = detail::ambient_variables(P);
@@ -77,14 +76,14 @@ ChartJet<1> TorusAtlas::proto_blend(int c, const Eigen::Vector2d& st) const {
 }
 
 Eigen::Vector2d TorusAtlas::triangle_point(int c, const std::array<Eigen::Vector2d, 3>& corners,
-                                              const Eigen::Vector3d& bary) const {
+                                           const Eigen::Vector3d& bary) const {
   require_chart(c);
   return detail::planar_triangle_point(corners, bary);
 }
 
 Eigen::Vector3d TorusAtlas::triangle_barycentric(int c,
-                                                    const std::array<Eigen::Vector2d, 3>& corners,
-                                                    const Eigen::Vector2d& st) const {
+                                                 const std::array<Eigen::Vector2d, 3>& corners,
+                                                 const Eigen::Vector2d& st) const {
   require_chart(c);
   return detail::planar_barycentric(corners, st);
 }

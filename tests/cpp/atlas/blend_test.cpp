@@ -1,9 +1,10 @@
 // Blends of §6: a partition of unity, C^k across chart boundaries inside the manifold, and
 // still well defined (no 0/0) on the manifold's own boundary.
+#include "manifold_uv/atlas/blend.h"
+
 #include <gtest/gtest.h>
 
 #include "atlas_fixture.h"
-#include "manifold_uv/atlas/blend.h"
 
 namespace manifold_uv::test {
 namespace {
@@ -89,8 +90,8 @@ TEST(AtlasBlend, VanishesWithDerivativesAtInteriorChartBoundaries) {
         const int side = static_cast<int>(rng() % sides);
         const double along = 0.02 + 0.96 * uniform(rng);
         const double across = side % 2 == 0 ? epsilons[e] : 1.0 - epsilons[e];
-        const Eigen::Vector2d st = side < 2 ? Eigen::Vector2d(across, along)
-                                            : Eigen::Vector2d(along, across);
+        const Eigen::Vector2d st =
+            side < 2 ? Eigen::Vector2d(across, along) : Eigen::Vector2d(along, across);
         const Eigen::Vector3d P = atlas->chart_to_canonical(k, st).value;
         // A chart holding P well inside, from which to look at B_k.
         int viewer = -1;

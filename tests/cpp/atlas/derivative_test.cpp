@@ -32,13 +32,16 @@ double chart_jet_error(const F& f, const Eigen::Vector2d& st) {
     e(a) = kStep;
     plus[a] = f(st + e);
     minus[a] = f(st - e);
-    worst = std::max(worst, mismatch(centre.d.col(a), (plus[a].value - minus[a].value) / (2 * kStep)));
+    worst =
+        std::max(worst, mismatch(centre.d.col(a), (plus[a].value - minus[a].value) / (2 * kStep)));
   }
   for (int m = 0; m < 3; ++m) {
     const int a = kPairs[m][0], b = kPairs[m][1];
     // ∂/∂b of ∂f/∂a; for the mixed one also ∂/∂a of ∂f/∂b (the Hessian is symmetric).
-    worst = std::max(worst, mismatch(centre.dd[m], (plus[b].d.col(a) - minus[b].d.col(a)) / (2 * kStep)));
-    worst = std::max(worst, mismatch(centre.dd[m], (plus[a].d.col(b) - minus[a].d.col(b)) / (2 * kStep)));
+    worst = std::max(worst,
+                     mismatch(centre.dd[m], (plus[b].d.col(a) - minus[b].d.col(a)) / (2 * kStep)));
+    worst = std::max(worst,
+                     mismatch(centre.dd[m], (plus[a].d.col(b) - minus[a].d.col(b)) / (2 * kStep)));
   }
   return worst;
 }
@@ -50,11 +53,10 @@ TEST(AtlasDerivatives, ChartToCanonical) {
     double worst = 0.0;
     for (int n = 0; n < kSamples; ++n) {
       const int c = static_cast<int>(rng() % atlas->chart_count());
-      worst = std::max(worst, chart_jet_error<3>(
-                                  [&](const Eigen::Vector2d& st) {
-                                    return atlas->chart_to_canonical(c, st);
-                                  },
-                                  random_st(rng, 2 * kStep)));
+      worst = std::max(
+          worst, chart_jet_error<3>(
+                     [&](const Eigen::Vector2d& st) { return atlas->chart_to_canonical(c, st); },
+                     random_st(rng, 2 * kStep)));
     }
     report("chart_to_canonical: max relative derivative error", *atlas, worst);
     EXPECT_LE(worst, kTolerance);
@@ -86,7 +88,8 @@ TEST(AtlasDerivatives, CanonicalToChartInAmbientCoordinates) {
         worst = std::max(worst, mismatch(Eigen::Vector2d(centre.d.col(a)),
                                          (plus[a]->value - minus[a]->value) / (2 * kStep)));
         for (int k = 0; k < 2; ++k) {
-          const Eigen::Vector3d fd = (plus[a]->d.row(k) - minus[a]->d.row(k)).transpose() / (2 * kStep);
+          const Eigen::Vector3d fd =
+              (plus[a]->d.row(k) - minus[a]->d.row(k)).transpose() / (2 * kStep);
           worst = std::max(worst, mismatch(Eigen::Vector3d(centre.dd[k].col(a)), fd));
         }
       }
@@ -109,8 +112,8 @@ TEST(AtlasDerivatives, Transitions) {
       const ChartPoint a = point[rng() % point.size()], b = point[rng() % point.size()];
       bool inside = true;
       auto psi = [&](const Eigen::Vector2d& st) {
-        const auto jet = atlas->in_chart(a.chart, st) ? atlas->transition(a.chart, b.chart, st)
-                                                      : std::nullopt;
+        const auto jet =
+            atlas->in_chart(a.chart, st) ? atlas->transition(a.chart, b.chart, st) : std::nullopt;
         inside = inside && jet.has_value();
         return jet ? *jet : ChartJet<2>{};
       };
@@ -133,15 +136,14 @@ TEST(AtlasDerivatives, ProtoBlendsAndBlends) {
     for (int n = 0; n < kSamples; ++n) {
       const int c = static_cast<int>(rng() % atlas->chart_count());
       const Eigen::Vector2d st = random_st(rng, 2 * kStep);
-      proto = std::max(proto, chart_jet_error<1>(
-                                  [&](const Eigen::Vector2d& x) { return atlas->proto_blend(c, x); },
-                                  st));
+      proto = std::max(proto,
+                       chart_jet_error<1>(
+                           [&](const Eigen::Vector2d& x) { return atlas->proto_blend(c, x); }, st));
       const int k = static_cast<int>(rng() % atlas->chart_count());
-      blends = std::max(blends, chart_jet_error<1>(
-                                    [&](const Eigen::Vector2d& x) {
-                                      return blend_in_chart(*atlas, c, x)[k];
-                                    },
-                                    st));
+      blends = std::max(
+          blends,
+          chart_jet_error<1>(
+              [&](const Eigen::Vector2d& x) { return blend_in_chart(*atlas, c, x)[k]; }, st));
     }
     report("proto_blend: max relative derivative error", *atlas, proto);
     report("blend_in_chart: max relative derivative error", *atlas, blends);
@@ -160,7 +162,8 @@ TEST(AtlasDerivatives, SplineBump) {
     EXPECT_EQ(b.dd, 0.0);
   }
   // Third derivative from the second: it falls linearly to 0 at the knots 0, ½ and 1 from
-  // both sides (|b'''(x)| = 8 |S'''(2x)|, and |S'''(y)| <= 840 y near 0), so |b'''| <= 13440 δ at distance δ: C³.
+  // both sides (|b'''(x)| = 8 |S'''(2x)|, and |S'''(y)| <= 840 y near 0), so |b'''| <= 13440 δ at
+  // distance δ: C³.
   auto third = [](double x, double h) {
     return (spline_bump(x + h).dd - spline_bump(x - h).dd) / (2 * h);
   };

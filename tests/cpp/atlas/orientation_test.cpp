@@ -12,7 +12,7 @@ TEST(AtlasOrientation, OneSignPerAtlas) {
     SCOPED_TRACE(name(*atlas));
     const double expected =
         (atlas->kind() == ManifoldKind::torus || atlas->kind() == ManifoldKind::cylinder) ? -1.0
-                                                                                         : 1.0;
+                                                                                          : 1.0;
     std::mt19937_64 rng(kSeed + 30);
     double weakest = 1e300;  // least |cos| between the chart normal and the surface normal
     for (int n = 0; n < kSamples; ++n) {

@@ -19,7 +19,8 @@ double expected_chart_fraction(const Atlas& atlas, int c) {
       return std::sin(3.0 * M_PI / 8.0) / 2.0;  // a hemisphere's share of the band |h| <= sin 3π/8
     default: {
       const double t0 = 2.0 * M_PI * (c % 3) / 3.0, t1 = t0 + 4.0 * M_PI / 3.0;
-      return (2.0 / 3.0) * (2.0 / 3.0 + (std::sin(t1) - std::sin(t0)) / (2.0 * M_PI * kMajorRadius));
+      return (2.0 / 3.0) *
+             (2.0 / 3.0 + (std::sin(t1) - std::sin(t0)) / (2.0 * M_PI * kMajorRadius));
     }
   }
 }

@@ -44,13 +44,14 @@ TEST(AtlasPartition, RegionAreas) {
     if (atlas->kind() == ManifoldKind::torus) {
       for (int c = 0; c < C; ++c) {
         const double t0 = 2.0 * M_PI * ((c % 3) / 3.0 + 1.0 / 6.0), t1 = t0 + 2.0 * M_PI / 3.0;
-        expected[c] = (1.0 / 3.0) * (1.0 / 3.0 + (std::sin(t1) - std::sin(t0)) /
-                                                     (2.0 * M_PI * kMajorRadius));
+        expected[c] =
+            (1.0 / 3.0) * (1.0 / 3.0 + (std::sin(t1) - std::sin(t0)) / (2.0 * M_PI * kMajorRadius));
       }
     }
     std::mt19937_64 rng(kSeed + 21);
     std::vector<long long> region(C, 0);
-    for (int n = 0; n < kSamples; ++n) ++region[atlas->partition_chart(uniform_point(atlas->kind(), rng))];
+    for (int n = 0; n < kSamples; ++n)
+      ++region[atlas->partition_chart(uniform_point(atlas->kind(), rng))];
     for (int c = 0; c < C; ++c) {
       const double p = expected[c], measured = region[c] / static_cast<double>(kSamples);
       // 5 standard deviations of a binomial proportion.

@@ -79,9 +79,9 @@ TEST(AtlasRoundTrip, ChartsLandOnTheCanonicalSurface) {
 // The sphere charts are centred as INTERFACES.md says: α_c⁻¹(½, ½) = +y, −y, +x, −x, +z, −z.
 TEST(AtlasRoundTrip, SphereChartCentres) {
   SphereAtlas sphere;
-  const Eigen::Vector3d centres[6] = {Eigen::Vector3d::UnitY(),  -Eigen::Vector3d::UnitY(),
-                                      Eigen::Vector3d::UnitX(),  -Eigen::Vector3d::UnitX(),
-                                      Eigen::Vector3d::UnitZ(),  -Eigen::Vector3d::UnitZ()};
+  const Eigen::Vector3d centres[6] = {Eigen::Vector3d::UnitY(), -Eigen::Vector3d::UnitY(),
+                                      Eigen::Vector3d::UnitX(), -Eigen::Vector3d::UnitX(),
+                                      Eigen::Vector3d::UnitZ(), -Eigen::Vector3d::UnitZ()};
   for (int c = 0; c < 6; ++c) {
     EXPECT_LE((sphere.chart_to_canonical(c, {0.5, 0.5}).value - centres[c]).norm(), 1e-15)
         << "chart " << c;

@@ -63,11 +63,13 @@ TEST(AtlasTriangle, CornersAndInverse) {
       if (!well_shaped_on_sphere(*atlas, c, corners)) continue;
       for (int i = 0; i < 3; ++i) {
         corner_error = std::max(
-            corner_error, (atlas->triangle_point(c, corners, Eigen::Vector3d::Unit(i)) - corners[i]).norm());
+            corner_error,
+            (atlas->triangle_point(c, corners, Eigen::Vector3d::Unit(i)) - corners[i]).norm());
       }
       const Eigen::Vector3d bary = random_bary(rng);
       const Eigen::Vector2d st = atlas->triangle_point(c, corners, bary);
-      inverse_error = std::max(inverse_error, (atlas->triangle_barycentric(c, corners, st) - bary).norm());
+      inverse_error =
+          std::max(inverse_error, (atlas->triangle_barycentric(c, corners, st) - bary).norm());
     }
     report("max |triangle_point(corner) − corner|", *atlas, corner_error);
     report("max |triangle_barycentric(triangle_point(β)) − β|", *atlas, inverse_error);
@@ -93,7 +95,8 @@ TEST(AtlasTriangle, SphereTrianglesAreBoundedByGreatArcs) {
     }
     Eigen::Vector3d bary(uniform(rng), uniform(rng), uniform(rng));
     bary /= bary.sum();
-    const Eigen::Vector3d Q = sphere.chart_to_canonical(c, sphere.triangle_point(c, corners, bary)).value;
+    const Eigen::Vector3d Q =
+        sphere.chart_to_canonical(c, sphere.triangle_point(c, corners, bary)).value;
     for (int i = 0; i < 3; ++i) {
       outside = std::max(outside, -P[i].cross(P[(i + 1) % 3]).normalized().dot(Q));
     }

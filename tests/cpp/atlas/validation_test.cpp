@@ -27,9 +27,8 @@ TEST(AtlasValidation, ChartIndexOutOfRange) {
     const std::string range = "charts 0 to " + std::to_string(C - 1);
     const Eigen::Vector2d st(0.5, 0.5);
     const Eigen::Vector3d P = atlas->chart_to_canonical(0, st).value;
-    const std::array<Eigen::Vector2d, 3> corners = {Eigen::Vector2d(0.4, 0.4),
-                                                    Eigen::Vector2d(0.6, 0.4),
-                                                    Eigen::Vector2d(0.5, 0.6)};
+    const std::array<Eigen::Vector2d, 3> corners = {
+        Eigen::Vector2d(0.4, 0.4), Eigen::Vector2d(0.6, 0.4), Eigen::Vector2d(0.5, 0.6)};
     for (int bad : {-1, C}) {
       const std::string chart = "chart " + std::to_string(bad) + " is out of range";
       expect_input_error([&] { atlas->require_chart(bad); }, range);
@@ -100,25 +99,34 @@ TEST(AtlasValidation, DegenerateTriangles) {
   for (const auto& atlas : all_atlases()) {
     if (atlas->kind() == ManifoldKind::sphere) continue;
     SCOPED_TRACE(name(*atlas));
-    expect_input_error([&] { atlas->triangle_barycentric(0, collinear, {0.3, 0.3}); },
-                       "degenerate");
+    expect_input_error(
+        [&] {
+          atlas->triangle_barycentric(0, collinear, {0.3, 0.3});
+        },
+        "degenerate");
   }
   SphereAtlas sphere;
   // Three points of chart 0's equator t = ½ lie on one great circle: the plane through them
   // contains the centre, and the Gnomonic triangle is a great arc.
   const std::array<Eigen::Vector2d, 3> on_great_circle = {
       Eigen::Vector2d(0.2, 0.5), Eigen::Vector2d(0.5, 0.5), Eigen::Vector2d(0.8, 0.5)};
-  expect_input_error([&] { sphere.triangle_barycentric(0, on_great_circle, {0.5, 0.6}); },
-                     "passes through the sphere's centre");
+  expect_input_error(
+      [&] {
+        sphere.triangle_barycentric(0, on_great_circle, {0.5, 0.6});
+      },
+      "passes through the sphere's centre");
   // A corner outside the chart.
   const std::array<Eigen::Vector2d, 3> outside = {
       Eigen::Vector2d(0.2, 0.2), Eigen::Vector2d(1.4, 0.4), Eigen::Vector2d(0.3, 0.6)};
   expect_input_error([&] { sphere.triangle_point(0, outside, {1, 0, 0}); }, "outside chart 0");
-  expect_input_error([&] { sphere.triangle_barycentric(0, outside, {0.3, 0.3}); },
-                     "outside chart 0");
+  expect_input_error(
+      [&] {
+        sphere.triangle_barycentric(0, outside, {0.3, 0.3});
+      },
+      "outside chart 0");
   // Barycentric weights summing to 0 put the flat point at the centre.
-  const std::array<Eigen::Vector2d, 3> small = {Eigen::Vector2d(0.4, 0.4), Eigen::Vector2d(0.6, 0.4),
-                                                Eigen::Vector2d(0.5, 0.6)};
+  const std::array<Eigen::Vector2d, 3> small = {
+      Eigen::Vector2d(0.4, 0.4), Eigen::Vector2d(0.6, 0.4), Eigen::Vector2d(0.5, 0.6)};
   expect_input_error([&] { sphere.triangle_point(0, small, {0, 0, 0}); }, "sphere's centre");
 }
 
@@ -126,9 +134,8 @@ TEST(AtlasValidation, DegenerateTriangles) {
 // barycentric coordinates: NaN, not a false "inside".
 TEST(AtlasValidation, SphereBarycentricOfAPointBehindTheTriangle) {
   SphereAtlas sphere;
-  const std::array<Eigen::Vector2d, 3> small = {Eigen::Vector2d(0.45, 0.45),
-                                                Eigen::Vector2d(0.55, 0.45),
-                                                Eigen::Vector2d(0.5, 0.55)};
+  const std::array<Eigen::Vector2d, 3> small = {
+      Eigen::Vector2d(0.45, 0.45), Eigen::Vector2d(0.55, 0.45), Eigen::Vector2d(0.5, 0.55)};
   // Chart 0 at (0.5, 0.5) is +y; chart 0 at (0.01, 0.5) is near +x, 90 degrees away: the ray
   // still meets the plane (far out). The point −y is reached through the extended chart: s = −½.
   const Eigen::Vector3d away = sphere.triangle_barycentric(0, small, {0.01, 0.5});
