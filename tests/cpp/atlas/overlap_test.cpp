@@ -32,13 +32,14 @@ TEST(AtlasOverlap, ChartAreasAndTheOneThirdOverlap) {
     std::mt19937_64 rng(kSeed + 60);
     std::vector<long long> in_chart(C, 0), in_pair(C * C, 0);
     double count_sum = 0.0, count_square_sum = 0.0;
-    int fewest = C;
+    int fewest = C, most = 0;
     for (int n = 0; n < kSamples; ++n) {
       const ManifoldPoint point = atlas->manifold_point(uniform_point(atlas->kind(), rng));
       const double k = static_cast<double>(point.size());
       count_sum += k;
       count_square_sum += k * k;
       fewest = std::min(fewest, static_cast<int>(point.size()));
+      most = std::max(most, static_cast<int>(point.size()));
       for (const ChartPoint& a : point) {
         ++in_chart[a.chart];
         for (const ChartPoint& b : point) ++in_pair[a.chart * C + b.chart];
@@ -51,6 +52,11 @@ TEST(AtlasOverlap, ChartAreasAndTheOneThirdOverlap) {
     report("mean number of charts holding a point", *atlas, mean);
     report("analytic mean number of charts", *atlas, expected_mean);
     report("fewest charts holding a point", *atlas, fewest);
+    report("most charts holding a point", *atlas, most);
+    // The plane has one chart; the cylinder two per point, the torus two per periodic
+    // direction; on the sphere opposite charts do not meet, so one of each pair at most.
+    const int most_expected[] = {1, 2, 3, 4};
+    EXPECT_EQ(most, most_expected[static_cast<int>(atlas->kind())]);
     EXPECT_NEAR(mean, expected_mean, 5.0 * deviation / std::sqrt(kSamples) + 1e-12);
     for (int c = 0; c < C; ++c) {
       const double p = expected_chart_fraction(*atlas, c);
