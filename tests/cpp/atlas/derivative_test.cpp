@@ -1,5 +1,5 @@
 // First and second derivatives of the chart maps, their inverses, the transitions, the
-// proto-blends and the blends against central finite differences: step h = 1e-5, tolerance
+// proto-blends and the blends against central finite differences: step h = 2e-6, tolerance
 // 1e-6 · max(1, |derivative|). First derivatives are differenced from values, second ones
 // from the analytic first derivatives, so each level is checked against the one below.
 #include <gtest/gtest.h>
@@ -11,7 +11,7 @@
 namespace manifold_uv::test {
 namespace {
 
-constexpr double kStep = 1e-5;
+constexpr double kStep = 2e-6;
 constexpr double kTolerance = 1e-6;
 constexpr int kPairs[3][2] = {{0, 0}, {0, 1}, {1, 1}};
 
