@@ -19,7 +19,8 @@ double expected_chart_fraction(const Atlas& atlas, int c) {
       return std::sin(3.0 * M_PI / 8.0) / 2.0;  // a hemisphere's share of the band |h| <= sin 3π/8
     default: {
       const double t0 = 2.0 * M_PI * (c % 3) / 3.0, t1 = t0 + 4.0 * M_PI / 3.0;
-      return (2.0 / 3.0) * (2.0 / 3.0 + (std::sin(t1) - std::sin(t0)) / (2.0 * M_PI * kMajorRadius));
+      return (2.0 / 3.0) *
+             (2.0 / 3.0 + (std::sin(t1) - std::sin(t0)) / (2.0 * M_PI * kMajorRadius));
     }
   }
 }
@@ -31,13 +32,14 @@ TEST(AtlasOverlap, ChartAreasAndTheOneThirdOverlap) {
     std::mt19937_64 rng(kSeed + 60);
     std::vector<long long> in_chart(C, 0), in_pair(C * C, 0);
     double count_sum = 0.0, count_square_sum = 0.0;
-    int fewest = C;
+    int fewest = C, most = 0;
     for (int n = 0; n < kSamples; ++n) {
       const ManifoldPoint point = atlas->manifold_point(uniform_point(atlas->kind(), rng));
       const double k = static_cast<double>(point.size());
       count_sum += k;
       count_square_sum += k * k;
       fewest = std::min(fewest, static_cast<int>(point.size()));
+      most = std::max(most, static_cast<int>(point.size()));
       for (const ChartPoint& a : point) {
         ++in_chart[a.chart];
         for (const ChartPoint& b : point) ++in_pair[a.chart * C + b.chart];
@@ -50,6 +52,11 @@ TEST(AtlasOverlap, ChartAreasAndTheOneThirdOverlap) {
     report("mean number of charts holding a point", *atlas, mean);
     report("analytic mean number of charts", *atlas, expected_mean);
     report("fewest charts holding a point", *atlas, fewest);
+    report("most charts holding a point", *atlas, most);
+    // The plane has one chart; the cylinder two per point, the torus two per periodic
+    // direction; on the sphere opposite charts do not meet, so one of each pair at most.
+    const int most_expected[] = {1, 2, 3, 4};
+    EXPECT_EQ(most, most_expected[static_cast<int>(atlas->kind())]);
     EXPECT_NEAR(mean, expected_mean, 5.0 * deviation / std::sqrt(kSamples) + 1e-12);
     for (int c = 0; c < C; ++c) {
       const double p = expected_chart_fraction(*atlas, c);
