@@ -1,0 +1,97 @@
+#pragma once
+/// \file The atlas of the n-holed torus (§4.5): 2n + 2 charts on the regular hyperbolic 4n-gon
+/// of fundamental_polygon.h. Chart 0 is the inside chart (a disk of radius ½), charts 1…2n the
+/// edge charts e_0…e_{2n−1} ([−½,½]², e_j covers edges 4k + (j mod 2) and 4k + 2 + (j mod 2),
+/// k = ⌊j/2⌋, glued across its line s = 0), chart 2n+1 the corner chart (a disk of radius ½
+/// split into 4n wedges, one per corner, in the order of the corner cycle). Every chart map is
+/// piecewise an LFT, so transitions are exact LFTs with exact derivatives. Layout, scales and
+/// their derivation: docs/n_torus_atlas.md.
+#include <memory>
+#include <vector>
+
+#include "manifold_uv/atlas/atlas.h"
+#include "manifold_uv/atlas/fundamental_polygon.h"
+
+namespace manifold_uv {
+
+/// The atlas of the genus-n surface (genus >= 2, else InputError).
+std::unique_ptr<Atlas> make_n_torus_atlas(int genus);
+
+class NTorusAtlas : public Atlas {
+ public:
+  /// genus >= 2, else InputError. Construction samples each chart once to list the copies of
+  /// the polygon it reaches and the charts it overlaps: O(n²) LFT evaluations · 10⁴.
+  explicit NTorusAtlas(int genus);
+
+  ManifoldKind kind() const override { return ManifoldKind::n_torus; }
+  int genus() const override { return polygon_.genus(); }
+  int chart_count() const override { return 2 * polygon_.genus() + 2; }
+  ChartShape chart_shape(int c) const override;
+  bool in_chart(int c, const Eigen::Vector2d& st) const override;
+  /// The representative inside the central polygon (z = 0), with derivatives. O(1) plus the
+  /// reduction where the chart reaches past the polygon.
+  ChartJet<3> chart_to_canonical(int c, const Eigen::Vector2d& st) const override;
+  /// P is reduced into the polygon first (any point of the open disk is accepted; P.z must be 0).
+  /// Derivatives are with respect to (x, y); those with respect to z are 0. O(copies of the
+  /// polygon the chart reaches).
+  std::optional<CanonicalJet> canonical_to_chart(int c, const Eigen::Vector3d& P) const override;
+  int partition_chart(const Eigen::Vector3d& P) const override;
+  bool in_partition(int c, const Eigen::Vector2d& st) const override;
+  bool adjacent(int i, int j) const override;
+  /// (1 − 4|st|²)⁴ on the disks, (1 − 4s²)⁴ (1 − 4t²)⁴ on the squares: C³ across the chart
+  /// boundary, where it vanishes with its first three derivatives (the surface has no boundary).
+  ChartJet<1> proto_blend(int c, const Eigen::Vector2d& st) const override;
+  ManifoldPoint manifold_point(const Eigen::Vector3d& P) const override;
+  /// One LFT: the source piece at st composed with the destination piece.
+  std::optional<ChartJet<2>> transition(int i, int j, const Eigen::Vector2d& st) const override;
+  /// §5.2 in the chart's own Poincaré frame z = scale · st (one LFT for all three corners, so a
+  /// triangle across a polygon edge stays connected), combined linearly in the Klein model.
+  Eigen::Vector2d triangle_point(int c, const std::array<Eigen::Vector2d, 3>& corners,
+                                 const Eigen::Vector3d& bary) const override;
+  Eigen::Vector3d triangle_barycentric(int c, const std::array<Eigen::Vector2d, 3>& corners,
+                                       const Eigen::Vector2d& st) const override;
+
+  // ---- The layout, for tests, documentation and the map stage.
+
+  const FundamentalPolygon& polygon() const { return polygon_; }
+  int inside_chart() const { return 0; }
+  int corner_chart() const { return 2 * polygon_.genus() + 1; }
+  /// Edge chart (1 + j) of polygon edge i: j = 2⌊i/4⌋ + (i mod 2).
+  int edge_chart(int edge) const;
+  /// The polygon edge that chart c's half s < 0 (right = false) or s >= 0 (right = true) lies on.
+  int chart_edge(int c, bool right) const;
+  /// The polygon corner of corner-chart wedge w (wedge 0 centred on the negative real axis,
+  /// wedges clockwise, each of angle ω): the corner cycle.
+  int wedge_corner(int w) const { return wedge_corner_[w]; }
+  /// Wedge of the corner chart holding st (ties go to the lower angle index).
+  int wedge(const Eigen::Vector2d& st) const;
+  /// The LFT piece of chart c at st that maps into the central polygon (eqs. 35, 39, 44
+  /// followed by the reduction where the piece leaves the polygon).
+  Lft chart_piece(int c, const Eigen::Vector2d& st) const;
+  /// The single LFT taking chart c onto one connected copy of its image in the disk (the
+  /// tiling's universal cover): S(μ), S(e^{iaω})T(γ)S(λ), S(e^{iω/2})T(Ω)S(δ).
+  const Lft& chart_cover(int c) const { return cover_[c]; }
+  /// Scale of the edge charts, λ = 7/8 (eq. 39).
+  double edge_scale() const { return edge_scale_; }
+  /// Scale μ = δ of the inside and corner charts (eqs. 35, 44): both are hyperbolic disks of
+  /// radius (ρ/2 + inradius)/2, ρ the corner distance.
+  double disk_scale() const { return disk_scale_; }
+  /// Half-width s of the edge charts' partition squares (eq. 45): their corners meet at β.
+  double partition_half_width() const { return partition_half_width_; }
+
+ private:
+  void check_chart(int c) const;
+  // The lift of z (in the polygon) to chart c's cover copy, or nothing.
+  std::optional<Lft> chart_lift(int c, Complex z) const;
+
+  FundamentalPolygon polygon_;
+  double edge_scale_, disk_scale_, partition_half_width_;
+  std::vector<int> wedge_corner_;
+  std::vector<Lft> cover_;
+  // Per chart: cover⁻¹ ∘ h for every deck transformation h whose copy of the polygon meets
+  // the chart's cover image.
+  std::vector<std::vector<Lft>> lifts_;
+  std::vector<std::vector<bool>> adjacent_;
+};
+
+}  // namespace manifold_uv
