@@ -34,6 +34,7 @@ FundamentalPolygon::FundamentalPolygon(int genus) : genus_(genus) {
   // g_i = S(e^{iiω}) T(tanh(2·inradius/2)) S(e^{i(π − p(i)ω)}): turn edge p(i) to angle π,
   // translate along the real axis by twice the inradius (edge π lands on edge 0), turn to i.
   const Lft across = Lft::translation(std::tanh(inradius_h));
+  for (int i = 0; i < count; ++i) circle_centres_.push_back(std::polar(h_, i * omega_));
   pairings_.reserve(count);
   for (int i = 0; i < count; ++i) {
     pairings_.push_back(Lft::rotation(i * omega_) * across *
@@ -41,9 +42,7 @@ FundamentalPolygon::FundamentalPolygon(int genus) : genus_(genus) {
   }
 }
 
-Complex FundamentalPolygon::edge_circle_centre(int edge) const {
-  return std::polar(h_, edge * omega_);
-}
+Complex FundamentalPolygon::edge_circle_centre(int edge) const { return circle_centres_[edge]; }
 
 Complex FundamentalPolygon::edge_midpoint(int edge) const {
   return std::polar(gamma_, edge * omega_);
@@ -82,7 +81,7 @@ std::vector<int> FundamentalPolygon::corner_cycle() const {
 bool FundamentalPolygon::contains(Complex z, double tolerance) const {
   if (!(std::norm(z) < 1.0)) return false;
   for (int i = 0; i < edge_count(); ++i) {
-    if (std::norm(z - edge_circle_centre(i)) < r_ * r_ * (1.0 - tolerance)) return false;
+    if (std::norm(z - circle_centres_[i]) < r_ * r_ * (1.0 - tolerance)) return false;
   }
   return true;
 }
@@ -95,13 +94,15 @@ Lft FundamentalPolygon::reduction(Complex z) const {
     throw InputError(out.str());
   }
   Lft g;
+  // The inscribed disk needs no test of the edges.
+  if (std::norm(z) <= gamma_ * gamma_) return g;
   const double limit = r_ * r_ * (1.0 - 1e-12);
   for (int step = 0; step < kMaxReductionSteps; ++step) {
     const Complex w = g(z);
     int worst = -1;
     double worst_norm = limit;
     for (int i = 0; i < edge_count(); ++i) {
-      const double q = std::norm(w - edge_circle_centre(i));
+      const double q = std::norm(w - circle_centres_[i]);
       if (q < worst_norm) {
         worst_norm = q;
         worst = i;

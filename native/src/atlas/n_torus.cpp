@@ -117,36 +117,72 @@ NTorusAtlas::NTorusAtlas(int genus) : polygon_(genus) {
   }
   cover_[corner_chart()] = Lft::rotation((wedge_corner_[0] + 0.5) * omega) *
                            Lft::translation(big_omega) * Lft::scale(disk_scale_);
+  // Eq. 39, c >= 0: turned by π onto the inner side of the partner edge. It equals the side
+  // pairing applied to the cover map, so the two halves glue across s = 0.
+  right_pieces_.resize(charts);
+  for (int c = 1; c < corner_chart(); ++c) {
+    right_pieces_[c] = Lft::rotation(chart_edge(c, true) * omega) * Lft::translation(gamma) *
+                       Lft::scale(edge_scale_) * Lft::scale(-1.0);
+  }
+  // Eq. 44 with R_j = −j: wedge j (centred at π − jω) turned onto corner C_j's interior angle.
+  for (int w = 0; w < count; ++w) {
+    wedge_pieces_.push_back(Lft::rotation((wedge_corner_[w] + 0.5) * omega) *
+                            Lft::translation(big_omega) * Lft::rotation(w * omega) *
+                            Lft::scale(disk_scale_));
+  }
 
-  // The copies of the polygon each chart's cover image meets, found by reducing samples.
-  lifts_.resize(charts);
+  // The LFT pieces of each chart (eqs. 35, 39, 44, and their reductions where a piece leaves
+  // the polygon), found by sampling the co-domain densely, bucketed by the polar sector of
+  // the polygon their images reach (and the two sectors beside, so a sliver between samples
+  // is not missed). canonical_to_chart inverts only the pieces of the point's sector.
+  const int buckets = 2 * count;
+  pieces_.resize(charts);
+  bucket_pieces_.assign(charts, std::vector<std::vector<int>>(buckets));
   for (int c = 0; c < charts; ++c) {
-    std::vector<Complex> centres;
-    const Lft back = cover_[c].inverse();
-    for (const Eigen::Vector2d& st : chart_samples(chart_shape(c), 64, 8192)) {
-      const Complex y = cover_[c](to_complex(st));
-      const Lft deck = polygon_.reduction(y).inverse();
-      const Complex centre = deck(0.0);
-      bool known = false;
-      for (const Complex& q : centres) known = known || std::abs(q - centre) < 1e-9;
-      if (!known) {
-        centres.push_back(centre);
-        lifts_[c].push_back(back * deck);
+    std::vector<Complex> keys;
+    std::vector<std::vector<bool>> seen;
+    for (const Eigen::Vector2d& st : chart_samples(chart_shape(c), 48, 4096)) {
+      const Lft piece = chart_piece(c, st);
+      const Complex key = piece(0.0);
+      int index = -1;
+      for (std::size_t k = 0; k < keys.size() && index < 0; ++k) {
+        if (std::abs(keys[k] - key) < 1e-9) index = int(k);
+      }
+      if (index < 0) {
+        index = int(keys.size());
+        keys.push_back(key);
+        pieces_[c].push_back(piece.inverse());
+        seen.emplace_back(buckets, false);
+      }
+      const int b = bucket(piece(to_complex(st)));
+      for (int d = -1; d <= 1; ++d) seen[index][(b + d + buckets) % buckets] = true;
+    }
+    for (std::size_t k = 0; k < keys.size(); ++k) {
+      for (int b = 0; b < buckets; ++b) {
+        if (seen[k][b]) bucket_pieces_[c][b].push_back(int(k));
       }
     }
   }
-  (void)count;
 
   adjacent_.assign(charts, std::vector<bool>(charts, false));
   for (int i = 0; i < charts; ++i) {
-    for (const Eigen::Vector2d& st : chart_samples(chart_shape(i), 48, 1024)) {
+    for (const Eigen::Vector2d& st : chart_samples(chart_shape(i), 40, 1024)) {
       const Eigen::Vector2d inner = st * (1.0 - 1e-6);
       const Complex z = chart_piece(i, inner)(to_complex(inner));
+      const int b = bucket(z);
       for (int j = 0; j < charts; ++j) {
-        if (j != i && !adjacent_[i][j] && chart_lift(j, z)) adjacent_[i][j] = adjacent_[j][i] = true;
+        if (j != i && !adjacent_[i][j] && chart_lift(j, z, b)) {
+          adjacent_[i][j] = adjacent_[j][i] = true;
+        }
       }
     }
   }
+}
+
+int NTorusAtlas::bucket(Complex z) const {
+  const int buckets = 2 * polygon_.edge_count();
+  const int b = int(std::floor(std::arg(z) / (0.5 * polygon_.omega())));
+  return ((b % buckets) + buckets) % buckets;
 }
 
 void NTorusAtlas::check_chart(int c) const {
@@ -191,32 +227,18 @@ int NTorusAtlas::wedge(const Eigen::Vector2d& st) const {
 
 Lft NTorusAtlas::chart_piece(int c, const Eigen::Vector2d& st) const {
   check_chart(c);
-  const double omega = polygon_.omega();
-  Lft piece;
-  if (c == inside_chart()) {
-    piece = cover_[c];  // eq. 35
-  } else if (c == corner_chart()) {
-    // Eq. 44 with R_j = −j: wedge j (centred at π − jω) turned onto corner C_j's interior angle.
-    const int w = wedge(st);
-    piece = Lft::rotation((wedge_corner_[w] + 0.5) * omega) *
-            Lft::translation(polygon_.circumradius()) * Lft::rotation(w * omega) *
-            Lft::scale(disk_scale_);
-  } else if (st.x() < 0.0) {
-    piece = cover_[c];  // eq. 39, c < 0: the inner side of edge a
-  } else {
-    // Eq. 39, c >= 0: turned by π onto the inner side of the partner edge; equals the side
-    // pairing applied to the cover map, so the halves glue.
-    piece = Lft::rotation(chart_edge(c, true) * omega) * Lft::translation(polygon_.inradius()) *
-            Lft::scale(edge_scale_) * Lft::scale(-1.0);
-  }
+  const Lft& piece = c == corner_chart() ? wedge_pieces_[wedge(st)]
+                     : st.x() < 0.0 || c == inside_chart() ? cover_[c]
+                                                           : right_pieces_[c];
   const Lft g = polygon_.reduction(piece(to_complex(st)));
   return identity(g) ? piece : g * piece;
 }
 
-std::optional<Lft> NTorusAtlas::chart_lift(int c, Complex z) const {
+std::optional<Lft> NTorusAtlas::chart_lift(int c, Complex z, int b) const {
   const ChartShape shape = chart_shape(c);
-  for (const Lft& lift : lifts_[c]) {
-    if (within(shape, to_vector(lift(z)), kChartTolerance)) return lift;
+  for (int k : bucket_pieces_[c][b < 0 ? bucket(z) : b]) {
+    const Lft& inverse = pieces_[c][k];
+    if (within(shape, to_vector(inverse(z)), kChartTolerance)) return inverse;
   }
   return std::nullopt;
 }

@@ -170,16 +170,21 @@ TEST_P(PolygonTest, ReductionFindsTheRepresentative) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const auto inside = testing::polygon_samples(polygon, testing::kSamples / 10, 2);
   for (const Complex& y : inside) {
-    // A random word of up to 4 pairings moves y into another copy of the polygon.
+    // A random word of up to 4 pairings moves y into another copy of the polygon; each
+    // letter moves it farther out (a backtracking word would only measure the rounding of
+    // its cancelling factors).
     Lft g;
     const int length = int(5 * u(rng));
-    for (int l = 0; l < length; ++l) g = polygon.pairing(int(u(rng) * polygon.edge_count())) * g;
+    for (int l = 0; l < length; ++l) {
+      const Lft next = polygon.pairing(int(u(rng) * polygon.edge_count())) * g;
+      if (std::abs(next(y)) > std::abs(g(y))) g = next;
+    }
     const Complex z = g(y);
     const Lft back = polygon.reduction(z);
     const Complex rep = back(z);
-    // z itself is only resolved to 1e-16 / (1 − |z|²) (the conformal factor), so far copies
-    // come back with proportionally larger errors.
-    const double resolution = 1e-13 / (1.0 - std::norm(z));
+    // A word reaching z has condition ~ 4 / (1 − |z|²) (the conformal factor), and the
+    // error of going out and back grows with its square: far copies lose digits.
+    const double resolution = 1e-14 / std::pow(1.0 - std::norm(z), 2);
     ASSERT_TRUE(polygon.contains(rep, 1e-9));
     ASSERT_NEAR(hyperbolic_distance(back(0.0), rep), hyperbolic_distance(0.0, z), resolution);
     // An interior point has exactly one representative: y itself.

@@ -69,6 +69,7 @@ class FundamentalPolygon {
   int genus_;
   double omega_, h_, r_, gamma_, big_omega_;
   std::vector<Lft> pairings_;
+  std::vector<Complex> circle_centres_;
 };
 
 }  // namespace manifold_uv

@@ -24,7 +24,12 @@ struct Lft {
   /// S(e^{i angle}).
   static Lft rotation(double angle);
 
-  Complex operator()(Complex z) const { return (a * z + b) / (c * z + d); }
+  Complex operator()(Complex z) const {
+    // n / q as n·q̄ / |q|²: std::complex division guards against overflow at a large cost,
+    // and |q| is bounded away from 0 and ∞ for the disk maps used here.
+    const Complex n = a * z + b, q = c * z + d;
+    return n * std::conj(q) / std::norm(q);
+  }
   /// f'(z) = (ad - bc) / (cz + d)^2.
   Complex derivative(Complex z) const;
   /// f''(z) = -2c (ad - bc) / (cz + d)^3.

@@ -19,8 +19,8 @@ std::unique_ptr<Atlas> make_n_torus_atlas(int genus);
 
 class NTorusAtlas : public Atlas {
  public:
-  /// genus >= 2, else InputError. Construction samples each chart once to list the copies of
-  /// the polygon it reaches and the charts it overlaps: O(n²) LFT evaluations · 10⁴.
+  /// genus >= 2, else InputError. Construction samples each chart once to list its LFT pieces
+  /// and the charts it overlaps: O(n²) · 10⁴ LFT evaluations (a few ms to 0.1 s).
   explicit NTorusAtlas(int genus);
 
   ManifoldKind kind() const override { return ManifoldKind::n_torus; }
@@ -81,16 +81,22 @@ class NTorusAtlas : public Atlas {
 
  private:
   void check_chart(int c) const;
-  // The lift of z (in the polygon) to chart c's cover copy, or nothing.
-  std::optional<Lft> chart_lift(int c, Complex z) const;
+  // The inverse piece of chart c that takes z (in the polygon) into the chart, or nothing.
+  // b: bucket(z) when already known.
+  std::optional<Lft> chart_lift(int c, Complex z, int b = -1) const;
+  // Polar half-sector of the polygon holding z, 0…8n−1.
+  int bucket(Complex z) const;
 
   FundamentalPolygon polygon_;
   double edge_scale_, disk_scale_, partition_half_width_;
   std::vector<int> wedge_corner_;
-  std::vector<Lft> cover_;
-  // Per chart: cover⁻¹ ∘ h for every deck transformation h whose copy of the polygon meets
-  // the chart's cover image.
-  std::vector<std::vector<Lft>> lifts_;
+  std::vector<Lft> cover_;          // also eq. 35 and eq. 39's c < 0 half
+  std::vector<Lft> right_pieces_;   // eq. 39's c >= 0 half, per edge chart
+  std::vector<Lft> wedge_pieces_;   // eq. 44, per corner-chart wedge
+  // Per chart: the inverses of its LFT pieces, and per polar half-sector of the polygon the
+  // pieces whose images reach it.
+  std::vector<std::vector<Lft>> pieces_;
+  std::vector<std::vector<std::vector<int>>> bucket_pieces_;
   std::vector<std::vector<bool>> adjacent_;
 };
 
