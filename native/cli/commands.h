@@ -9,5 +9,6 @@ namespace manifold_uv::cli {
 using Action = std::function<int()>;
 
 Action add_analyze(CLI::App& app);
+Action add_map(CLI::App& app);
 
 }  // namespace manifold_uv::cli

@@ -1,5 +1,5 @@
 // Mesh files <-> numpy arrays in Blender's layout (loop vertices and face sizes), and the
-// translation of InputError into ValueError for the whole module.
+// translation of InputError into ValueError (registered in module.cpp).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -66,15 +66,6 @@ py::tuple to_arrays(const PolygonMesh& mesh) {
 }  // namespace
 
 void bind_io(py::module_& m) {
-  // Registered once, here; every other binding of the module relies on it.
-  py::register_exception_translator([](std::exception_ptr error) {
-    try {
-      if (error) std::rethrow_exception(error);
-    } catch (const InputError& e) {
-      PyErr_SetString(PyExc_ValueError, e.what());
-    }
-  });
-
   m.def(
       "read_mesh",
       [](const std::string& path) {

@@ -1,0 +1,83 @@
+#pragma once
+/// \file The mesh → manifold map of §5 for a whole mesh: per connected component, the builder
+/// of its manifold, the checks of §5.3, the outputs per triangle and corner, distortion, and
+/// the packed atlas over all components. Field names are those of INTERFACES.md
+/// (`manifold-uv map`, `parameterize`).
+#include <Eigen/Core>
+#include <array>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "manifold_uv/atlas/atlas.h"
+#include "manifold_uv/map/atlas_packing.h"
+#include "manifold_uv/map/distortion.h"
+#include "manifold_uv/topology/topology.h"
+
+namespace manifold_uv {
+
+struct MapOptions {
+  CapHoles cap_holes = CapHoles::automatic;
+  PackOptions pack;
+};
+
+/// The inverse map of one component (§5.3, "inverting these functions"): canonical points
+/// back to triangles and barycentric coordinates.
+class InverseMap {
+ public:
+  virtual ~InverseMap() = default;
+  /// Index into the component's triangles and barycentric coordinates of canonical point P,
+  /// or triangle -1 where no triangle holds it (a capped hole, or a point off the surface).
+  virtual std::pair<int, Eigen::Vector3d> locate(const Eigen::Vector3d& P) const = 0;
+};
+
+struct ComponentMap {
+  ManifoldKind manifold = ManifoldKind::plane;
+  int genus = 0, holes_capped = 0, charts = 0;
+  bool bijective = false;
+  int flipped_faces = 0, faces_without_chart = 0;
+  /// Why the map is not bijective (empty when it is).
+  std::string failure;
+  Distortion distortion;
+  /// Total length of the cutting loops (torus), relative to the bounding diagonal.
+  std::optional<double> loops_length;
+  double seconds = 0;
+
+  /// #T input triangles of the component (input vertex indices; virtual caps left out).
+  std::vector<std::array<int, 3>> triangles;
+  std::vector<int> triangle_face;
+  std::vector<std::array<int, 3>> triangle_corner;
+  /// #T a chart holding the whole triangle (-1 where none does).
+  std::vector<int> triangle_chart;
+  /// #T the corners in triangle_chart.
+  std::vector<std::array<Eigen::Vector2d, 3>> corner_st;
+  /// #T × 3 × charts × 2, row-major: corners in every chart, NaN where a chart does not hold
+  /// the whole triangle.
+  std::vector<double> chart_st;
+  /// #T corners on the canonical surface.
+  std::vector<std::array<Eigen::Vector3d, 3>> corner_canonical;
+  /// #n input vertices of the component and their canonical points.
+  std::vector<int> vertex_ids;
+  std::vector<Eigen::Vector3d> vertex_canonical;
+
+  std::shared_ptr<const InverseMap> inverse;
+};
+
+struct Parameterization {
+  std::vector<ComponentMap> components;
+  /// #L packed atlas coordinates of every input corner.
+  std::vector<Eigen::Vector2d> corner_atlas_uv;
+  /// #F component and partition chart of every input polygon.
+  std::vector<int> face_component, face_partition;
+  int islands = 0;
+  double utilisation = 0;
+  double seconds = 0;
+};
+
+/// Maps every component of the mesh onto the manifold of its topology. Throws InputError for
+/// bad meshes (as analyze() does) and for non-orientable components. A component whose map
+/// cannot be verified is returned with bijective false and the reason in `failure`.
+Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options = {});
+
+}  // namespace manifold_uv

@@ -1,0 +1,154 @@
+#include "manifold_uv/map/inverse_map.h"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+namespace manifold_uv {
+namespace {
+
+// Triangles binned by their bounding boxes in a plane.
+class TriangleGrid {
+ public:
+  void build(const std::vector<std::array<Eigen::Vector2d, 3>>& tris, const std::vector<int>& ids) {
+    ids_ = ids;
+    tris_ = tris;
+    box_ = Eigen::AlignedBox2d();
+    for (const auto& t : tris)
+      for (const auto& p : t) box_.extend(p);
+    n_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(tris.size()))));
+    cells_.assign(static_cast<std::size_t>(n_) * n_, {});
+    for (std::size_t i = 0; i < tris.size(); ++i) {
+      Eigen::AlignedBox2d b;
+      for (const auto& p : tris[i]) b.extend(p);
+      const auto lo = cell(b.min()), hi = cell(b.max());
+      for (int y = lo.y(); y <= hi.y(); ++y)
+        for (int x = lo.x(); x <= hi.x(); ++x) cells_[y * n_ + x].push_back(static_cast<int>(i));
+    }
+  }
+  // Best (largest smallest coordinate) triangle holding p, to a tolerance.
+  std::pair<int, Eigen::Vector3d> find(const Eigen::Vector2d& p) const {
+    std::pair<int, Eigen::Vector3d> best{-1, Eigen::Vector3d::Constant(std::nan(""))};
+    if (box_.isEmpty() || box_.exteriorDistance(p) > 1e-12) return best;
+    double best_min = -1e-9;
+    for (int i : cells_[cell(p).y() * n_ + cell(p).x()]) {
+      const auto& t = tris_[i];
+      const Eigen::Vector2d a = t[1] - t[0], b = t[2] - t[0], q = p - t[0];
+      const double d = a.x() * b.y() - a.y() * b.x();
+      if (d == 0) continue;
+      const double l1 = (q.x() * b.y() - q.y() * b.x()) / d, l2 = (a.x() * q.y() - a.y() * q.x()) / d;
+      const Eigen::Vector3d bary(1 - l1 - l2, l1, l2);
+      if (bary.minCoeff() > best_min) best_min = bary.minCoeff(), best = {ids_[i], bary};
+    }
+    return best;
+  }
+
+ private:
+  Eigen::Vector2i cell(const Eigen::Vector2d& p) const {
+    const Eigen::Vector2d r = ((p - box_.min()).array() / box_.sizes().array().max(1e-300)).matrix() * n_;
+    return {std::clamp(static_cast<int>(r.x()), 0, n_ - 1), std::clamp(static_cast<int>(r.y()), 0, n_ - 1)};
+  }
+  std::vector<std::array<Eigen::Vector2d, 3>> tris_;
+  std::vector<int> ids_;
+  std::vector<std::vector<int>> cells_;
+  Eigen::AlignedBox2d box_;
+  int n_ = 1;
+};
+
+class PlanarInverse : public InverseMap {
+ public:
+  PlanarInverse(const std::vector<std::array<Eigen::Vector3d, 3>>& corners, bool torus) : torus_(torus) {
+    std::vector<std::array<Eigen::Vector2d, 3>> tris;
+    std::vector<int> ids;
+    for (std::size_t t = 0; t < corners.size(); ++t) {
+      tris.push_back({corners[t][0].head<2>(), corners[t][1].head<2>(), corners[t][2].head<2>()});
+      ids.push_back(static_cast<int>(t));
+    }
+    grid_.build(tris, ids);
+  }
+  std::pair<int, Eigen::Vector3d> locate(const Eigen::Vector3d& P) const override {
+    if (!torus_) return grid_.find(P.head<2>());
+    // Torus angles: u from the tube angle, v from the angle round the axis.
+    const double r = std::hypot(P.x(), P.y()) - 1.5;
+    double u = std::atan2(P.z(), r) / (2 * M_PI), v = std::atan2(P.y(), P.x()) / (2 * M_PI);
+    u -= std::floor(u), v -= std::floor(v);
+    std::pair<int, Eigen::Vector3d> best{-1, Eigen::Vector3d::Constant(std::nan(""))};
+    for (int i = -2; i <= 2; ++i)
+      for (int j = -2; j <= 2; ++j) {
+        const auto hit = grid_.find({u + i, v + j});
+        if (hit.first >= 0 && (best.first < 0 || hit.second.minCoeff() > best.second.minCoeff())) best = hit;
+      }
+    return best;
+  }
+
+ private:
+  TriangleGrid grid_;
+  bool torus_;
+};
+
+// The six cube faces' Gnomonic planes: a triangle is binned on every face whose open
+// hemisphere holds its three corners, where its Gnomonic image is a straight triangle.
+class SphereInverse : public InverseMap {
+ public:
+  explicit SphereInverse(std::vector<std::array<Eigen::Vector3d, 3>> corners) : corners_(std::move(corners)) {
+    for (int face = 0; face < 6; ++face) {
+      std::vector<std::array<Eigen::Vector2d, 3>> tris;
+      std::vector<int> ids;
+      for (std::size_t t = 0; t < corners_.size(); ++t) {
+        std::array<Eigen::Vector2d, 3> g;
+        bool held = true;
+        for (int k = 0; k < 3 && held; ++k) held = gnomonic(face, corners_[t][k], g[k]);
+        if (held) tris.push_back(g), ids.push_back(static_cast<int>(t));
+      }
+      grids_[face].build(tris, ids);
+    }
+  }
+  std::pair<int, Eigen::Vector3d> locate(const Eigen::Vector3d& P) const override {
+    int face = 0;
+    for (int a = 0; a < 3; ++a)
+      if (std::abs(P[a]) > std::abs(P[face / 2])) face = 2 * a;
+    if (P[face / 2] < 0) face += 1;
+    Eigen::Vector2d g;
+    if (gnomonic(face, P, g)) {
+      const auto hit = grids_[face].find(g);
+      if (hit.first >= 0) return {hit.first, sphere_bary(hit.first, P)};
+    }
+    // Large triangles reach past the face's hemisphere: look at them all.
+    std::pair<int, Eigen::Vector3d> best{-1, Eigen::Vector3d::Constant(std::nan(""))};
+    for (std::size_t t = 0; t < corners_.size(); ++t) {
+      const Eigen::Vector3d b = sphere_bary(static_cast<int>(t), P);
+      if (b.allFinite() && b.minCoeff() > -1e-9 && (best.first < 0 || b.minCoeff() > best.second.minCoeff()))
+        best = {static_cast<int>(t), b};
+    }
+    return best;
+  }
+
+ private:
+  static bool gnomonic(int face, const Eigen::Vector3d& p, Eigen::Vector2d& g) {
+    const int a = face / 2;
+    const double major = face % 2 ? -p[a] : p[a];
+    if (major <= 1e-12) return false;
+    g = {p[(a + 1) % 3] / major, p[(a + 2) % 3] / major};
+    return true;
+  }
+  // β with P on the ray through Σ β_i p_i: β_i ∝ det(P, p_i+1, p_i+2); NaN facing away.
+  Eigen::Vector3d sphere_bary(int t, const Eigen::Vector3d& P) const {
+    const auto& p = corners_[t];
+    Eigen::Vector3d b(P.dot(p[1].cross(p[2])), P.dot(p[2].cross(p[0])), P.dot(p[0].cross(p[1])));
+    const double sum = b.sum();
+    if (!(sum > 0)) return Eigen::Vector3d::Constant(std::nan(""));
+    return b / sum;
+  }
+  std::vector<std::array<Eigen::Vector3d, 3>> corners_;
+  TriangleGrid grids_[6];
+};
+
+}  // namespace
+
+std::shared_ptr<const InverseMap> make_inverse_map(ManifoldKind kind,
+                                                   std::vector<std::array<Eigen::Vector3d, 3>> corners) {
+  if (kind == ManifoldKind::sphere) return std::make_shared<SphereInverse>(std::move(corners));
+  return std::make_shared<PlanarInverse>(corners, kind == ManifoldKind::torus);
+}
+
+}  // namespace manifold_uv
