@@ -15,9 +15,10 @@ fi
 root=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build=$root/build-fuzz
 
+mkdir -p "$build"
 cmake -S "$root" -B "$build" -DCMAKE_CXX_COMPILER=clang++ -DCMAKE_BUILD_TYPE=None \
-  -DMANIFOLD_UV_FUZZ=ON -DMANIFOLD_UV_PYTHON=OFF -DMANIFOLD_UV_TESTS=OFF >"$build.configure.log" \
-  || { cat "$build.configure.log" >&2; exit 1; }
+  -DMANIFOLD_UV_FUZZ=ON -DMANIFOLD_UV_PYTHON=OFF -DMANIFOLD_UV_TESTS=OFF >"$build/configure.log" \
+  || { cat "$build/configure.log" >&2; exit 1; }
 cmake --build "$build" -j2 --target fuzz_obj fuzz_off fuzz_ply
 
 status=0
