@@ -56,7 +56,8 @@ PolygonMesh parse_obj(const std::string& text, const std::string& name) {
   std::string filtered;  // what tinyobjloader sees
   filtered.reserve(text.size());
 
-  io_detail::LineCursor cursor(text);
+  // Without the byte order mark, the first 'v' line would go unrecognised and every index shift.
+  io_detail::LineCursor cursor(io_detail::without_bom(text));
   std::string_view line;
   auto fail = [&](const std::string& what) -> void {
     throw InputError(name + ": line " + std::to_string(cursor.number()) + ": " + what);

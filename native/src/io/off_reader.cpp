@@ -96,7 +96,7 @@ int parse_count(const OffLines& lines, std::string_view token, const char* what)
 }  // namespace
 
 PolygonMesh parse_off(const std::string& text, const std::string& name) {
-  OffLines lines(text, name);
+  OffLines lines(io_detail::without_bom(text), name);
   std::vector<std::string_view> tokens;
   if (!lines.next(tokens))
     throw InputError(name + ": the file is empty; expected the OFF header keyword");

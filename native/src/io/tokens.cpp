@@ -48,8 +48,6 @@ std::string quote(std::string_view token) {
   return out + "'";
 }
 
-std::string located(const std::string& name, const std::string& what) { return name + ": " + what; }
-
 bool LineCursor::next(std::string_view& line) {
   if (pos_ >= text_.size()) return false;
   std::size_t end = pos_;

@@ -21,8 +21,10 @@ inline bool is_blank(char c) {
   return c == ' ' || c == '\t' || c == '\r' || c == '\n' || c == '\v' || c == '\f';
 }
 
-/// "<name>: <what>", the form of every reader error.
-std::string located(const std::string& name, const std::string& what);
+/// The text without a leading UTF-8 byte order mark, which some Windows tools write.
+inline std::string_view without_bom(std::string_view text) {
+  return text.substr(0, 3) == "\xEF\xBB\xBF" ? text.substr(3) : text;
+}
 
 /// Lines of a text as tinyobjloader splits them: "\n", "\r\n" and a lone "\r" end a line, and a
 /// last line without an ending still counts.

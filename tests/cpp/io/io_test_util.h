@@ -1,7 +1,9 @@
 #pragma once
 // Helpers shared by the io tests: temporary files, mesh comparison, PLY encodings.
 #include <gtest/gtest.h>
+#include <unistd.h>
 
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstring>

@@ -94,6 +94,11 @@ TEST(ObjReader, CrlfLoneCrTabsAndMissingFinalNewline) {
   test::expect_same_mesh(a, b);
 }
 
+TEST(ObjReader, Utf8ByteOrderMark) {
+  test::expect_same_mesh(parse_obj("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"),
+                         parse_obj("v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"));
+}
+
 TEST(ObjReader, IgnoresOtherStatementsThatTinyobjloaderWouldAllocateFor) {
   // 't' tags make tinyobjloader allocate up to 3 x 8192 values per line; they never reach it.
   std::string text = "v 0 0 0\nv 1 0 0\nv 0 1 0\n";

@@ -44,6 +44,10 @@ TEST(OffReader, CommentsBlankLinesCrlfAndAnyWhitespace) {
   test::expect_same_mesh(parse_off(text), parse_off(kSquare));
 }
 
+TEST(OffReader, Utf8ByteOrderMark) {
+  test::expect_same_mesh(parse_off(std::string("\xEF\xBB\xBF") + kSquare), parse_off(kSquare));
+}
+
 TEST(OffReader, CountsOnTheKeywordLine) {
   test::expect_same_mesh(parse_off("OFF 4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"),
                          parse_off(kSquare));
