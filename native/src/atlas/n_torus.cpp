@@ -13,7 +13,7 @@ namespace {
 
 constexpr double kPi = 3.14159265358979323846;
 // Chart points this close outside the co-domain (rounding in an LFT round trip) count as in.
-constexpr double kChartTolerance = 1e-9;
+constexpr double kChartTolerance = 1e-12;
 // Eq. 39's scale: with it every edge chart is injective for n = 2…8 (7/8 is also what the
 // paper uses; 0.95 already folds for n = 2).
 constexpr double kEdgeScale = 7.0 / 8.0;
@@ -203,9 +203,7 @@ bool NTorusAtlas::in_chart(int c, const Eigen::Vector2d& st) const {
   return within(chart_shape(c), st, 0.0);
 }
 
-int NTorusAtlas::edge_chart(int edge) const {
-  return 1 + 2 * (edge / 4) + edge % 2;
-}
+int NTorusAtlas::edge_chart(int edge) const { return 1 + 2 * (edge / 4) + edge % 2; }
 
 int NTorusAtlas::chart_edge(int c, bool right) const {
   check_chart(c);
@@ -227,7 +225,7 @@ int NTorusAtlas::wedge(const Eigen::Vector2d& st) const {
 
 Lft NTorusAtlas::chart_piece(int c, const Eigen::Vector2d& st) const {
   check_chart(c);
-  const Lft& piece = c == corner_chart() ? wedge_pieces_[wedge(st)]
+  const Lft& piece = c == corner_chart()                   ? wedge_pieces_[wedge(st)]
                      : st.x() < 0.0 || c == inside_chart() ? cover_[c]
                                                            : right_pieces_[c];
   const Lft g = polygon_.reduction(piece(to_complex(st)));
@@ -298,8 +296,8 @@ int NTorusAtlas::partition_chart(const Eigen::Vector3d& P) const {
   // it splits into the wheel (c < −s), the partition square and the corner piece (|d| > s).
   int a = int(std::floor(std::arg(z) / omega + 0.5));
   a = ((a % count) + count) % count;
-  const Complex w = (Lft::translation(-polygon_.inradius()) * Lft::rotation(-a * omega))(z) /
-                    edge_scale_;
+  const Complex w =
+      (Lft::translation(-polygon_.inradius()) * Lft::rotation(-a * omega))(z) / edge_scale_;
   const double s = partition_half_width_;
   if (std::abs(w.imag()) > s) return corner_chart();
   if (w.real() < -s) return inside_chart();
@@ -379,8 +377,7 @@ Complex klein_in_frame(double scale, const Eigen::Vector2d& st, int c) {
   if (!std::isfinite(p.real()) || !std::isfinite(p.imag()) || !(std::norm(p) < 1.0)) {
     std::ostringstream out;
     out << "triangle corner (" << st.x() << ", " << st.y() << ") of chart " << c
-        << " lies outside the Poincaré disk of that chart (|st| < " << 1.0 / scale
-        << " expected)";
+        << " lies outside the Poincaré disk of that chart (|st| < " << 1.0 / scale << " expected)";
     throw InputError(out.str());
   }
   return poincare_to_klein(p);
@@ -395,12 +392,14 @@ Eigen::Vector2d NTorusAtlas::triangle_point(int c, const std::array<Eigen::Vecto
   Complex k = 0.0;
   for (int v = 0; v < 3; ++v) k += bary(v) * klein_in_frame(scale, corners[v], c);
   if (!(std::norm(k) < 1.0)) {
-    throw InputError("barycentric coordinates reach past the Klein disk (use a convex combination)");
+    throw InputError(
+        "barycentric coordinates reach past the Klein disk (use a convex combination)");
   }
   return to_vector(klein_to_poincare(k) / scale);
 }
 
-Eigen::Vector3d NTorusAtlas::triangle_barycentric(int c, const std::array<Eigen::Vector2d, 3>& corners,
+Eigen::Vector3d NTorusAtlas::triangle_barycentric(int c,
+                                                  const std::array<Eigen::Vector2d, 3>& corners,
                                                   const Eigen::Vector2d& st) const {
   const double scale = frame_scale(*this, c);
   Eigen::Matrix3d m;

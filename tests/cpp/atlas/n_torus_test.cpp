@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -110,8 +109,8 @@ TEST_P(NTorusTest, LayoutFollowsInterfaces) {
       const int ea = atlas.chart_edge(c, false), eb = atlas.chart_edge(c, true);
       EXPECT_NEAR(std::abs(left - polygon.edge_circle_centre(ea)), polygon.edge_circle_radius(),
                   1e-12);
-      EXPECT_NEAR(std::abs(right - polygon.edge_circle_centre(eb)),
-                  polygon.edge_circle_radius(), 1e-12);
+      EXPECT_NEAR(std::abs(right - polygon.edge_circle_centre(eb)), polygon.edge_circle_radius(),
+                  1e-12);
       // The two halves glue across the pairing: g_a maps edge b onto edge a.
       EXPECT_NEAR(std::abs(polygon.pairing(ea)(right) - left), 0.0, 1e-12);
     }
@@ -191,6 +190,39 @@ TEST_P(NTorusTest, CoverageOverlapAndPartition) {
       1e6 * seconds / points.size());
 }
 
+// Eq. 45: the corners (±s, ±s) of all edge-chart partition squares meet at the points β on
+// the corner bisectors, which are the hyperbolic midpoints of centre and corner; the edge
+// charts' partition regions are exactly those squares.
+TEST_P(NTorusTest, PartitionSquaresMeetAtBeta) {
+  const double s = atlas.partition_half_width();
+  const Complex beta0 = flat(atlas.chart_to_canonical(1, {-s, s}).value);
+  const Complex beta1 = flat(atlas.chart_to_canonical(2, {-s, -s}).value);
+  EXPECT_NEAR(std::abs(beta0 - beta1), 0.0, 1e-14);
+  EXPECT_NEAR(std::arg(beta0), 0.5 * polygon.omega(), 1e-14);  // on corner 0's bisector
+  EXPECT_NEAR(hyperbolic_distance(0.0, beta0), hyperbolic_distance(beta0, polygon.corner(0)),
+              1e-12);
+  // The same β for every edge chart and corner, by the polygon's symmetry and the pairings.
+  for (int c = 1; c <= 2 * GetParam(); ++c) {
+    for (const Eigen::Vector2d corner : {Eigen::Vector2d(-s, s), Eigen::Vector2d(-s, -s),
+                                         Eigen::Vector2d(s, s), Eigen::Vector2d(s, -s)}) {
+      const Complex b = flat(atlas.chart_to_canonical(c, corner).value);
+      EXPECT_NEAR(std::abs(b), std::abs(beta0), 1e-13);
+      const double k = std::arg(b) / polygon.omega() - 0.5;
+      EXPECT_NEAR(k, std::round(k), 1e-12);
+    }
+  }
+  std::mt19937_64 rng(31 + GetParam());
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (int k = 0; k < testing::kSamples / 10; ++k) {
+    const int c = 1 + k % (2 * GetParam());
+    const Eigen::Vector2d st(u(rng), u(rng));
+    // Keep clear of the square's sides, where rounding may tip the tie either way.
+    const double m = st.cwiseAbs().maxCoeff();
+    if (std::abs(m - s) < 1e-9) continue;
+    ASSERT_EQ(atlas.in_partition(c, st), m < s) << "chart " << c << " at " << st.transpose();
+  }
+}
+
 TEST_P(NTorusTest, RoundTripsCanonicalChartCanonical) {
   const auto points = testing::polygon_samples(polygon, testing::kSamples, 3);
   double worst = 0.0;
@@ -216,7 +248,8 @@ TEST_P(NTorusTest, RoundTripsChartCanonicalChartSoChartsAreInjective) {
     for (const Eigen::Vector2d& st : testing::chart_samples(square(c), testing::kSamples / 4, c)) {
       const ChartJet<3> jet = atlas.chart_to_canonical(c, st);
       ASSERT_EQ(jet.value.z(), 0.0);
-      ASSERT_TRUE(polygon.contains(flat(jet.value), 1e-9)) << "chart " << c << " at " << st.transpose();
+      ASSERT_TRUE(polygon.contains(flat(jet.value), 1e-9))
+          << "chart " << c << " at " << st.transpose();
       const auto back = atlas.canonical_to_chart(c, jet.value);
       ASSERT_TRUE(back) << "chart " << c << " at " << st.transpose();
       worst = std::max(worst, (back->value - st).norm());
@@ -336,8 +369,8 @@ TEST_P(NTorusTest, DerivativesMatchFiniteDifferences) {
     }
   }
   EXPECT_GT(checked, testing::kSamples * 9 / 10);
-  std::printf("[ n = %d ] %d points, worst first derivative error %.2e, second %.2e\n",
-              GetParam(), checked, worst1, worst2);
+  std::printf("[ n = %d ] %d points, worst first derivative error %.2e, second %.2e\n", GetParam(),
+              checked, worst1, worst2);
 }
 
 TEST_P(NTorusTest, TransitionDerivativesMatchFiniteDifferences) {

@@ -42,8 +42,8 @@ class FundamentalPolygon {
   double interior_angle(int i) const;
 
   /// The side pairing g_i: the orientation-preserving isometry that maps the polygon onto its
-  /// neighbour across edge i and edge partner(i) onto edge i (start onto end). g_i⁻¹ = g_{partner(i)}:
-  /// a point leaving through edge i re-enters through edge partner(i).
+  /// neighbour across edge i and edge partner(i) onto edge i (start onto end). g_i⁻¹ =
+  /// g_{partner(i)}: a point leaving through edge i re-enters through edge partner(i).
   const Lft& pairing(int edge) const { return pairings_[edge]; }
 
   /// The corners in the order they meet around the glued vertex: corner i is followed by the

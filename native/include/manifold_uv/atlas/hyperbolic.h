@@ -2,9 +2,8 @@
 /// \file Poincaré-disk helpers for the n-holed torus (§4.5, §5.2): linear fractional
 /// transforms (LFTs, eq. 28-29), hyperbolic distance and the Poincaré <-> Klein-Beltrami maps.
 /// Points of the disk are complex numbers z = x + iy with |z| < 1.
-#include <complex>
-
 #include <Eigen/Core>
+#include <complex>
 
 namespace manifold_uv {
 

@@ -90,9 +90,9 @@ class NTorusAtlas : public Atlas {
   FundamentalPolygon polygon_;
   double edge_scale_, disk_scale_, partition_half_width_;
   std::vector<int> wedge_corner_;
-  std::vector<Lft> cover_;          // also eq. 35 and eq. 39's c < 0 half
-  std::vector<Lft> right_pieces_;   // eq. 39's c >= 0 half, per edge chart
-  std::vector<Lft> wedge_pieces_;   // eq. 44, per corner-chart wedge
+  std::vector<Lft> cover_;         // also eq. 35 and eq. 39's c < 0 half
+  std::vector<Lft> right_pieces_;  // eq. 39's c >= 0 half, per edge chart
+  std::vector<Lft> wedge_pieces_;  // eq. 44, per corner-chart wedge
   // Per chart: the inverses of its LFT pieces, and per polar half-sector of the polygon the
   // pieces whose images reach it.
   std::vector<std::vector<Lft>> pieces_;
