@@ -40,7 +40,7 @@ ChartJet<N> holomorphic_jet(const Lft& f, Complex z) {
   return jet;
 }
 
-// Smallest common point: clamp a chart point that rounding pushed just past the boundary.
+// A chart point that rounding pushed just past the boundary, put back on it.
 Eigen::Vector2d clamp_to_chart(ChartShape shape, Eigen::Vector2d st) {
   if (shape == ChartShape::square) return st.cwiseMax(-0.5).cwiseMin(0.5);
   const double r = st.norm();

@@ -450,6 +450,42 @@ TEST_P(NTorusTest, KleinTriangleRoundTrip) {
   std::printf("[ n = %d ] worst Klein barycentric round trip %.2e\n", GetParam(), worst);
 }
 
+// A triangle of an edge chart that straddles s = 0 wraps past a polygon edge: its corners'
+// representatives lie near two different edges, but the chart's single cover LFT keeps the
+// copy connected, and its points lie in that copy's geodesic triangle (a set every isometry
+// preserves, so it can be checked in the polygon's frame).
+TEST_P(NTorusTest, TrianglesWrapPastPolygonEdges) {
+  std::mt19937_64 rng(37 + GetParam());
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int wrapped = 0;
+  for (int k = 0; k < testing::kSamples / 10; ++k) {
+    const int c = 1 + k % (2 * GetParam());
+    const std::array<Eigen::Vector2d, 3> corners{Eigen::Vector2d(-0.3 * u(rng), u(rng) - 0.5),
+                                                 Eigen::Vector2d(0.3 * u(rng), u(rng) - 0.5),
+                                                 Eigen::Vector2d(0.6 * u(rng) - 0.3, u(rng) - 0.5)};
+    double b0 = u(rng), b1 = u(rng);
+    if (b0 + b1 > 1.0) b0 = 1.0 - b0, b1 = 1.0 - b1;
+    const Eigen::Vector3d bary(b0, b1, 1.0 - b0 - b1);
+    const Eigen::Vector2d st = atlas.triangle_point(c, corners, bary);
+    ASSERT_TRUE(atlas.in_chart(c, st));
+    const Lft& cover = atlas.chart_cover(c);
+    Eigen::Matrix3d m;
+    for (int v = 0; v < 3; ++v) {
+      const Complex k3 = poincare_to_klein(cover(to_complex(corners[v])));
+      m.col(v) << k3.real(), k3.imag(), 1.0;
+    }
+    if (std::abs(m.determinant()) < 1e-6) continue;
+    const Complex kp = poincare_to_klein(cover(to_complex(st)));
+    const Eigen::Vector3d inside =
+        m.partialPivLu().solve(Eigen::Vector3d(kp.real(), kp.imag(), 1.0));
+    ASSERT_GT(inside.minCoeff(), -1e-9) << "chart " << c;
+    // Corner 1 (s > 0) is represented near edge b, away from its copy beside edge a.
+    const Complex p1 = flat(atlas.chart_to_canonical(c, corners[1]).value);
+    if (std::abs(p1 - cover(to_complex(corners[1]))) > 1e-3) ++wrapped;
+  }
+  EXPECT_GT(wrapped, testing::kSamples / 20);
+}
+
 INSTANTIATE_TEST_SUITE_P(Genus, NTorusTest, ::testing::Range(2, 9));
 
 }  // namespace
