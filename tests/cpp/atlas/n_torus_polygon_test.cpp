@@ -69,7 +69,7 @@ TEST_P(PolygonTest, AnglesSumToTwoPiAndAreaIsGaussBonnet) {
   const double rho_max = 2.0 * std::atanh(polygon.circumradius());
   std::mt19937_64 rng(42 + GetParam());
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const int samples = testing::kSamples;
+  const int samples = n_torus_testing::kSamples;
   double total = 0.0, total2 = 0.0;
   const double box = 2.0 * kPi * (std::cosh(rho_max) - 1.0);  // hyperbolic disk of radius ρ
   for (int k = 0; k < samples; ++k) {
@@ -88,7 +88,7 @@ TEST_P(PolygonTest, AnglesSumToTwoPiAndAreaIsGaussBonnet) {
 TEST_P(PolygonTest, PairingsAreIsometriesOfTheDisk) {
   std::mt19937_64 rng(3 + GetParam());
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int k = 0; k < testing::kSamples; ++k) {
+  for (int k = 0; k < n_torus_testing::kSamples; ++k) {
     // Pairs of points within hyperbolic distance 6 of the centre.
     auto point = [&] { return std::polar(std::tanh(3.0 * u(rng)), 2.0 * kPi * u(rng)); };
     const Complex z = point(), w = point();
@@ -133,7 +133,7 @@ TEST_P(PolygonTest, LeavingThroughAnEdgeReentersThroughItsPartner) {
   const int n = polygon.edge_count();
   std::mt19937_64 rng(5 + GetParam());
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  for (int k = 0; k < testing::kSamples; ++k) {
+  for (int k = 0; k < n_torus_testing::kSamples; ++k) {
     const int a = k % n, b = polygon.partner(a);
     // y just inside edge b; g_a(y) lies just outside edge a, in the neighbour across a.
     const Complex on_b = on_edge(polygon, b, 0.05 + 0.9 * u(rng));
@@ -168,7 +168,7 @@ TEST_P(PolygonTest, CornersFormOneCycleUnderThePairings) {
 TEST_P(PolygonTest, ReductionFindsTheRepresentative) {
   std::mt19937_64 rng(11 + GetParam());
   std::uniform_real_distribution<double> u(0.0, 1.0);
-  const auto inside = testing::polygon_samples(polygon, testing::kSamples / 10, 2);
+  const auto inside = n_torus_testing::polygon_samples(polygon, n_torus_testing::kSamples / 10, 2);
   for (const Complex& y : inside) {
     // A random word of up to 4 pairings moves y into another copy of the polygon; each
     // letter moves it farther out (a backtracking word would only measure the rounding of

@@ -146,7 +146,7 @@ TEST_P(NTorusTest, LayoutFollowsInterfaces) {
 
 TEST_P(NTorusTest, CoverageOverlapAndPartition) {
   const auto t0 = std::chrono::steady_clock::now();
-  const auto points = testing::polygon_samples(polygon, testing::kSamples);
+  const auto points = n_torus_testing::polygon_samples(polygon, n_torus_testing::kSamples);
   const int charts = atlas.chart_count();
   double area = 0.0, covered_twice = 0.0, chart_sum = 0.0;
   std::vector<double> partition_area(charts, 0.0);
@@ -213,7 +213,7 @@ TEST_P(NTorusTest, PartitionSquaresMeetAtBeta) {
   }
   std::mt19937_64 rng(31 + GetParam());
   std::uniform_real_distribution<double> u(-0.5, 0.5);
-  for (int k = 0; k < testing::kSamples / 10; ++k) {
+  for (int k = 0; k < n_torus_testing::kSamples / 10; ++k) {
     const int c = 1 + k % (2 * GetParam());
     const Eigen::Vector2d st(u(rng), u(rng));
     // Keep clear of the square's sides, where rounding may tip the tie either way.
@@ -224,7 +224,7 @@ TEST_P(NTorusTest, PartitionSquaresMeetAtBeta) {
 }
 
 TEST_P(NTorusTest, RoundTripsCanonicalChartCanonical) {
-  const auto points = testing::polygon_samples(polygon, testing::kSamples, 3);
+  const auto points = n_torus_testing::polygon_samples(polygon, n_torus_testing::kSamples, 3);
   double worst = 0.0;
   for (const Complex& z : points) {
     for (int c = 0; c < atlas.chart_count(); ++c) {
@@ -245,7 +245,8 @@ TEST_P(NTorusTest, RoundTripsCanonicalChartCanonical) {
 TEST_P(NTorusTest, RoundTripsChartCanonicalChartSoChartsAreInjective) {
   double worst = 0.0;
   for (int c = 0; c < atlas.chart_count(); ++c) {
-    for (const Eigen::Vector2d& st : testing::chart_samples(square(c), testing::kSamples / 4, c)) {
+    for (const Eigen::Vector2d& st :
+         n_torus_testing::chart_samples(square(c), n_torus_testing::kSamples / 4, c)) {
       const ChartJet<3> jet = atlas.chart_to_canonical(c, st);
       ASSERT_EQ(jet.value.z(), 0.0);
       ASSERT_TRUE(polygon.contains(flat(jet.value), 1e-9))
@@ -267,9 +268,10 @@ TEST_P(NTorusTest, TransitionLaws) {
   std::uniform_int_distribution<int> pick(0, charts - 1);
   int composed = 0, defined = 0;
   double worst = 0.0;
-  const int per_chart = testing::kSamples / charts + 1;
+  const int per_chart = n_torus_testing::kSamples / charts + 1;
   for (int i = 0; i < charts; ++i) {
-    for (const Eigen::Vector2d& st : testing::chart_samples(square(i), per_chart, 100 + i)) {
+    for (const Eigen::Vector2d& st :
+         n_torus_testing::chart_samples(square(i), per_chart, 100 + i)) {
       const auto id = atlas.transition(i, i, st);
       ASSERT_TRUE(id);
       ASSERT_LT((id->value - st).norm(), 1e-12);
@@ -299,8 +301,8 @@ TEST_P(NTorusTest, TransitionLaws) {
       }
     }
   }
-  EXPECT_GT(defined, testing::kSamples / 20);
-  EXPECT_GT(composed, testing::kSamples / 100);
+  EXPECT_GT(defined, n_torus_testing::kSamples / 20);
+  EXPECT_GT(composed, n_torus_testing::kSamples / 100);
   std::printf("[ n = %d ] %d transitions, %d compositions checked, worst ψ_ji∘ψ_ij %.2e\n",
               GetParam(), defined, composed, worst);
 }
@@ -313,9 +315,10 @@ TEST_P(NTorusTest, DerivativesMatchFiniteDifferences) {
   int checked = 0;
   double worst1 = 0.0, worst2 = 0.0;
   const int charts = atlas.chart_count();
-  const int per_chart = testing::kSamples / charts + 1;
+  const int per_chart = n_torus_testing::kSamples / charts + 1;
   for (int c = 0; c < charts; ++c) {
-    for (const Eigen::Vector2d& raw : testing::chart_samples(square(c), per_chart, 200 + c)) {
+    for (const Eigen::Vector2d& raw :
+         n_torus_testing::chart_samples(square(c), per_chart, 200 + c)) {
       const Eigen::Vector2d st = raw * 0.999;
       const ChartJet<3> jet = atlas.chart_to_canonical(c, st);
       std::array<ChartJet<3>, 2> plus, minus;
@@ -368,7 +371,7 @@ TEST_P(NTorusTest, DerivativesMatchFiniteDifferences) {
       ++checked;
     }
   }
-  EXPECT_GT(checked, testing::kSamples * 9 / 10);
+  EXPECT_GT(checked, n_torus_testing::kSamples * 9 / 10);
   std::printf("[ n = %d ] %d points, worst first derivative error %.2e, second %.2e\n", GetParam(),
               checked, worst1, worst2);
 }
@@ -378,7 +381,7 @@ TEST_P(NTorusTest, TransitionDerivativesMatchFiniteDifferences) {
   const int charts = atlas.chart_count();
   int checked = 0;
   for (int i = 0; i < charts; ++i) {
-    for (const Eigen::Vector2d& raw : testing::chart_samples(square(i), 2000, 300 + i)) {
+    for (const Eigen::Vector2d& raw : n_torus_testing::chart_samples(square(i), 2000, 300 + i)) {
       const Eigen::Vector2d st = raw * 0.999;
       for (int j = 0; j < charts; ++j) {
         const auto jet = atlas.transition(i, j, st);
@@ -400,7 +403,7 @@ TEST_P(NTorusTest, TransitionDerivativesMatchFiniteDifferences) {
 
 TEST_P(NTorusTest, ProtoBlendsVanishOnTheChartBoundary) {
   for (int c = 0; c < atlas.chart_count(); ++c) {
-    for (const Eigen::Vector2d& st : testing::chart_samples(square(c), 2000, 400 + c)) {
+    for (const Eigen::Vector2d& st : n_torus_testing::chart_samples(square(c), 2000, 400 + c)) {
       const Eigen::Vector2d inner = st * 0.999;
       ASSERT_GT(atlas.proto_blend(c, inner).value(0), 0.0);
       // Onto the boundary along the ray: value, gradient and Hessian go to zero.
@@ -419,9 +422,9 @@ TEST_P(NTorusTest, KleinTriangleRoundTrip) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const int charts = atlas.chart_count();
   double worst = 0.0;
-  for (int k = 0; k < testing::kSamples; ++k) {
+  for (int k = 0; k < n_torus_testing::kSamples; ++k) {
     const int c = k % charts;
-    const auto corners_raw = testing::chart_samples(square(c), 3, 1000 + k);
+    const auto corners_raw = n_torus_testing::chart_samples(square(c), 3, 1000 + k);
     const std::array<Eigen::Vector2d, 3> corners{corners_raw[0], corners_raw[1], corners_raw[2]};
     double b0 = u(rng), b1 = u(rng);
     if (b0 + b1 > 1.0) b0 = 1.0 - b0, b1 = 1.0 - b1;
@@ -458,7 +461,7 @@ TEST_P(NTorusTest, TrianglesWrapPastPolygonEdges) {
   std::mt19937_64 rng(37 + GetParam());
   std::uniform_real_distribution<double> u(0.0, 1.0);
   int wrapped = 0;
-  for (int k = 0; k < testing::kSamples / 10; ++k) {
+  for (int k = 0; k < n_torus_testing::kSamples / 10; ++k) {
     const int c = 1 + k % (2 * GetParam());
     const std::array<Eigen::Vector2d, 3> corners{Eigen::Vector2d(-0.3 * u(rng), u(rng) - 0.5),
                                                  Eigen::Vector2d(0.3 * u(rng), u(rng) - 0.5),
@@ -483,7 +486,7 @@ TEST_P(NTorusTest, TrianglesWrapPastPolygonEdges) {
     const Complex p1 = flat(atlas.chart_to_canonical(c, corners[1]).value);
     if (std::abs(p1 - cover(to_complex(corners[1]))) > 1e-3) ++wrapped;
   }
-  EXPECT_GT(wrapped, testing::kSamples / 20);
+  EXPECT_GT(wrapped, n_torus_testing::kSamples / 20);
 }
 
 INSTANTIATE_TEST_SUITE_P(Genus, NTorusTest, ::testing::Range(2, 9));

@@ -6,7 +6,7 @@
 
 #include "manifold_uv/atlas/fundamental_polygon.h"
 
-namespace manifold_uv::testing {
+namespace manifold_uv::n_torus_testing {
 
 inline constexpr int kSamples = 100000;
 
@@ -36,4 +36,4 @@ inline std::vector<Eigen::Vector2d> chart_samples(bool square, int count, unsign
   return out;
 }
 
-}  // namespace manifold_uv::testing
+}  // namespace manifold_uv::n_torus_testing
