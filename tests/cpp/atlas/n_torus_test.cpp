@@ -240,6 +240,30 @@ TEST_P(NTorusTest, RoundTripsCanonicalChartCanonical) {
   std::printf("[ n = %d ] worst canonical round trip %.2e\n", GetParam(), worst);
 }
 
+// canonical_to_chart and partition_chart reduce their input first: a copy of the point in a
+// neighbouring tile gives the same chart points, and Jacobians that include the pairing.
+TEST_P(NTorusTest, OtherCopiesOfAPointGiveTheSameChartPoints) {
+  const auto points = n_torus_testing::polygon_samples(polygon, n_torus_testing::kSamples / 10, 5);
+  int k = 0;
+  for (const Complex& z : points) {
+    const Lft& g = polygon.pairing(k++ % polygon.edge_count());
+    const Complex copy = g(z);
+    ASSERT_EQ(atlas.partition_chart(lift3(copy)), atlas.partition_chart(lift3(z)));
+    for (int c = 0; c < atlas.chart_count(); ++c) {
+      const auto a = atlas.canonical_to_chart(c, lift3(z));
+      const auto b = atlas.canonical_to_chart(c, lift3(copy));
+      ASSERT_EQ(bool(a), bool(b));
+      if (!a) continue;
+      ASSERT_LT((a->value - b->value).norm(), 1e-11);
+      // Chain rule through the pairing: D(α ∘ g⁻¹) at g(z) = Dα(z) · (Dg(z))⁻¹.
+      const Complex dg = g.derivative(z);
+      Eigen::Matrix2d jg;
+      jg << dg.real(), -dg.imag(), dg.imag(), dg.real();
+      ASSERT_LT((b->d.leftCols<2>() * jg - a->d.leftCols<2>()).norm(), 1e-8 * (1.0 + a->d.norm()));
+    }
+  }
+}
+
 // A chart that folds maps two chart points to one surface point; canonical_to_chart then
 // returns only one of them and the other's round trip fails.
 TEST_P(NTorusTest, RoundTripsChartCanonicalChartSoChartsAreInjective) {
