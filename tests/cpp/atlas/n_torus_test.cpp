@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Dense>
-
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -110,8 +109,8 @@ TEST_P(NTorusTest, LayoutFollowsInterfaces) {
       const int ea = atlas.chart_edge(c, false), eb = atlas.chart_edge(c, true);
       EXPECT_NEAR(std::abs(left - polygon.edge_circle_centre(ea)), polygon.edge_circle_radius(),
                   1e-12);
-      EXPECT_NEAR(std::abs(right - polygon.edge_circle_centre(eb)),
-                  polygon.edge_circle_radius(), 1e-12);
+      EXPECT_NEAR(std::abs(right - polygon.edge_circle_centre(eb)), polygon.edge_circle_radius(),
+                  1e-12);
       // The two halves glue across the pairing: g_a maps edge b onto edge a.
       EXPECT_NEAR(std::abs(polygon.pairing(ea)(right) - left), 0.0, 1e-12);
     }
@@ -147,7 +146,7 @@ TEST_P(NTorusTest, LayoutFollowsInterfaces) {
 
 TEST_P(NTorusTest, CoverageOverlapAndPartition) {
   const auto t0 = std::chrono::steady_clock::now();
-  const auto points = testing::polygon_samples(polygon, testing::kSamples);
+  const auto points = n_torus_testing::polygon_samples(polygon, n_torus_testing::kSamples);
   const int charts = atlas.chart_count();
   double area = 0.0, covered_twice = 0.0, chart_sum = 0.0;
   std::vector<double> partition_area(charts, 0.0);
@@ -191,8 +190,41 @@ TEST_P(NTorusTest, CoverageOverlapAndPartition) {
       1e6 * seconds / points.size());
 }
 
+// Eq. 45: the corners (±s, ±s) of all edge-chart partition squares meet at the points β on
+// the corner bisectors, which are the hyperbolic midpoints of centre and corner; the edge
+// charts' partition regions are exactly those squares.
+TEST_P(NTorusTest, PartitionSquaresMeetAtBeta) {
+  const double s = atlas.partition_half_width();
+  const Complex beta0 = flat(atlas.chart_to_canonical(1, {-s, s}).value);
+  const Complex beta1 = flat(atlas.chart_to_canonical(2, {-s, -s}).value);
+  EXPECT_NEAR(std::abs(beta0 - beta1), 0.0, 1e-14);
+  EXPECT_NEAR(std::arg(beta0), 0.5 * polygon.omega(), 1e-14);  // on corner 0's bisector
+  EXPECT_NEAR(hyperbolic_distance(0.0, beta0), hyperbolic_distance(beta0, polygon.corner(0)),
+              1e-12);
+  // The same β for every edge chart and corner, by the polygon's symmetry and the pairings.
+  for (int c = 1; c <= 2 * GetParam(); ++c) {
+    for (const Eigen::Vector2d corner : {Eigen::Vector2d(-s, s), Eigen::Vector2d(-s, -s),
+                                         Eigen::Vector2d(s, s), Eigen::Vector2d(s, -s)}) {
+      const Complex b = flat(atlas.chart_to_canonical(c, corner).value);
+      EXPECT_NEAR(std::abs(b), std::abs(beta0), 1e-13);
+      const double k = std::arg(b) / polygon.omega() - 0.5;
+      EXPECT_NEAR(k, std::round(k), 1e-12);
+    }
+  }
+  std::mt19937_64 rng(31 + GetParam());
+  std::uniform_real_distribution<double> u(-0.5, 0.5);
+  for (int k = 0; k < n_torus_testing::kSamples / 10; ++k) {
+    const int c = 1 + k % (2 * GetParam());
+    const Eigen::Vector2d st(u(rng), u(rng));
+    // Keep clear of the square's sides, where rounding may tip the tie either way.
+    const double m = st.cwiseAbs().maxCoeff();
+    if (std::abs(m - s) < 1e-9) continue;
+    ASSERT_EQ(atlas.in_partition(c, st), m < s) << "chart " << c << " at " << st.transpose();
+  }
+}
+
 TEST_P(NTorusTest, RoundTripsCanonicalChartCanonical) {
-  const auto points = testing::polygon_samples(polygon, testing::kSamples, 3);
+  const auto points = n_torus_testing::polygon_samples(polygon, n_torus_testing::kSamples, 3);
   double worst = 0.0;
   for (const Complex& z : points) {
     for (int c = 0; c < atlas.chart_count(); ++c) {
@@ -208,15 +240,41 @@ TEST_P(NTorusTest, RoundTripsCanonicalChartCanonical) {
   std::printf("[ n = %d ] worst canonical round trip %.2e\n", GetParam(), worst);
 }
 
+// canonical_to_chart and partition_chart reduce their input first: a copy of the point in a
+// neighbouring tile gives the same chart points, and Jacobians that include the pairing.
+TEST_P(NTorusTest, OtherCopiesOfAPointGiveTheSameChartPoints) {
+  const auto points = n_torus_testing::polygon_samples(polygon, n_torus_testing::kSamples / 10, 5);
+  int k = 0;
+  for (const Complex& z : points) {
+    const Lft& g = polygon.pairing(k++ % polygon.edge_count());
+    const Complex copy = g(z);
+    ASSERT_EQ(atlas.partition_chart(lift3(copy)), atlas.partition_chart(lift3(z)));
+    for (int c = 0; c < atlas.chart_count(); ++c) {
+      const auto a = atlas.canonical_to_chart(c, lift3(z));
+      const auto b = atlas.canonical_to_chart(c, lift3(copy));
+      ASSERT_EQ(bool(a), bool(b));
+      if (!a) continue;
+      ASSERT_LT((a->value - b->value).norm(), 1e-11);
+      // Chain rule through the pairing: D(α ∘ g⁻¹) at g(z) = Dα(z) · (Dg(z))⁻¹.
+      const Complex dg = g.derivative(z);
+      Eigen::Matrix2d jg;
+      jg << dg.real(), -dg.imag(), dg.imag(), dg.real();
+      ASSERT_LT((b->d.leftCols<2>() * jg - a->d.leftCols<2>()).norm(), 1e-8 * (1.0 + a->d.norm()));
+    }
+  }
+}
+
 // A chart that folds maps two chart points to one surface point; canonical_to_chart then
 // returns only one of them and the other's round trip fails.
 TEST_P(NTorusTest, RoundTripsChartCanonicalChartSoChartsAreInjective) {
   double worst = 0.0;
   for (int c = 0; c < atlas.chart_count(); ++c) {
-    for (const Eigen::Vector2d& st : testing::chart_samples(square(c), testing::kSamples / 4, c)) {
+    for (const Eigen::Vector2d& st :
+         n_torus_testing::chart_samples(square(c), n_torus_testing::kSamples / 4, c)) {
       const ChartJet<3> jet = atlas.chart_to_canonical(c, st);
       ASSERT_EQ(jet.value.z(), 0.0);
-      ASSERT_TRUE(polygon.contains(flat(jet.value), 1e-9)) << "chart " << c << " at " << st.transpose();
+      ASSERT_TRUE(polygon.contains(flat(jet.value), 1e-9))
+          << "chart " << c << " at " << st.transpose();
       const auto back = atlas.canonical_to_chart(c, jet.value);
       ASSERT_TRUE(back) << "chart " << c << " at " << st.transpose();
       worst = std::max(worst, (back->value - st).norm());
@@ -234,9 +292,10 @@ TEST_P(NTorusTest, TransitionLaws) {
   std::uniform_int_distribution<int> pick(0, charts - 1);
   int composed = 0, defined = 0;
   double worst = 0.0;
-  const int per_chart = testing::kSamples / charts + 1;
+  const int per_chart = n_torus_testing::kSamples / charts + 1;
   for (int i = 0; i < charts; ++i) {
-    for (const Eigen::Vector2d& st : testing::chart_samples(square(i), per_chart, 100 + i)) {
+    for (const Eigen::Vector2d& st :
+         n_torus_testing::chart_samples(square(i), per_chart, 100 + i)) {
       const auto id = atlas.transition(i, i, st);
       ASSERT_TRUE(id);
       ASSERT_LT((id->value - st).norm(), 1e-12);
@@ -266,8 +325,8 @@ TEST_P(NTorusTest, TransitionLaws) {
       }
     }
   }
-  EXPECT_GT(defined, testing::kSamples / 20);
-  EXPECT_GT(composed, testing::kSamples / 100);
+  EXPECT_GT(defined, n_torus_testing::kSamples / 20);
+  EXPECT_GT(composed, n_torus_testing::kSamples / 100);
   std::printf("[ n = %d ] %d transitions, %d compositions checked, worst ψ_ji∘ψ_ij %.2e\n",
               GetParam(), defined, composed, worst);
 }
@@ -280,9 +339,10 @@ TEST_P(NTorusTest, DerivativesMatchFiniteDifferences) {
   int checked = 0;
   double worst1 = 0.0, worst2 = 0.0;
   const int charts = atlas.chart_count();
-  const int per_chart = testing::kSamples / charts + 1;
+  const int per_chart = n_torus_testing::kSamples / charts + 1;
   for (int c = 0; c < charts; ++c) {
-    for (const Eigen::Vector2d& raw : testing::chart_samples(square(c), per_chart, 200 + c)) {
+    for (const Eigen::Vector2d& raw :
+         n_torus_testing::chart_samples(square(c), per_chart, 200 + c)) {
       const Eigen::Vector2d st = raw * 0.999;
       const ChartJet<3> jet = atlas.chart_to_canonical(c, st);
       std::array<ChartJet<3>, 2> plus, minus;
@@ -335,9 +395,9 @@ TEST_P(NTorusTest, DerivativesMatchFiniteDifferences) {
       ++checked;
     }
   }
-  EXPECT_GT(checked, testing::kSamples * 9 / 10);
-  std::printf("[ n = %d ] %d points, worst first derivative error %.2e, second %.2e\n",
-              GetParam(), checked, worst1, worst2);
+  EXPECT_GT(checked, n_torus_testing::kSamples * 9 / 10);
+  std::printf("[ n = %d ] %d points, worst first derivative error %.2e, second %.2e\n", GetParam(),
+              checked, worst1, worst2);
 }
 
 TEST_P(NTorusTest, TransitionDerivativesMatchFiniteDifferences) {
@@ -345,7 +405,7 @@ TEST_P(NTorusTest, TransitionDerivativesMatchFiniteDifferences) {
   const int charts = atlas.chart_count();
   int checked = 0;
   for (int i = 0; i < charts; ++i) {
-    for (const Eigen::Vector2d& raw : testing::chart_samples(square(i), 2000, 300 + i)) {
+    for (const Eigen::Vector2d& raw : n_torus_testing::chart_samples(square(i), 2000, 300 + i)) {
       const Eigen::Vector2d st = raw * 0.999;
       for (int j = 0; j < charts; ++j) {
         const auto jet = atlas.transition(i, j, st);
@@ -367,7 +427,7 @@ TEST_P(NTorusTest, TransitionDerivativesMatchFiniteDifferences) {
 
 TEST_P(NTorusTest, ProtoBlendsVanishOnTheChartBoundary) {
   for (int c = 0; c < atlas.chart_count(); ++c) {
-    for (const Eigen::Vector2d& st : testing::chart_samples(square(c), 2000, 400 + c)) {
+    for (const Eigen::Vector2d& st : n_torus_testing::chart_samples(square(c), 2000, 400 + c)) {
       const Eigen::Vector2d inner = st * 0.999;
       ASSERT_GT(atlas.proto_blend(c, inner).value(0), 0.0);
       // Onto the boundary along the ray: value, gradient and Hessian go to zero.
@@ -386,9 +446,9 @@ TEST_P(NTorusTest, KleinTriangleRoundTrip) {
   std::uniform_real_distribution<double> u(0.0, 1.0);
   const int charts = atlas.chart_count();
   double worst = 0.0;
-  for (int k = 0; k < testing::kSamples; ++k) {
+  for (int k = 0; k < n_torus_testing::kSamples; ++k) {
     const int c = k % charts;
-    const auto corners_raw = testing::chart_samples(square(c), 3, 1000 + k);
+    const auto corners_raw = n_torus_testing::chart_samples(square(c), 3, 1000 + k);
     const std::array<Eigen::Vector2d, 3> corners{corners_raw[0], corners_raw[1], corners_raw[2]};
     double b0 = u(rng), b1 = u(rng);
     if (b0 + b1 > 1.0) b0 = 1.0 - b0, b1 = 1.0 - b1;
@@ -415,6 +475,42 @@ TEST_P(NTorusTest, KleinTriangleRoundTrip) {
     }
   }
   std::printf("[ n = %d ] worst Klein barycentric round trip %.2e\n", GetParam(), worst);
+}
+
+// A triangle of an edge chart that straddles s = 0 wraps past a polygon edge: its corners'
+// representatives lie near two different edges, but the chart's single cover LFT keeps the
+// copy connected, and its points lie in that copy's geodesic triangle (a set every isometry
+// preserves, so it can be checked in the polygon's frame).
+TEST_P(NTorusTest, TrianglesWrapPastPolygonEdges) {
+  std::mt19937_64 rng(37 + GetParam());
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  int wrapped = 0;
+  for (int k = 0; k < n_torus_testing::kSamples / 10; ++k) {
+    const int c = 1 + k % (2 * GetParam());
+    const std::array<Eigen::Vector2d, 3> corners{Eigen::Vector2d(-0.3 * u(rng), u(rng) - 0.5),
+                                                 Eigen::Vector2d(0.3 * u(rng), u(rng) - 0.5),
+                                                 Eigen::Vector2d(0.6 * u(rng) - 0.3, u(rng) - 0.5)};
+    double b0 = u(rng), b1 = u(rng);
+    if (b0 + b1 > 1.0) b0 = 1.0 - b0, b1 = 1.0 - b1;
+    const Eigen::Vector3d bary(b0, b1, 1.0 - b0 - b1);
+    const Eigen::Vector2d st = atlas.triangle_point(c, corners, bary);
+    ASSERT_TRUE(atlas.in_chart(c, st));
+    const Lft& cover = atlas.chart_cover(c);
+    Eigen::Matrix3d m;
+    for (int v = 0; v < 3; ++v) {
+      const Complex k3 = poincare_to_klein(cover(to_complex(corners[v])));
+      m.col(v) << k3.real(), k3.imag(), 1.0;
+    }
+    if (std::abs(m.determinant()) < 1e-6) continue;
+    const Complex kp = poincare_to_klein(cover(to_complex(st)));
+    const Eigen::Vector3d inside =
+        m.partialPivLu().solve(Eigen::Vector3d(kp.real(), kp.imag(), 1.0));
+    ASSERT_GT(inside.minCoeff(), -1e-9) << "chart " << c;
+    // Corner 1 (s > 0) is represented near edge b, away from its copy beside edge a.
+    const Complex p1 = flat(atlas.chart_to_canonical(c, corners[1]).value);
+    if (std::abs(p1 - cover(to_complex(corners[1]))) > 1e-3) ++wrapped;
+  }
+  EXPECT_GT(wrapped, n_torus_testing::kSamples / 20);
 }
 
 INSTANTIATE_TEST_SUITE_P(Genus, NTorusTest, ::testing::Range(2, 9));
