@@ -1,0 +1,55 @@
+"""Shared fixtures of the Blender tests: an empty scene, objects from arrays, results."""
+import bpy
+import numpy as np
+
+from manifold_uv import mesh_io
+
+
+def reset_scene():
+    """Deletes every object and mesh, clears the stored results and leaves object mode."""
+    if bpy.context.object is not None and bpy.context.object.mode != 'OBJECT':
+        bpy.ops.object.mode_set(mode='OBJECT')
+    for obj in list(bpy.data.objects):
+        bpy.data.objects.remove(obj)
+    for mesh in list(bpy.data.meshes):
+        bpy.data.meshes.remove(mesh)
+    settings = bpy.context.scene.manifold_uv
+    settings.results.clear()
+    settings.cap_holes = 'AUTO'
+
+
+def add_object(name, mesh):
+    """Links a new object holding `mesh` to the scene, selected and active."""
+    obj = bpy.data.objects.new(name, mesh)
+    bpy.context.scene.collection.objects.link(obj)
+    obj.select_set(True)
+    bpy.context.view_layer.objects.active = obj
+    return obj
+
+
+def select_only(*objects):
+    for obj in bpy.context.view_layer.objects:
+        obj.select_set(obj in objects)
+    bpy.context.view_layer.objects.active = objects[-1] if objects else None
+
+
+def results_of(name):
+    """The stored components of object `name`, in component order."""
+    entries = [e for e in bpy.context.scene.manifold_uv.results if e.object_name == name]
+    return sorted(entries, key=lambda e: e.component)
+
+
+def snapshot(mesh):
+    """Copies of the mesh arrays, to check that an operator left the mesh as it was."""
+    return tuple(np.copy(a) for a in mesh_io.mesh_arrays(mesh))
+
+
+class Reports:
+    """Stands in for an operator's `self` so that execute() can be called directly and its
+    return value and reports observed (bpy.ops turns an ERROR report into RuntimeError)."""
+
+    def __init__(self):
+        self.reports = []
+
+    def report(self, kind, message):
+        self.reports.append((set(kind), message))
