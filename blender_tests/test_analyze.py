@@ -6,7 +6,7 @@ import bpy
 import numpy as np
 
 import helpers
-from manifold_uv import mesh_io, native, operators
+from manifold_uv import native, operators
 
 
 def analyze():
@@ -146,6 +146,23 @@ class AnalyzeTest(unittest.TestCase):
         # Genus 1 with two holes: both are capped, the manifold is the torus.
         self.assert_component(entry, 1, "torus", 2, capped=2)
         self.assertEqual(entry.faces, 24 * 8 - 2)
+
+    def test_several_objects_in_edit_mode(self):
+        bpy.ops.mesh.primitive_grid_add(location=(0, 5, 0))
+        bpy.ops.mesh.primitive_torus_add()
+        bpy.ops.object.select_all(action='SELECT')
+        bpy.ops.object.mode_set(mode='EDIT')
+        grid = bpy.data.objects["Grid"]
+        self.assertEqual(grid.mode, 'EDIT')
+        bm = bmesh.from_edit_mesh(grid.data)
+        bm.faces.ensure_lookup_table()
+        # A hole inside the grid: genus 0 with two loops, a cylinder.
+        bmesh.ops.delete(bm, geom=[bm.faces[55]], context='FACES_ONLY')
+        bmesh.update_edit_mesh(grid.data)
+        results = analyze()
+        self.assertEqual(list(results), ["Grid", "Torus"])
+        self.assert_component(results["Grid"][0], 0, "cylinder", 2)
+        self.assert_component(results["Torus"][0], 1, "torus", 0)
 
     def test_non_manifold_fan_is_rejected_and_the_mesh_left_alone(self):
         bpy.ops.mesh.primitive_ico_sphere_add()

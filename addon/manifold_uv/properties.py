@@ -58,16 +58,16 @@ def store_analysis(settings, object_name, analysis):
         entry.object_name = object_name
         entry.component = index
         entry.has_genus = component.genus is not None
-        entry.genus = component.genus if component.genus is not None else 0
+        entry.genus = int(component.genus) if component.genus is not None else 0
         entry.manifold = component.manifold or ""
-        entry.boundary_loops = component.boundary_loops
-        entry.holes_capped = component.holes_capped
-        entry.orientable = component.orientable
-        entry.euler_characteristic = component.euler_characteristic
-        entry.vertices = component.vertices
-        entry.faces = component.faces
-        entry.triangles = component.triangles
-        entry.edges = component.edges
+        entry.boundary_loops = int(component.boundary_loops)
+        entry.holes_capped = int(component.holes_capped)
+        entry.orientable = bool(component.orientable)
+        entry.euler_characteristic = int(component.euler_characteristic)
+        entry.vertices = int(component.vertices)
+        entry.faces = int(component.faces)
+        entry.triangles = int(component.triangles)
+        entry.edges = int(component.edges)
 
 
 def register():
