@@ -79,6 +79,8 @@ def new_mesh(name, V, loop_vertices, face_sizes):
     mesh.vertices.foreach_set("co", np.ascontiguousarray(V, dtype=np.float32).ravel())
     mesh.loops.foreach_set("vertex_index", loop_vertices.astype(np.int32))
     mesh.polygons.foreach_set("loop_start", running_starts(face_sizes).astype(np.int32))
-    mesh.polygons.foreach_set("loop_total", face_sizes.astype(np.int32))
+    # From Blender 4.0 on, loop_total is read-only, derived from the loop starts.
+    if bpy.app.version < (4, 0, 0):
+        mesh.polygons.foreach_set("loop_total", face_sizes.astype(np.int32))
     mesh.update(calc_edges=True)
     return mesh
