@@ -222,6 +222,25 @@ class AnalyzeTest(unittest.TestCase):
         self.assertEqual(fake.reports, [({'INFO'}, "Cylinder: 1 component: genus 0 cylinder, "
                                          "2 loops | Icosphere: 1 component: genus 0 sphere")])
 
+    def test_summary_names_capped_holes_and_components(self):
+        bpy.ops.mesh.primitive_torus_add()
+        delete_faces(bpy.context.active_object.data, [3])
+        bpy.ops.mesh.primitive_ico_sphere_add(location=(5, 0, 0))
+        bpy.ops.mesh.primitive_grid_add(location=(0, 5, 0))
+        bpy.ops.object.select_all(action='SELECT')
+        bpy.ops.object.join()
+        fake = helpers.Reports()
+        self.assertEqual(operators.MANIFOLD_UV_OT_analyze.execute(fake, bpy.context),
+                         {'FINISHED'})
+        self.assertEqual(len(fake.reports), 1)
+        kind, message = fake.reports[0]
+        name = bpy.context.active_object.name
+        self.assertEqual(kind, {'INFO'})
+        self.assertTrue(message.startswith(name + ": 3 components: "), message)
+        parts = sorted(message.split(": ", 2)[2].split("; "))
+        self.assertEqual(parts, ["genus 0 plane, 1 loop", "genus 0 sphere",
+                                 "genus 1 torus, 1 hole capped"])
+
     def test_missing_native_module_is_named(self):
         bpy.ops.mesh.primitive_ico_sphere_add()
         saved = native.MODULE, native._module

@@ -32,18 +32,20 @@ def describe_component(component):
         return "non-orientable"
     words = f"genus {component.genus} {component.manifold}"
     if component.holes_capped:
-        words += f", {component.holes_capped} holes capped"
+        words += ", " + _count(component.holes_capped, "hole") + " capped"
     elif component.boundary_loops:
-        loops = component.boundary_loops
-        words += f", {loops} loop" + ("s" if loops != 1 else "")
+        words += ", " + _count(component.boundary_loops, "loop")
     return words
+
+
+def _count(n, noun):
+    return f"{n} {noun}" + ("s" if n != 1 else "")
 
 
 def describe_analysis(name, analysis):
     """'Cube: 1 component: genus 0 sphere'."""
-    count = len(analysis.components)
     parts = "; ".join(describe_component(c) for c in analysis.components)
-    return f"{name}: {count} component" + ("s" if count != 1 else "") + ": " + parts
+    return f"{name}: {_count(len(analysis.components), 'component')}: {parts}"
 
 
 class MANIFOLD_UV_OT_analyze(bpy.types.Operator):
