@@ -33,6 +33,16 @@ def _selected(suite, names):
             yield test
 
 
+class _Result(unittest.TextTestResult):
+    """Counts passes itself: a setUpClass error is an error without a test run."""
+
+    passed = 0
+
+    def addSuccess(self, test):
+        super().addSuccess(test)
+        self.passed += 1
+
+
 def main():
     module = addon_utils.enable("manifold_uv", default_set=True)
     if module is None or not os.path.abspath(module.__file__).startswith(ADDON + os.sep):
@@ -41,13 +51,14 @@ def main():
         sys.exit(1)
     loader = unittest.defaultTestLoader
     suite = unittest.TestSuite(_selected(loader.discover(HERE, "test_*.py", HERE), _names()))
-    result = unittest.TextTestRunner(stream=sys.stdout, verbosity=2).run(suite)
+    runner = unittest.TextTestRunner(stream=sys.stdout, verbosity=2, resultclass=_Result)
+    result = runner.run(suite)
     failed = len(result.failures) + len(result.errors) + len(result.unexpectedSuccesses)
-    passed = result.testsRun - failed - len(result.skipped)
+    passed = result.passed
     for test, reason in result.skipped:
         print(f"SKIPPED {test.id()}: {reason}", file=sys.stderr)
-    if result.testsRun == 0:
-        failed += 1
+    if result.testsRun == 0 and not failed:
+        failed = 1
         print("error: no test ran", file=sys.stderr)
     sys.stdout.flush()
     print(f"{passed} passed, {failed} failed")

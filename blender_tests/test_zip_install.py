@@ -11,14 +11,21 @@ import bpy
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ARCHIVE = os.environ.get("MANIFOLD_UV_ZIP")
-if not ARCHIVE:
+if ARCHIVE is None:
     print("\n*** MANIFOLD_UV_ZIP is not set: the zip install test is SKIPPED. Build the zip "
           "with `cmake --build build --target addon_zip` and set "
           "MANIFOLD_UV_ZIP=build/manifold_uv-<version>.zip ***\n", file=sys.stderr)
 
 
-@unittest.skipUnless(ARCHIVE, "MANIFOLD_UV_ZIP is not set (the zip install is not tested)")
+@unittest.skipIf(ARCHIVE is None, "MANIFOLD_UV_ZIP is not set (the zip install is not tested)")
 class ZipInstallTest(unittest.TestCase):
+    @classmethod
+    def setUpClass(cls):
+        # Set but wrong (empty, or the zip was not built) is a failure, not a skip.
+        if not os.path.isfile(ARCHIVE):
+            raise AssertionError(f"MANIFOLD_UV_ZIP={ARCHIVE!r} is not a file: build it with "
+                                 "`cmake --build build --target addon_zip`")
+
     def test_zip_holds_the_package(self):
         with zipfile.ZipFile(ARCHIVE) as archive:
             names = archive.namelist()
