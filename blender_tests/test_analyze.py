@@ -27,6 +27,14 @@ def delete_faces(mesh, indices):
     mesh.update()
 
 
+def add_fan():
+    """An object 'Fan' of three triangles on the edge (0, 1): a non-manifold edge."""
+    mesh = bpy.data.meshes.new("Fan")
+    mesh.from_pydata([(0, 0, 0), (1, 0, 0), (0.5, 1, 0), (0.5, -1, 0), (0.5, 0, 1)], [],
+                     [(0, 1, 2), (1, 0, 3), (0, 1, 4)])
+    return helpers.add_object("Fan", mesh)
+
+
 class AnalyzeTest(unittest.TestCase):
     def setUp(self):
         helpers.reset_scene()
@@ -169,11 +177,8 @@ class AnalyzeTest(unittest.TestCase):
         analyze()
         before = [(e.object_name, e.genus, e.manifold) for e in
                   bpy.context.scene.manifold_uv.results]
-        mesh = bpy.data.meshes.new("Fan")
-        # Three triangles on the edge (0, 1).
-        mesh.from_pydata([(0, 0, 0), (1, 0, 0), (0.5, 1, 0), (0.5, -1, 0), (0.5, 0, 1)], [],
-                         [(0, 1, 2), (1, 0, 3), (0, 1, 4)])
-        fan = helpers.add_object("Fan", mesh)
+        fan = add_fan()
+        mesh = fan.data
         helpers.select_only(fan)
         arrays = helpers.snapshot(mesh)
         with self.assertRaises(RuntimeError) as raised:
@@ -196,10 +201,7 @@ class AnalyzeTest(unittest.TestCase):
 
     def test_a_bad_object_among_good_ones_cancels_all(self):
         bpy.ops.mesh.primitive_torus_add()
-        mesh = bpy.data.meshes.new("Fan")
-        mesh.from_pydata([(0, 0, 0), (1, 0, 0), (0.5, 1, 0), (0.5, -1, 0), (0.5, 0, 1)], [],
-                         [(0, 1, 2), (1, 0, 3), (0, 1, 4)])
-        helpers.add_object("Fan", mesh)
+        add_fan()
         bpy.ops.object.select_all(action='SELECT')
         with self.assertRaises(RuntimeError):
             bpy.ops.manifold_uv.analyze()
