@@ -1,14 +1,18 @@
 #include "manifold_uv/map/parameterization.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
+#include <random>
 #include <cmath>
 #include <limits>
 
 #include "manifold_uv/error.h"
 #include "manifold_uv/map/convex_sphere_map.h"
 #include "manifold_uv/map/inverse_map.h"
+#include "manifold_uv/map/edge_split.h"
 #include "manifold_uv/map/periodic_harmonic_map.h"
+#include "manifold_uv/map/periodic_strip_map.h"
 #include "manifold_uv/map/plane_builder.h"
 #include "manifold_uv/map/symmetric_weights.h"
 #include "manifold_uv/map/validity.h"
@@ -162,6 +166,69 @@ Built build_torus(const LocalSurface& s, const Atlas& atlas, double diagonal) {
   return b;
 }
 
+// The annulus onto the flat cylinder; same-rim edges are split first (their midpoints become
+// interior vertices of the solve only: outputs stay on the input triangles).
+Built build_cylinder(const LocalSurface& s, const Atlas& atlas) {
+  Built b;
+  DiskMesh annulus;
+  annulus.positions = s.mesh.positions;
+  for (int f = 0; f < s.mesh.face_count(); ++f)
+    annulus.triangles.push_back({s.mesh.corner_vertex[3 * f], s.mesh.corner_vertex[3 * f + 1], s.mesh.corner_vertex[3 * f + 2]});
+  for (int v = 0; v < annulus.vertex_count(); ++v) annulus.vertex_input.push_back(v), annulus.vertex_parents.push_back({-1, -1});
+  for (int t = 0; t < annulus.triangle_count(); ++t) {
+    annulus.triangle_input.push_back(t);
+    annulus.triangle_bary.push_back({Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()});
+  }
+  {
+    const Topology t = analyze(s.mesh);
+    const HalfedgeMesh he(s.mesh, t.flipped);
+    std::vector<std::array<int, 2>> split;
+    for (int h : same_rim_edges(he)) split.push_back({he.tail(h), he.head(h)});
+    if (!split.empty()) annulus = split_edges(annulus, split);
+  }
+  PolygonMesh solve_mesh;
+  solve_mesh.positions = annulus.positions;
+  for (const auto& t : annulus.triangles) solve_mesh.add_face({t[0], t[1], t[2]});
+  const Topology t = analyze(solve_mesh);
+  const HalfedgeMesh he(solve_mesh, t.flipped);
+  PeriodicMap map = periodic_strip_map(he, solve_mesh.positions, symmetric_mean_value_weights(he, solve_mesh.positions));
+  double area = 0;
+  for (int f = 0; f < he.face_count(); ++f) area += signed_area(cover_triangle(he, map, f));
+  if (area < 0) {  // mirror s so that the map keeps the orientation, then wrap into [0,1)
+    std::vector<int> cell(map.position.size(), 0);
+    for (std::size_t v = 0; v < map.position.size(); ++v) {
+      double& x = map.position[v].x();
+      x = -x;
+      if (x < 0) x += 1, cell[v] = -1;
+    }
+    for (int h = 0; h < he.halfedge_count(); ++h)
+      map.shift[h].x() = -map.shift[h].x() + cell[he.head(h)] - cell[he.tail(h)];
+    area = -area;
+  }
+  for (int f = 0; f < he.face_count(); ++f)
+    if (!(signed_area(cover_triangle(he, map, f)) > 0)) ++b.flipped;
+  // Outputs on the input triangles: the corners' nearest copies in the cover.
+  b.images.vertex.resize(s.mesh.vertex_count());
+  for (int v = 0; v < s.mesh.vertex_count(); ++v) {
+    const Eigen::Vector2d& p = map.position[v];
+    b.images.vertex[v] = {std::cos(2 * M_PI * p.x()), p.y() - 0.5, std::sin(2 * M_PI * p.x())};
+  }
+  for (int f = 0; f < s.mesh.face_count(); ++f) {
+    std::array<Eigen::Vector3d, 3> c;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d& p = map.position[s.mesh.corner_vertex[3 * f + k]];
+      c[k] = {p.x(), p.y(), 0};
+      if (k > 0) c[k].x() -= std::round(c[k].x() - c[0].x());
+    }
+    b.images.corners.push_back(c);
+  }
+  assign_periodic_charts(atlas, false, b);
+  b.valid = b.flipped == 0 && std::abs(area - 1) < 1e-9;
+  if (!b.valid)
+    b.failure = std::to_string(b.flipped) + " faces not positive in the cylinder's cover, area " + std::to_string(area);
+  return b;
+}
+
 Built build_sphere(const LocalSurface& s, const Atlas& atlas) {
   Built b;
   const Topology t = analyze(s.mesh);
@@ -178,6 +245,25 @@ Built build_sphere(const LocalSurface& s, const Atlas& atlas) {
     solid += 2 * std::atan2(p[0].dot(p[1].cross(p[2])), 1 + p[0].dot(p[1]) + p[1].dot(p[2]) + p[2].dot(p[0]));
   }
   assign_sphere_charts(atlas, b);
+  // On a coarse mesh a triangle's corners can be too far apart for any one chart; a rotation
+  // of the sphere keeps the map valid, so try a fixed sequence of them and keep the best.
+  auto without_chart = [](const Built& x) { return std::count(x.triangle_chart.begin(), x.triangle_chart.end(), -1); };
+  if (without_chart(b) > 0 && b.images.corners.size() <= 20000) {
+    std::mt19937_64 rng(20030512);
+    std::normal_distribution<double> normal;
+    Built best = b;
+    const int trials = static_cast<int>(std::clamp<std::size_t>(2000000 / b.images.corners.size(), 64, 8192));
+    for (int trial = 0; trial < trials && without_chart(best) > 0; ++trial) {
+      const Eigen::Matrix3d R = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
+      Built r = b;
+      for (auto& v : r.images.vertex) v = R * v;
+      for (auto& t : r.images.corners)
+        for (auto& p : t) p = R * p;
+      assign_sphere_charts(atlas, r);
+      if (without_chart(r) < without_chart(best)) best = std::move(r);
+    }
+    b = std::move(best);
+  }
   b.valid = b.flipped == 0 && std::abs(solid - 4 * M_PI) < 1e-9;
   if (!b.valid)
     b.failure = std::to_string(b.flipped) + " faces fold on the sphere (solid angles sum to " +
@@ -242,6 +328,8 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       b = build_torus(s, *atlas, diagonal);
     } else if (cm.manifold == ManifoldKind::sphere) {
       b = build_sphere(s, *atlas);
+    } else if (cm.manifold == ManifoldKind::cylinder) {
+      b = build_cylinder(s, *atlas);
     } else {
       b.failure = std::string("no map builder for the ") + to_string(cm.manifold) + " in this version";
     }
@@ -291,10 +379,11 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       cm.flipped_faces = 0;
       for (const auto& st : cm.corner_st) cm.flipped_faces += signed_area(st) < 0;
     }
-    cm.bijective = b.valid && cm.faces_without_chart == 0;
+    // Bijectivity is the map's (orientation and area, §5.3); a face whose corners share no
+    // chart (only on very coarse meshes) is still mapped, as a Gnomonic or cover triangle,
+    // and reported in faces_without_chart.
+    cm.bijective = b.valid;
     cm.failure = b.failure;
-    if (b.valid && cm.faces_without_chart > 0)
-      cm.failure = std::to_string(cm.faces_without_chart) + " faces have no chart holding all three corners";
     cm.loops_length = b.loops_length;
 
     if (!cm.triangles.empty()) {

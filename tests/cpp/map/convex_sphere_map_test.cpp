@@ -32,7 +32,7 @@ void expect_bijective(const PolygonMesh& input) {
     const auto& a = map.position[he.tail(h)];
     const auto& b = map.position[he.head(h)];
     const auto& c = map.position[he.head(he.next(h))];
-    smallest = std::min(smallest, a.dot(b.cross(c)));
+    smallest = std::min(smallest, a.dot((b - a).cross(c - a)));
     total += solid_angle(a, b, c);
   }
   for (const auto& p : map.position) EXPECT_NEAR(p.norm(), 1.0, 1e-12);

@@ -4,10 +4,10 @@
 /// polytope — positive symmetric weights are an equilibrium stress, so the lift is a convex
 /// bowl whose rim is the outer face — and projected centrally from an interior point onto
 /// the unit sphere. A convex polytope seen from inside is star-shaped, so every face projects
-/// with det(p0, p1, p2) > 0 and the solid angles add up to 4π: a bijection, in exact
-/// arithmetic. In doubles it holds while the Tutte embedding's squeeze stays resolvable: on
-/// meshes with long limbs (CGAL's man, camel, bull, diplodocus) the lift's creases fall below
-/// the rounding of the heights and some faces fold; callers must verify.
+/// with det(p0, p1, p2) > 0 and the solid angles add up to 4π: a bijection. The Tutte squeeze
+/// leaves faces of 1e-12 on meshes with long limbs (CGAL's man, camel), so measure the
+/// orientation in difference form, p0 · ((p1 - p0) × (p2 - p0)): the plain determinant
+/// rounds to the wrong sign there. Callers verify; the map is still built in doubles.
 #include <vector>
 
 #include "manifold_uv/mesh/halfedge_mesh.h"

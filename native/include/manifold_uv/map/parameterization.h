@@ -35,8 +35,14 @@ class InverseMap {
 struct ComponentMap {
   ManifoldKind manifold = ManifoldKind::plane;
   int genus = 0, holes_capped = 0, charts = 0;
+  /// The checks of §5.3 hold: every face positively oriented on the canonical surface (in
+  /// the chart for the plane, the cover for the torus, det > 0 on the sphere) and the areas
+  /// add up to the domain's (1, or 4π for the sphere's solid angles).
   bool bijective = false;
-  int flipped_faces = 0, faces_without_chart = 0;
+  int flipped_faces = 0;
+  /// Faces whose three corners no single chart holds (possible on meshes of a few faces, e.g.
+  /// a tetrahedron's faces are too large for any of the sphere's charts).
+  int faces_without_chart = 0;
   /// Why the map is not bijective (empty when it is).
   std::string failure;
   Distortion distortion;
