@@ -108,3 +108,105 @@ def analyze(V, F, cap_holes="auto"):
     result.face_component = face_component
     result.reoriented = flipped.astype(bool)
     return result
+
+
+def _points(P, name, width):
+    P = np.asarray(P)
+    if P.dtype == object or not (np.issubdtype(P.dtype, np.integer) or np.issubdtype(P.dtype, np.floating)):
+        raise ValueError(f"{name} should be a real (N, {width}) array; got dtype {P.dtype}")
+    if P.ndim != 2 or P.shape[1] != width:
+        raise ValueError(f"{name} should be an (N, {width}) array; got shape {P.shape}")
+    return np.ascontiguousarray(P, dtype=np.float64)
+
+
+class Atlas:
+    """The atlas of one canonical manifold (§4): charts, transitions, partition, blends.
+    Built by ``atlas(kind, genus)``; see INTERFACES.md for the chart numbering."""
+
+    def __init__(self, native):
+        self._native = native
+        self.kind = native.kind
+        self.genus = native.genus
+        self.chart_count = native.chart_count
+
+    def _chart(self, c, name="chart"):
+        if isinstance(c, bool) or not isinstance(c, (int, np.integer)):
+            raise ValueError(f"{name} should be an int; got {type(c).__name__}")
+        if not 0 <= c < self.chart_count:
+            raise ValueError(f"{name} {c} is out of range: the {self.kind} atlas has charts 0 to {self.chart_count - 1}")
+        return int(c)
+
+    def chart_shape(self, c):
+        """"square" or "disk"."""
+        return self._native.chart_shape(self._chart(c))
+
+    def chart_to_canonical(self, c, st):
+        """st (N,2) in chart c → canonical points (N,3); NaN rows outside the chart."""
+        return self._native.chart_to_canonical(self._chart(c), _points(st, "st", 2))
+
+    def canonical_to_charts(self, P):
+        """P (N,3) → (N, chart_count, 2), NaN in charts that do not hold the point."""
+        return self._native.canonical_to_charts(_points(P, "P", 3))
+
+    def transition(self, i, j, st):
+        """ψ_ij: st (N,2) in chart i → chart j; NaN outside the overlap."""
+        return self._native.transition(self._chart(i, "i"), self._chart(j, "j"), _points(st, "st", 2))
+
+    def partition_chart(self, P):
+        """The partition chart (N,) of canonical points P (N,3)."""
+        return self._native.partition_chart(_points(P, "P", 3))
+
+    def blend(self, P):
+        """The partition of unity (N, chart_count) at canonical points P (N,3)."""
+        return self._native.blend(_points(P, "P", 3))
+
+
+def atlas(kind, genus=None):
+    """The atlas of manifold `kind` (plane, cylinder, sphere, torus, n_torus); genus n >= 2
+    is required for n_torus and ignored otherwise."""
+    if kind not in MANIFOLDS:
+        raise ValueError(f"kind should be one of {MANIFOLDS}; got {kind!r}")
+    if kind == "n_torus":
+        if isinstance(genus, bool) or not isinstance(genus, (int, np.integer)) or genus < 2:
+            raise ValueError(f"the n_torus atlas needs an integer genus >= 2; got {genus!r}")
+    else:
+        genus = {"torus": 1}.get(kind, 0)
+    return Atlas(_load_native().Atlas(kind, int(genus)))
+
+
+class ComponentMap(Result):
+    """One component's map: the CLI `map` fields, the arrays of INTERFACES.md, and locate()."""
+
+    def __init__(self, native):
+        super().__init__(json.loads(native.report_json))
+        self._native = native
+        for name in ("triangles", "triangle_face", "triangle_corner", "triangle_chart", "corner_st",
+                     "chart_st", "corner_canonical", "vertex_ids", "vertex_canonical"):
+            setattr(self, name, getattr(native, name))
+
+    def locate(self, P):
+        """Canonical points P (K,3) → (triangle (K,), bary (K,3)): indices into `triangles`
+        (-1 where no triangle holds the point) and barycentric coordinates."""
+        return self._native.locate(_points(P, "P", 3))
+
+
+def parameterize(V, F, cap_holes="auto", texture_size=1024, padding=4):
+    """Bijective map of every component onto its manifold (§5) and the packed atlas, as
+    ``manifold-uv map --json`` reports them, with the arrays of INTERFACES.md."""
+    V = _positions(V)
+    loops, sizes = _faces(F, V.shape[0])
+    for name, value in (("texture_size", texture_size), ("padding", padding)):
+        if isinstance(value, bool) or not isinstance(value, (int, np.integer)):
+            raise ValueError(f"{name} should be an int; got {value!r}")
+    if texture_size < 1 or padding < 0:
+        raise ValueError(f"texture_size should be >= 1 and padding >= 0; got {texture_size}, {padding}")
+    text, components, arrays = _load_native().parameterize(V, loops, sizes, _cap_holes(cap_holes),
+                                                           int(texture_size), int(padding))
+    fields = json.loads(text)
+    maps = [ComponentMap(c) for c in components]
+    fields["components"] = [m.to_dict() for m in maps]
+    result = Result(fields)
+    result.components = maps
+    for name, value in arrays.items():
+        setattr(result, name, value)
+    return result

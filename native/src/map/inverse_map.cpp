@@ -57,7 +57,7 @@ class TriangleGrid {
 
 class PlanarInverse : public InverseMap {
  public:
-  PlanarInverse(const std::vector<std::array<Eigen::Vector3d, 3>>& corners, bool torus) : torus_(torus) {
+  PlanarInverse(const std::vector<std::array<Eigen::Vector3d, 3>>& corners, ManifoldKind kind) : kind_(kind) {
     std::vector<std::array<Eigen::Vector2d, 3>> tris;
     std::vector<int> ids;
     for (std::size_t t = 0; t < corners.size(); ++t) {
@@ -67,14 +67,23 @@ class PlanarInverse : public InverseMap {
     grid_.build(tris, ids);
   }
   std::pair<int, Eigen::Vector3d> locate(const Eigen::Vector3d& P) const override {
-    if (!torus_) return grid_.find(P.head<2>());
-    // Torus angles: u from the tube angle, v from the angle round the axis.
-    const double r = std::hypot(P.x(), P.y()) - 1.5;
-    double u = std::atan2(P.z(), r) / (2 * M_PI), v = std::atan2(P.y(), P.x()) / (2 * M_PI);
-    u -= std::floor(u), v -= std::floor(v);
+    if (kind_ == ManifoldKind::plane) return grid_.find(P.head<2>());
+    // The point's (u, v) in the cover, tried at its translates: the torus from its tube
+    // angle and its angle round the axis, the cylinder from its angle and height.
+    double u, v;
+    if (kind_ == ManifoldKind::torus) {
+      u = std::atan2(P.z(), std::hypot(P.x(), P.y()) - 1.5) / (2 * M_PI);
+      v = std::atan2(P.y(), P.x()) / (2 * M_PI);
+      v -= std::floor(v);
+    } else {
+      u = std::atan2(P.z(), P.x()) / (2 * M_PI);
+      v = P.y() + 0.5;
+    }
+    u -= std::floor(u);
+    const int reach = kind_ == ManifoldKind::torus ? 2 : 0;
     std::pair<int, Eigen::Vector3d> best{-1, Eigen::Vector3d::Constant(std::nan(""))};
     for (int i = -2; i <= 2; ++i)
-      for (int j = -2; j <= 2; ++j) {
+      for (int j = -reach; j <= reach; ++j) {
         const auto hit = grid_.find({u + i, v + j});
         if (hit.first >= 0 && (best.first < 0 || hit.second.minCoeff() > best.second.minCoeff())) best = hit;
       }
@@ -83,7 +92,7 @@ class PlanarInverse : public InverseMap {
 
  private:
   TriangleGrid grid_;
-  bool torus_;
+  ManifoldKind kind_;
 };
 
 // The six cube faces' Gnomonic planes: a triangle is binned on every face whose open
@@ -148,7 +157,7 @@ class SphereInverse : public InverseMap {
 std::shared_ptr<const InverseMap> make_inverse_map(ManifoldKind kind,
                                                    std::vector<std::array<Eigen::Vector3d, 3>> corners) {
   if (kind == ManifoldKind::sphere) return std::make_shared<SphereInverse>(std::move(corners));
-  return std::make_shared<PlanarInverse>(corners, kind == ManifoldKind::torus);
+  return std::make_shared<PlanarInverse>(corners, kind);
 }
 
 }  // namespace manifold_uv

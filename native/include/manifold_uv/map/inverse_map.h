@@ -10,7 +10,7 @@
 namespace manifold_uv {
 
 /// corners: #T per triangle one connected copy of its corners: (u, v, 0) in the chart plane
-/// (plane), in the universal cover (torus), on the unit sphere (sphere). Cost O(#T) to build.
+/// (plane), in the universal cover (cylinder, torus), on the unit sphere (sphere). O(#T) to build.
 std::shared_ptr<const InverseMap> make_inverse_map(ManifoldKind kind,
                                                    std::vector<std::array<Eigen::Vector3d, 3>> corners);
 
