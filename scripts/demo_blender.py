@@ -1,5 +1,7 @@
 """Inside blender -b: enable the add-on, build example meshes, run Analyze Topology on them
-and print each object's report. Extra arguments after "--" are mesh files (OBJ, OFF, PLY)."""
+and print each object's report, then map each object onto its manifold (the native map, until
+the Parameterize operator lands) and print the map's verification and distortion. Extra
+arguments after "--" are mesh files (OBJ, OFF, PLY)."""
 import os
 import sys
 
@@ -10,7 +12,7 @@ sys.path.insert(0, os.path.join(REPO, "addon"))
 sys.path.insert(0, os.path.join(REPO, "tests"))
 
 import manifold_uv  # noqa: E402
-from manifold_uv import _native, mesh_io  # noqa: E402
+from manifold_uv import _native, core, mesh_io  # noqa: E402
 
 
 def examples():
@@ -52,6 +54,21 @@ def main():
               f"{entry.boundary_loops:>5} {entry.holes_capped:>6}")
     if "FINISHED" not in result:
         sys.exit(1)
+
+    print(f"\n{'object':28} {'comp':>4} {'manifold':9} {'charts':>6} {'bijective':>9} {'flipped':>7} "
+          f"{'area_rms':>8} {'conformal':>9} {'islands':>7} {'seconds':>7}")
+    failed = False
+    for obj in sorted(bpy.data.objects, key=lambda o: o.name):
+        V, loops, sizes = mesh_io.mesh_arrays(obj.data)
+        r = core.parameterize(V, (loops, sizes))
+        for i, c in enumerate(r.components):
+            d = c.distortion
+            print(f"{obj.name:28} {i:>4} {c.manifold:9} {c.charts:>6} {str(c.bijective):>9} "
+                  f"{c.flipped_faces:>7} {d.area_rms:>8.3f} {d.conformal_mean:>9.3f} "
+                  f"{r.atlas.islands:>7} {c.seconds:>7.3f}")
+            failed = failed or not c.bijective
+    if failed:
+        print("some map could not be verified bijective (genus >= 2 maps land with issue 5)")
 
 
 main()

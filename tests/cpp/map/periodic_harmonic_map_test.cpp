@@ -98,6 +98,23 @@ TEST(PeriodicHarmonicMap, SymmetricMeanValueWeightsOnAnIrregularTorus) {
   expect_bijective(mesh, w);
 }
 
+TEST(PeriodicHarmonicMap, LoopsKeepTheirHomologyClasses) {
+  // The image of loop k runs once round the flat torus along axis k (the axes exchanged when
+  // the map had to swap them to keep its orientation): the map preserves homology.
+  const PolygonMesh mesh = triangulated(testing::quad_grid(26, 11, true, true));
+  const Topology topo = analyze(mesh);
+  const HalfedgeMesh he(mesh, topo.flipped);
+  const HomologyBasis basis = homology_basis(he, mesh.positions);
+  const PeriodicMap map = periodic_harmonic_map(he, basis, symmetric_mean_value_weights(he, mesh.positions));
+  for (int k = 0; k < 2; ++k) {
+    Eigen::Vector2d period = Eigen::Vector2d::Zero();
+    for (int h : basis.loops[k]) period += map.position[he.head(h)] + map.shift[h].cast<double>() - map.position[he.tail(h)];
+    const int axis = map.swapped ? 1 - k : k;
+    EXPECT_NEAR(period[axis], 1, 1e-12);
+    EXPECT_NEAR(period[1 - axis], 0, 1e-12);
+  }
+}
+
 TEST(PeriodicHarmonicMap, RejectsOtherGenus) {
   const PolygonMesh mesh = triangulated(testing::holed_slab(2));
   const Topology topo = analyze(mesh);
