@@ -93,11 +93,11 @@ SCENES = [
     ("plane", "plane", None, plane, (100, 100), [((0, 0, 1), (0, 1, 0))], "FLAT"),
     ("cylinder", "cylinder", None, cylinder, (360, 60),
      [((1, 0.75, 0), (0, 1, 0)), ((-1, 0.75, 0), (0, 1, 0))], "STUDIO"),
-    ("sphere", "sphere", None, sphere, (360, 180),
+    ("sphere", "sphere", None, sphere, (720, 360),
      [((1, 1, 1), (0, 0, 1)), ((-1, -1, -1), (0, 0, 1))], "STUDIO"),
     ("torus", "torus", None, torus, (240, 240),
      [((0.35, -1, 1.1), (0, 0, 1)), ((-0.35, 1, -1.1), (0, 0, 1))], "STUDIO"),
-    ("n_torus2", "n_torus", 2, n_torus_polygon(2), (480, 160), [((0, 0, 1), (0, 1, 0))], "FLAT"),
+    ("n_torus2", "n_torus", 2, n_torus_polygon(2), (1440, 240), [((0, 0, 1), (0, 1, 0))], "FLAT"),
 ]
 
 
@@ -173,6 +173,7 @@ def setup_scene():
             setattr(scene.render, key, False)
     scene.display.render_aa = "16"
     scene.display.shading.color_type = "VERTEX"
+    scene.display.shading.studio_light = "paint.sl"  # the brightest of the shipped studio lights
     scene.display.shading.show_object_outline = True
     scene.display.shading.object_outline_color = (0.1, 0.1, 0.1)
     scene.view_settings.view_transform = "Standard"

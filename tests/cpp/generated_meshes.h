@@ -5,6 +5,7 @@
 #include <utility>
 
 #include "manifold_uv/mesh/polygon_mesh.h"
+#include "manifold_uv/mesh/triangulation.h"
 
 namespace manifold_uv::testing {
 
@@ -98,6 +99,15 @@ inline PolygonMesh holed_slab(int n) {
           m.add_face({id(a[s][2], a[s][3], 1), id(a[s][0], a[s][1], 1), id(a[s][0], a[s][1], 0), id(a[s][2], a[s][3], 0)});
     }
   return m;
+}
+
+/// The same mesh with every polygon split into triangles.
+inline PolygonMesh triangulated(const PolygonMesh& m) {
+  const Triangulation t = triangulate(m);
+  PolygonMesh out;
+  out.positions = m.positions;
+  for (const auto& tri : t.triangles) out.add_face({tri[0], tri[1], tri[2]});
+  return out;
 }
 
 }  // namespace manifold_uv::testing

@@ -1,12 +1,13 @@
 #include "manifold_uv/map/convex_sphere_map.h"
 
 #include <Eigen/Geometry>
-#include <Eigen/SparseCholesky>
 #include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
+
+#include "manifold_uv/map/centroid_system.h"
 
 namespace manifold_uv {
 namespace {
@@ -48,8 +49,7 @@ int central_face(const HalfedgeMesh& m) {
 
 }  // namespace
 
-SphereMapResult convex_sphere_map(const HalfedgeMesh& m, const std::vector<Eigen::Vector3d>& positions,
-                                  const std::vector<double>& weights, int outer_face) {
+SphereMapResult convex_sphere_map(const HalfedgeMesh& m, const std::vector<double>& weights, int outer_face) {
   const int nv = m.vertex_count(), nf = m.face_count(), nh = m.halfedge_count();
   for (int h = 0; h < nh; ++h)
     if (!(weights[h] > 0) || weights[h] != weights[m.twin(h)])
@@ -66,39 +66,15 @@ SphereMapResult convex_sphere_map(const HalfedgeMesh& m, const std::vector<Eigen
     int h = m.face_halfedge(outer_face);
     for (int k = 0; k < 3; ++k, h = m.next(h)) corner[k] = m.tail(h);
   }
-  std::vector<Eigen::Vector2d> p(nv, Eigen::Vector2d::Zero());
-  std::vector<int> unknown(nv, -1);
-  for (int k = 0; k < 3; ++k) p[corner[k]] = {std::cos(-2 * M_PI * k / 3), std::sin(-2 * M_PI * k / 3)};
-  int n = 0;
-  for (int v = 0; v < nv; ++v)
-    if (m.vertex_halfedge(v) >= 0 && v != corner[0] && v != corner[1] && v != corner[2]) unknown[v] = n++;
-  std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
-  for (int v = 0; v < nv; ++v) {
-    if (unknown[v] < 0) continue;
-    double total = 0;
-    const int h0 = m.vertex_halfedge(v);
-    int h = h0;
-    do {
-      const int w = m.head(h);
-      total += weights[h];
-      if (unknown[w] >= 0)
-        triplets.emplace_back(unknown[v], unknown[w], -weights[h]);
-      else
-        rhs.row(unknown[v]) += weights[h] * p[w].transpose();
-      h = m.rotate(h);
-    } while (h != h0);
-    triplets.emplace_back(unknown[v], unknown[v], total);
+  Eigen::MatrixX2d x = Eigen::MatrixX2d::Zero(nv, 2);
+  std::vector<char> free(nv, 1);
+  for (int k = 0; k < 3; ++k) {
+    x.row(corner[k]) << std::cos(-2 * M_PI * k / 3), std::sin(-2 * M_PI * k / 3);
+    free[corner[k]] = 0;
   }
-  if (n > 0) {
-    Eigen::SparseMatrix<double> A(n, n);
-    A.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(A);
-    if (solver.info() != Eigen::Success) throw std::runtime_error("convex_sphere_map: factorisation failed");
-    const Eigen::MatrixX2d x = solver.solve(rhs);
-    for (int v = 0; v < nv; ++v)
-      if (unknown[v] >= 0) p[v] = x.row(unknown[v]).transpose();
-  }
+  solve_centroid_system(m, weights, free, nullptr, true, x);
+  std::vector<Eigen::Vector2d> p(nv);
+  for (int v = 0; v < nv; ++v) p[v] = x.row(v).transpose();
 
   // Maxwell–Cremona: one affine height function per face, the gradient jumping by
   // ω_ij · perp(p_j - p_i) across edge ij, consistent around every interior vertex because

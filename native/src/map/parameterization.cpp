@@ -233,7 +233,7 @@ Built build_sphere(const LocalSurface& s, const Atlas& atlas) {
   Built b;
   const Topology t = analyze(s.mesh);
   const HalfedgeMesh he(s.mesh, t.flipped);
-  const SphereMapResult map = convex_sphere_map(he, s.mesh.positions, symmetric_mean_value_weights(he, s.mesh.positions));
+  const SphereMapResult map = convex_sphere_map(he, symmetric_mean_value_weights(he, s.mesh.positions));
   b.images.vertex = map.position;
   double solid = 0;
   for (int f = 0; f < s.mesh.face_count(); ++f) {

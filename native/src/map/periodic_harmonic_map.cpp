@@ -1,10 +1,9 @@
 #include "manifold_uv/map/periodic_harmonic_map.h"
 
-#include <Eigen/Sparse>
-#include <Eigen/SparseLU>
 #include <cmath>
 
 #include "manifold_uv/error.h"
+#include "manifold_uv/map/centroid_system.h"
 
 namespace manifold_uv {
 
@@ -22,35 +21,14 @@ PeriodicMap periodic_harmonic_map(const HalfedgeMesh& m, const HomologyBasis& ba
   map.shift.resize(nh);
   for (int h = 0; h < nh; ++h) map.shift[h] = {basis.cocycles[0][h], basis.cocycles[1][h]};
 
-  // Row i: Σ_h w_h (x_head + k_h - x_i) = 0 for h leaving i; the base vertex is pinned at 0
-  // (the map is defined up to a translation).
-  std::vector<Eigen::Triplet<double>> triplets;
-  triplets.reserve(nh + nv);
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(nv, 2);
-  for (int v = 0; v < nv; ++v) {
-    const int h0 = m.vertex_halfedge(v);
-    if (v == basis.base_vertex || h0 < 0) {
-      triplets.emplace_back(v, v, 1.0);
-      continue;
-    }
-    double total = 0;
-    int h = h0;
-    do {
-      const double w = weights[h];
-      total += w;
-      triplets.emplace_back(v, m.head(h), -w);
-      rhs.row(v) += w * map.shift[h].cast<double>().transpose();
-      h = m.rotate(h);
-    } while (h != h0);
-    triplets.emplace_back(v, v, total);
-  }
-  Eigen::SparseMatrix<double> A(nv, nv);
-  A.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-  lu.analyzePattern(A);
-  lu.factorize(A);
-  if (lu.info() != Eigen::Success) throw std::runtime_error("periodic harmonic map: factorisation failed");
-  const Eigen::MatrixX2d x = lu.solve(rhs);
+  // The base vertex is pinned at 0 (the map is defined up to a translation); with symmetric
+  // weights its own equation then holds too.
+  std::vector<char> free(nv, 1);
+  free[basis.base_vertex] = 0;
+  std::vector<Eigen::Vector2d> offsets(nh);
+  for (int h = 0; h < nh; ++h) offsets[h] = map.shift[h].cast<double>();
+  Eigen::MatrixX2d x = Eigen::MatrixX2d::Zero(nv, 2);
+  solve_centroid_system(m, weights, free, &offsets, true, x);
 
   // The degree of the map is the sign of the total signed area in the cover; flip it by
   // exchanging the loops' roles.

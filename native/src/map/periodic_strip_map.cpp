@@ -1,12 +1,11 @@
 #include "manifold_uv/map/periodic_strip_map.h"
 
-#include <Eigen/Sparse>
-#include <Eigen/SparseLU>
 #include <cmath>
 #include <limits>
 #include <queue>
 
 #include "manifold_uv/error.h"
+#include "manifold_uv/map/centroid_system.h"
 
 namespace manifold_uv {
 namespace {
@@ -115,37 +114,11 @@ PeriodicMap periodic_strip_map(const HalfedgeMesh& m, const std::vector<Eigen::V
     }
   }
 
-  std::vector<int> unknown(nv, -1);
-  int n = 0;
-  for (int v = 0; v < nv; ++v)
-    if (rim[v] < 0 && m.vertex_halfedge(v) >= 0) unknown[v] = n++;
-  std::vector<Eigen::Triplet<double>> triplets;
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
-  for (int v = 0; v < nv; ++v) {
-    if (unknown[v] < 0) continue;
-    double total = 0;
-    const int h0 = m.vertex_halfedge(v);
-    int h = h0;
-    do {
-      const double w = weights[h];
-      total += w;
-      rhs(unknown[v], 0) += w * theta[h];
-      if (unknown[m.head(h)] >= 0) triplets.emplace_back(unknown[v], unknown[m.head(h)], -w);
-      else rhs.row(unknown[v]) += w * x.row(m.head(h));
-      h = m.rotate(h);
-    } while (h != h0);
-    triplets.emplace_back(unknown[v], unknown[v], total);
-  }
-  if (n > 0) {
-    Eigen::SparseMatrix<double> A(n, n);
-    A.setFromTriplets(triplets.begin(), triplets.end());
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    lu.compute(A);
-    if (lu.info() != Eigen::Success) throw std::runtime_error("periodic_strip_map: factorisation failed");
-    const Eigen::MatrixX2d y = lu.solve(rhs);
-    for (int v = 0; v < nv; ++v)
-      if (unknown[v] >= 0) x.row(v) = y.row(unknown[v]);
-  }
+  std::vector<char> free(nv);
+  std::vector<Eigen::Vector2d> offsets(nh);
+  for (int v = 0; v < nv; ++v) free[v] = rim[v] < 0;
+  for (int h = 0; h < nh; ++h) offsets[h] = {theta[h], 0};
+  solve_centroid_system(m, weights, free, &offsets, false, x);
 
   PeriodicMap map;
   map.position.resize(nv);

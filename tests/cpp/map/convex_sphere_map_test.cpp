@@ -25,7 +25,7 @@ void expect_bijective(const PolygonMesh& input) {
   for (const auto& tri : t.triangles) mesh.add_face({tri[0], tri[1], tri[2]});
   const Topology topo = analyze(mesh);
   const HalfedgeMesh he(mesh, topo.flipped);
-  const SphereMapResult map = convex_sphere_map(he, mesh.positions, symmetric_mean_value_weights(he, mesh.positions));
+  const SphereMapResult map = convex_sphere_map(he, symmetric_mean_value_weights(he, mesh.positions));
   double total = 0, smallest = 1;
   for (int f = 0; f < he.face_count(); ++f) {
     const int h = he.face_halfedge(f);

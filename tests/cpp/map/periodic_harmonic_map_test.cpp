@@ -18,13 +18,7 @@ double signed_area(const std::array<Eigen::Vector2d, 3>& t) {
   return 0.5 * (a.x() * b.y() - a.y() * b.x());
 }
 
-PolygonMesh triangulated(const PolygonMesh& m) {
-  const Triangulation t = triangulate(m);
-  PolygonMesh out;
-  out.positions = m.positions;
-  for (const auto& tri : t.triangles) out.add_face({tri[0], tri[1], tri[2]});
-  return out;
-}
+using testing::triangulated;
 
 // GGT's theorem: positive weights give a bijection onto the flat torus: every face positive
 // in the cover, and the areas add up to the fundamental domain's, 1.

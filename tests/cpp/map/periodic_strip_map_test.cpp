@@ -13,13 +13,7 @@
 namespace manifold_uv {
 namespace {
 
-PolygonMesh triangulated(const PolygonMesh& m) {
-  const Triangulation t = triangulate(m);
-  PolygonMesh out;
-  out.positions = m.positions;
-  for (const auto& tri : t.triangles) out.add_face({tri[0], tri[1], tri[2]});
-  return out;
-}
+using testing::triangulated;
 
 // Every face positive in the cover of the flat cylinder, areas adding up to 1, rims on t = 0
 // and t = 1.

@@ -22,9 +22,10 @@ struct SphereMapResult {
 };
 
 /// Map of a closed genus-0 triangle mesh onto the unit sphere. weights: #H, positive and
-/// symmetric (see symmetric_weights.h). outer_face < 0 picks the face of largest area in
-/// `positions`. Cost: one sparse Cholesky factorisation and two solves.
-SphereMapResult convex_sphere_map(const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>& positions,
-                                  const std::vector<double>& weights, int outer_face = -1);
+/// symmetric (see symmetric_weights.h). outer_face < 0 picks a face central in the dual
+/// graph, which keeps the embedding's squeeze shallow. Cost: one sparse Cholesky
+/// factorisation and two solves.
+SphereMapResult convex_sphere_map(const HalfedgeMesh& mesh, const std::vector<double>& weights,
+                                  int outer_face = -1);
 
 }  // namespace manifold_uv
