@@ -71,3 +71,10 @@ def test_unreadable_and_bad_arguments_exit_2(cli, tmp_path):
     assert p.returncode == 2 and p.stderr.startswith("error:")
     p = run(cli, "frobnicate")
     assert p.returncode == 2 and p.stderr.startswith("error:")
+
+
+def test_point_cloud_is_refused_naming_it(cli):
+    import cgal_data
+    p = run(cli, "analyze", cgal_data.mesh_path("b9.ply"), "--json")
+    assert p.returncode == 2
+    assert "no faces, only 22300 vertices (a point cloud?)" in p.stderr

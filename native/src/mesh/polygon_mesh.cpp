@@ -40,7 +40,10 @@ PolygonMesh PolygonMesh::from_loops(std::vector<Eigen::Vector3d> positions,
 void validate(const PolygonMesh& mesh) {
   const int nv = mesh.vertex_count();
   const int nf = mesh.face_count();
-  if (nf <= 0) throw InputError("the mesh is empty: it has no faces");
+  if (nf <= 0)
+    throw InputError(nv > 0 ? "the mesh is empty: it has no faces, only " + std::to_string(nv) +
+                                  " vertices (a point cloud?)"
+                            : std::string("the mesh is empty: it has no faces"));
 
   std::vector<long long> small, out_of_range, repeated, not_finite;
   for (int f = 0; f < nf; ++f) {
