@@ -92,21 +92,23 @@ DiskMesh make_disk(const std::vector<Eigen::Vector3d>& positions,
       throw InputError("triangle " + std::to_string(t) + " repeats a vertex (" +
                        std::to_string(tri[0]) + ", " + std::to_string(tri[1]) + ", " +
                        std::to_string(tri[2]) + ")");
-    std::array<int, 3> loc;
-    for (int k = 0; k < 3; ++k) {
-      int& l = local[tri[k]];
-      if (l < 0) {
-        l = disk.vertex_count();
-        disk.positions.push_back(positions[tri[k]]);
-        disk.vertex_input.push_back(tri[k]);
-        disk.vertex_parents.push_back({-1, -1});
-      }
-      loc[k] = l;
+    for (int v : tri) {
+      if (!positions[v].allFinite())
+        throw InputError("vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
+      local[v] = 0;
     }
-    if (!positions[tri[0]].allFinite() || !positions[tri[1]].allFinite() ||
-        !positions[tri[2]].allFinite())
-      throw InputError("triangle " + std::to_string(t) + " has a vertex with a NaN or infinite coordinate");
-    disk.triangles.push_back(loc);
+  }
+  // Local numbers follow the input numbers, so an all-referenced input keeps its numbering.
+  for (int v = 0; v < n_input; ++v) {
+    if (local[v] < 0) continue;
+    local[v] = disk.vertex_count();
+    disk.positions.push_back(positions[v]);
+    disk.vertex_input.push_back(v);
+    disk.vertex_parents.push_back({-1, -1});
+  }
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const auto& tri = triangles[t];
+    disk.triangles.push_back({local[tri[0]], local[tri[1]], local[tri[2]]});
     disk.triangle_input.push_back(static_cast<int>(t));
     disk.triangle_bary.push_back({Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
                                   Eigen::Vector3d::UnitZ()});

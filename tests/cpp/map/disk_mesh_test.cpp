@@ -33,7 +33,7 @@ TEST(DiskMesh, GridHasOneLoopRunningWithTheTriangles) {
 }
 
 TEST(DiskMesh, StarsListTheTrianglesAroundEachVertexInOrder) {
-  const DiskMesh disk = testing::grid_disk(5, 0.3, 0.4);
+  const DiskMesh disk = testing::grid_disk(5, 0.2, 0.4);
   const VertexStars stars = vertex_stars(disk);
   std::vector<int> triangles_at(disk.vertex_count(), 0);
   for (const auto& t : disk.triangles)

@@ -113,7 +113,8 @@ inline DiskMesh disk_of(const PolygonMesh& mesh) {
 
 /// An n by n grid of the unit square, each cell cut along alternating diagonals, with
 /// the interior vertices moved by up to `jitter` cells at random and lifted to the height
-/// z = bump * sin(πx) sin(πy) (0 keeps it planar).
+/// z = bump * sin(πx) sin(πy) (0 keeps it planar). A jitter below 1/4 keeps every triangle
+/// counter-clockwise in the xy plane.
 inline DiskMesh grid_disk(int n, double jitter, double bump = 0, unsigned seed = 1) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> uniform(-1, 1);

@@ -38,7 +38,7 @@ struct DiskMesh {
 };
 
 /// Builds a disk from triangles over input vertex indices. positions is indexed by input
-/// vertex; only referenced vertices are kept, numbered in order of first reference. Throws
+/// vertex; only referenced vertices are kept, numbered in the order of their input indices. Throws
 /// InputError unless the triangles form one oriented manifold disk: indices in range and
 /// distinct within a triangle, no directed edge used twice (faces wound inconsistently or a
 /// non-manifold edge), every vertex's triangles one fan, exactly one boundary loop, Euler
