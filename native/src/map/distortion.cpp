@@ -39,10 +39,12 @@ TriangleDistortion triangle_distortion(const std::array<Eigen::Vector3d, 3>& mes
   if (out.mesh_area == 0) return out;
   // J maps the mesh triangle's frame to the image's: J x = q.
   const Eigen::Matrix2d j = q * x.inverse();
-  // Singular values of a 2 by 2 matrix in closed form (stable for tiny σ2 through |det|).
-  const double frob2 = j.squaredNorm(), det = std::abs(j.determinant());
-  const double disc = std::sqrt(std::max(0.0, frob2 * frob2 / 4 - det * det));
-  out.sigma1 = std::sqrt(frob2 / 2 + disc);
+  // Singular values of a 2 by 2 matrix without cancellation: σ1 = Q + R from its conformal
+  // and anti-conformal parts, σ2 = |det| / σ1.
+  const double e = (j(0, 0) + j(1, 1)) / 2, f = (j(0, 0) - j(1, 1)) / 2;
+  const double g = (j(1, 0) + j(0, 1)) / 2, h = (j(1, 0) - j(0, 1)) / 2;
+  const double det = std::abs(j.determinant());
+  out.sigma1 = std::hypot(e, h) + std::hypot(f, g);
   out.sigma2 = out.sigma1 > 0 ? det / out.sigma1 : 0.0;
   return out;
 }
