@@ -106,6 +106,9 @@ DiskMesh make_disk(const std::vector<Eigen::Vector3d>& positions,
     disk.vertex_input.push_back(v);
     disk.vertex_parents.push_back({-1, -1});
   }
+  disk.triangles.reserve(triangles.size());
+  disk.triangle_input.reserve(triangles.size());
+  disk.triangle_bary.reserve(triangles.size());
   for (std::size_t t = 0; t < triangles.size(); ++t) {
     const auto& tri = triangles[t];
     disk.triangles.push_back({local[tri[0]], local[tri[1]], local[tri[2]]});

@@ -36,7 +36,10 @@ DiskMesh split_edges(const DiskMesh& disk, std::vector<std::array<int, 2>> edges
     return first_new + static_cast<int>(it - edges.begin());
   };
 
-  out.triangles.reserve(disk.triangles.size() + 2 * edges.size());
+  const std::size_t capacity = disk.triangles.size() + 3 * edges.size();
+  out.triangles.reserve(capacity);
+  out.triangle_input.reserve(capacity);
+  out.triangle_bary.reserve(capacity);
   for (int t = 0; t < disk.triangle_count(); ++t) {
     const auto& tri = disk.triangles[t];
     const auto& bary = disk.triangle_bary[t];
