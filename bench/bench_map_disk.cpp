@@ -1,6 +1,6 @@
 // The mesh -> plane map of a generated 400k-triangle disk (a subdivided grid with a perturbed,
-// lifted interior, and an ear): prints seconds per stage, the three sparse solvers side by side, and
-// the peak resident memory. Usage: bench_map_disk [cells per side, default 448].
+// lifted interior, and an ear): prints seconds per stage, the three sparse solvers side by side,
+// and the peak resident memory. Usage: bench_map_disk [cells per side, default 448].
 #include <sys/resource.h>
 
 #include <chrono>
@@ -17,7 +17,6 @@
 #include "manifold_uv/map/validity.h"
 
 using namespace manifold_uv;
-
 
 static double cpu_seconds() {
   rusage usage{};
@@ -75,16 +74,19 @@ int main(int argc, char** argv) {
 
   Stopwatch t0;
   const DiskMesh disk = make_disk(positions, triangles);
-  std::printf("disk mesh (validation, loop)   %.3f s (CPU %.3f s), %zu boundary vertices\n", t0.wall_seconds(), t0.cpu_seconds_(),
-              disk.boundary.size());
+  std::printf("disk mesh (validation, loop)   %.3f s (CPU %.3f s), %zu boundary vertices\n",
+              t0.wall_seconds(), t0.cpu_seconds_(), disk.boundary.size());
 
   t0 = Stopwatch();
   const VertexStars stars = vertex_stars(disk);
   const double t_stars = t0.cpu_seconds_();
   t0 = Stopwatch();
   const FloaterWeights weights = floater_weights(disk, stars);
-  std::printf("stars CPU %.3f s, Floater weights %.3f s (CPU %.3f s) (fallbacks: %d mean-value, %d uniform)\n",
-              t_stars, t0.wall_seconds(), t0.cpu_seconds_(), weights.mean_value_fallbacks, weights.uniform_fallbacks);
+  std::printf(
+      "stars CPU %.3f s, Floater weights %.3f s (CPU %.3f s) (fallbacks: %d mean-value, %d "
+      "uniform)\n",
+      t_stars, t0.wall_seconds(), t0.cpu_seconds_(), weights.mean_value_fallbacks,
+      weights.uniform_fallbacks);
 
   const int nb = static_cast<int>(disk.boundary.size());
   t0 = Stopwatch();
@@ -94,14 +96,15 @@ int main(int argc, char** argv) {
 
   t0 = Stopwatch();
   PlaneMap map = build_plane_map(disk);
-  std::printf("plane builder, all stages     %.3f s (CPU %.3f s) (%d dividing edges split)\n", t0.wall_seconds(), t0.cpu_seconds_(),
-              map.dividing_edges);
+  std::printf("plane builder, all stages     %.3f s (CPU %.3f s) (%d dividing edges split)\n",
+              t0.wall_seconds(), t0.cpu_seconds_(), map.dividing_edges);
 
   Eigen::MatrixX2d boundary_uv(map.disk.boundary.size(), 2);
   for (std::size_t i = 0; i < map.disk.boundary.size(); ++i)
     boundary_uv.row(i) = map.uv.row(map.disk.boundary[i]);
   const char* names[] = {"UMFPACK LU", "Eigen SparseLU", "BiCGSTAB + ILUT"};
-  for (LinearSolver solver : {LinearSolver::umfpack, LinearSolver::sparse_lu, LinearSolver::bicgstab}) {
+  for (LinearSolver solver :
+       {LinearSolver::umfpack, LinearSolver::sparse_lu, LinearSolver::bicgstab}) {
     t0 = Stopwatch();
     const Eigen::MatrixX2d uv = project(map.disk, map.weights, boundary_uv, solver);
     std::printf("solve, %-16s      %.3f s (CPU %.3f s), largest difference to UMFPACK's %.2e\n",
@@ -111,26 +114,31 @@ int main(int argc, char** argv) {
 
   t0 = Stopwatch();
   const PlanarValidity validity = check_unit_square_map(map.disk, map.uv);
-  std::printf("validity                      %.3f s (CPU %.3f s): bijective %d, flipped %d, area error %.2e, "
-              "smallest area %.2e\n",
-              t0.wall_seconds(), t0.cpu_seconds_(), validity.bijective, validity.flipped_faces, validity.area_error,
-              validity.smallest_area);
+  std::printf(
+      "validity                      %.3f s (CPU %.3f s): bijective %d, flipped %d, area error "
+      "%.2e, "
+      "smallest area %.2e\n",
+      t0.wall_seconds(), t0.cpu_seconds_(), validity.bijective, validity.flipped_faces,
+      validity.area_error, validity.smallest_area);
   t0 = Stopwatch();
   const Distortion d = plane_distortion(map.disk, map.uv);
-  std::printf("distortion                    %.3f s (CPU %.3f s): area_rms %.4f, area_max %.3f, conformal "
-              "mean %.4f max %.3f, stretch L2 %.4f Linf %.3f\n",
-              t0.wall_seconds(), t0.cpu_seconds_(), d.area_rms, d.area_max, d.conformal_mean, d.conformal_max,
-              d.stretch_l2, d.stretch_linf);
+  std::printf(
+      "distortion                    %.3f s (CPU %.3f s): area_rms %.4f, area_max %.3f, conformal "
+      "mean %.4f max %.3f, stretch L2 %.4f Linf %.3f\n",
+      t0.wall_seconds(), t0.cpu_seconds_(), d.area_rms, d.area_max, d.conformal_mean,
+      d.conformal_max, d.stretch_l2, d.stretch_linf);
 
   t0 = Stopwatch();
   Ellipse region;
   region.radii = {0.3, 0.2};
   const int solved = reproject(map.disk, map.weights, region, map.uv);
-  std::printf("re-projection                 %.3f s (CPU %.3f s) (%d vertices)\n", t0.wall_seconds(), t0.cpu_seconds_(), solved);
+  std::printf("re-projection                 %.3f s (CPU %.3f s) (%d vertices)\n",
+              t0.wall_seconds(), t0.cpu_seconds_(), solved);
   t0 = Stopwatch();
   const RelaxStats relaxed = relax(map.disk, vertex_stars(map.disk), map.weights, 5, map.uv);
-  std::printf("relax, 5 sweeps               %.3f s (CPU %.3f s) (%d moves, %d shortened, %d refused)\n",
-              t0.wall_seconds(), t0.cpu_seconds_(), relaxed.moves, relaxed.shortened, relaxed.refused);
+  std::printf(
+      "relax, 5 sweeps               %.3f s (CPU %.3f s) (%d moves, %d shortened, %d refused)\n",
+      t0.wall_seconds(), t0.cpu_seconds_(), relaxed.moves, relaxed.shortened, relaxed.refused);
   std::printf("peak resident memory          %.0f MiB\n", peak_mib());
   return validity.bijective ? 0 : 1;
 }

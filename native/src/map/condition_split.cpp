@@ -11,7 +11,8 @@ namespace {
 
 // Sides of the polygon each boundary vertex lies on: {s, s} inside side s, {s - 1, s} at
 // corner s; {-1, -1} off the boundary.
-std::vector<std::array<int, 2>> vertex_sides(const DiskMesh& disk, const std::vector<int>& corners) {
+std::vector<std::array<int, 2>> vertex_sides(const DiskMesh& disk,
+                                             const std::vector<int>& corners) {
   const int nb = static_cast<int>(disk.boundary.size()), k = static_cast<int>(corners.size());
   if (k < 3)
     throw InputError("a convex polygon needs at least 3 corners, got " + std::to_string(k));
@@ -21,8 +22,8 @@ std::vector<std::array<int, 2>> vertex_sides(const DiskMesh& disk, const std::ve
                        std::to_string(corners[i]) + ", expected 0 to " + std::to_string(nb - 1));
     if (i > 0 && corners[i] <= corners[i - 1])
       throw InputError("polygon corners must be ascending loop positions, corner " +
-                       std::to_string(i) + " is at " + std::to_string(corners[i]) +
-                       " after " + std::to_string(corners[i - 1]));
+                       std::to_string(i) + " is at " + std::to_string(corners[i]) + " after " +
+                       std::to_string(corners[i - 1]));
   }
   std::vector<std::array<int, 2>> sides(disk.vertex_count(), {-1, -1});
   // Positions before corners[0] belong to the last side, which wraps round.

@@ -41,7 +41,8 @@ VertexStars vertex_stars(const DiskMesh& disk) {
     auto first = wedge.begin() + count[v], last = wedge.begin() + count[v + 1];
     std::sort(first, last);
     const int d = static_cast<int>(last - first);
-    if (d == 0) throw InputError("vertex " + std::to_string(disk.vertex_input[v]) + " is in no triangle");
+    if (d == 0)
+      throw InputError("vertex " + std::to_string(disk.vertex_input[v]) + " is in no triangle");
     seconds.clear();
     for (auto it = first; it != last; ++it) seconds.push_back(it->second);
     std::sort(seconds.begin(), seconds.end());
@@ -113,8 +114,8 @@ DiskMesh make_disk(const std::vector<Eigen::Vector3d>& positions,
     const auto& tri = triangles[t];
     disk.triangles.push_back({local[tri[0]], local[tri[1]], local[tri[2]]});
     disk.triangle_input.push_back(static_cast<int>(t));
-    disk.triangle_bary.push_back({Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                                  Eigen::Vector3d::UnitZ()});
+    disk.triangle_bary.push_back(
+        {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()});
   }
 
   // Directed edges, sorted, so that twins and repeats are found without hashing.
@@ -141,7 +142,8 @@ DiskMesh make_disk(const std::vector<Eigen::Vector3d>& positions,
   }
   vertex_stars(disk);  // throws for a vertex whose triangles are not one fan
 
-  if (boundary_edges == 0) throw InputError("the surface is closed, expected a disk with one boundary loop");
+  if (boundary_edges == 0)
+    throw InputError("the surface is closed, expected a disk with one boundary loop");
   const int first = static_cast<int>(
       std::find_if(boundary_next.begin(), boundary_next.end(), [](int b) { return b >= 0; }) -
       boundary_next.begin());

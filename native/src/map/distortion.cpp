@@ -103,7 +103,8 @@ Distortion plane_distortion(const DiskMesh& disk, const Eigen::MatrixX2d& uv) {
   if (uv.rows() != disk.vertex_count())
     throw InputError("uv has " + std::to_string(uv.rows()) + " rows, expected one per vertex (" +
                      std::to_string(disk.vertex_count()) + ")");
-  std::vector<std::array<Eigen::Vector3d, 3>> mesh(disk.triangle_count()), image(disk.triangle_count());
+  std::vector<std::array<Eigen::Vector3d, 3>> mesh(disk.triangle_count()),
+      image(disk.triangle_count());
   Eigen::AlignedBox3d box;
   for (const auto& p : disk.positions) box.extend(p);
   for (int t = 0; t < disk.triangle_count(); ++t)

@@ -18,7 +18,9 @@ double angle_between(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
+double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return a.x() * b.y() - a.y() * b.x();
+}
 
 bool acceptable(const std::vector<double>& w) {
   double sum = 0;
@@ -46,7 +48,8 @@ bool shape_preserving(const std::vector<Eigen::Vector3d>& arm, const std::vector
   for (int j = 0; j < d; ++j) phi[j + 1] = phi[j] + angle[j] * (2 * M_PI / total);
   phi[d] = 2 * M_PI;
   std::vector<Eigen::Vector2d> q(d);
-  for (int j = 0; j < d; ++j) q[j] = radius[j] * Eigen::Vector2d(std::cos(phi[j]), std::sin(phi[j]));
+  for (int j = 0; j < d; ++j)
+    q[j] = radius[j] * Eigen::Vector2d(std::cos(phi[j]), std::sin(phi[j]));
 
   w.assign(d, 0.0);
   for (int j = 0; j < d; ++j) {
@@ -83,7 +86,9 @@ bool mean_value(const std::vector<double>& radius, const std::vector<double>& an
 
 }  // namespace
 
-FloaterWeights floater_weights(const DiskMesh& disk) { return floater_weights(disk, vertex_stars(disk)); }
+FloaterWeights floater_weights(const DiskMesh& disk) {
+  return floater_weights(disk, vertex_stars(disk));
+}
 
 FloaterWeights floater_weights(const DiskMesh& disk, const VertexStars& stars) {
   const int nv = disk.vertex_count();

@@ -13,10 +13,14 @@ namespace {
 // (0,0): side 0 along v = 0, side 1 along u = 1, ...
 Eigen::Vector2d square_point(int side, double f) {
   switch (side) {
-    case 0: return {f, 0};
-    case 1: return {1, f};
-    case 2: return {1 - f, 1};
-    default: return {0, 1 - f};
+    case 0:
+      return {f, 0};
+    case 1:
+      return {1, f};
+    case 2:
+      return {1 - f, 1};
+    default:
+      return {0, 1 - f};
   }
 }
 
@@ -43,7 +47,8 @@ PlaneMap build_plane_map(const DiskMesh& input, LinearSolver solver) {
   const int nb = static_cast<int>(b.size());
   std::vector<double> length(nb);
   double total = 0;
-  for (int i = 0; i < nb; ++i) total += length[i] = (out.disk.positions[b[(i + 1) % nb]] - out.disk.positions[b[i]]).norm();
+  for (int i = 0; i < nb; ++i)
+    total += length[i] = (out.disk.positions[b[(i + 1) % nb]] - out.disk.positions[b[i]]).norm();
   const double floor = 1e-6 * (total > 0 ? total / nb : 1.0);
   std::vector<double> arc(nb + 1, 0.0);
   for (int i = 0; i < nb; ++i) arc[i + 1] = arc[i] + std::max(length[i], floor);
@@ -51,7 +56,8 @@ PlaneMap build_plane_map(const DiskMesh& input, LinearSolver solver) {
   out.corners[0] = 0;
   for (int k = 1; k < 4; ++k) {
     const double target = arc[nb] * k / 4;
-    int best = static_cast<int>(std::lower_bound(arc.begin(), arc.begin() + nb, target) - arc.begin());
+    int best =
+        static_cast<int>(std::lower_bound(arc.begin(), arc.begin() + nb, target) - arc.begin());
     if (best > 0 && target - arc[best - 1] <= arc[best] - target) --best;
     out.corners[k] = std::clamp(best, out.corners[k - 1] + 1, nb - (4 - k));
   }
@@ -60,7 +66,8 @@ PlaneMap build_plane_map(const DiskMesh& input, LinearSolver solver) {
   for (int s = 0; s < 4; ++s) {
     const int from = out.corners[s], to = s < 3 ? out.corners[s + 1] : nb;
     const double a = arc[from], span = arc[to] - a;
-    for (int i = from; i < to; ++i) boundary_uv.row(i) = square_point(s, (arc[i] - a) / span).transpose();
+    for (int i = from; i < to; ++i)
+      boundary_uv.row(i) = square_point(s, (arc[i] - a) / span).transpose();
   }
 
   ConditionSplit split =

@@ -17,9 +17,11 @@ template <typename Solver>
 Eigen::MatrixX2d factor_and_solve(Solver& solver, const Eigen::SparseMatrix<double>& a,
                                   const Eigen::MatrixX2d& rhs) {
   solver.compute(a);
-  if (solver.info() != Eigen::Success) throw std::runtime_error("the Floater matrix could not be factored");
+  if (solver.info() != Eigen::Success)
+    throw std::runtime_error("the Floater matrix could not be factored");
   Eigen::MatrixX2d x = solver.solve(rhs);
-  if (solver.info() != Eigen::Success) throw std::runtime_error("the Floater system could not be solved");
+  if (solver.info() != Eigen::Success)
+    throw std::runtime_error("the Floater system could not be solved");
   return x;
 }
 
@@ -97,7 +99,8 @@ int reproject(const DiskMesh& disk, const FloaterWeights& weights, const Ellipse
               Eigen::MatrixX2d& uv, LinearSolver solver) {
   if (!(region.radii.x() > 0 && region.radii.y() > 0 && region.radii.allFinite() &&
         region.centre.allFinite() && std::isfinite(region.angle)))
-    throw InputError("the re-projection ellipse needs a finite centre and angle and positive, finite radii");
+    throw InputError(
+        "the re-projection ellipse needs a finite centre and angle and positive, finite radii");
   const int nv = disk.vertex_count();
   if (uv.rows() != nv)
     throw InputError("uv has " + std::to_string(uv.rows()) + " rows, expected one per vertex (" +
@@ -109,7 +112,8 @@ int reproject(const DiskMesh& disk, const FloaterWeights& weights, const Ellipse
   for (int v = 0; v < nv; ++v) {
     if (!inside[v] || weights.row_size(v) == 0) continue;
     bool crossing = false;
-    for (int k = weights.start[v]; k < weights.start[v + 1]; ++k) crossing |= !inside[weights.neighbour[k]];
+    for (int k = weights.start[v]; k < weights.start[v + 1]; ++k)
+      crossing |= !inside[weights.neighbour[k]];
     if (!crossing) {
       free[v] = 1;
       ++count;
@@ -121,7 +125,8 @@ int reproject(const DiskMesh& disk, const FloaterWeights& weights, const Ellipse
 
 RelaxStats relax(const DiskMesh& disk, const VertexStars& stars, const FloaterWeights& weights,
                  int steps, Eigen::MatrixX2d& uv) {
-  if (steps < 0) throw InputError("relax needs a non-negative number of steps, got " + std::to_string(steps));
+  if (steps < 0)
+    throw InputError("relax needs a non-negative number of steps, got " + std::to_string(steps));
   if (uv.rows() != disk.vertex_count())
     throw InputError("uv has " + std::to_string(uv.rows()) + " rows, expected one per vertex (" +
                      std::to_string(disk.vertex_count()) + ")");
@@ -143,7 +148,8 @@ RelaxStats relax(const DiskMesh& disk, const VertexStars& stars, const FloaterWe
       const int* ring = stars.begin(v);
       auto in_kernel = [&](const Eigen::Vector2d& p) {
         for (int j = 0; j < d; ++j)
-          if (!(sign * signed_area2(p, uv.row(ring[j]), uv.row(ring[(j + 1) % d])) > 0)) return false;
+          if (!(sign * signed_area2(p, uv.row(ring[j]), uv.row(ring[(j + 1) % d])) > 0))
+            return false;
         return true;
       };
       double t = 1;

@@ -66,7 +66,10 @@ PlanarValidity check_unit_square_map(const DiskMesh& disk, const Eigen::MatrixX2
   for (int i = 0; i < nb; ++i) {
     const double step = sign * (param[(i + 1) % nb] - param[i]);
     if (step > 0) continue;
-    if (step < -2) ++wraps; else ++breaks;
+    if (step < -2)
+      ++wraps;
+    else
+      ++breaks;
   }
   out.boundary_order_breaks = breaks + std::abs(wraps - 1);
   out.bijective = out.flipped_faces == 0 && out.area_error <= kAreaTolerance &&

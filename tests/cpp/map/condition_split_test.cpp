@@ -18,11 +18,19 @@ namespace {
 // edge, and edge 2-4 a dividing edge that belongs to no ear (vertex 8 lies between).
 DiskMesh ear_and_dividing_edge() {
   std::vector<Eigen::Vector3d> p;
-  for (int i = 0; i < 7; ++i) p.push_back({std::cos(2 * M_PI * i / 7), std::sin(2 * M_PI * i / 7), 0});
+  for (int i = 0; i < 7; ++i)
+    p.push_back({std::cos(2 * M_PI * i / 7), std::sin(2 * M_PI * i / 7), 0});
   p.push_back({0, 0, 0.3});
   p.push_back(0.8 * p[3]);
-  return make_disk(p, {{0, 1, 2}, {2, 3, 8}, {3, 4, 8}, {4, 2, 8}, {0, 2, 7}, {2, 4, 7},
-                       {4, 5, 7}, {5, 6, 7}, {6, 0, 7}});
+  return make_disk(p, {{0, 1, 2},
+                       {2, 3, 8},
+                       {3, 4, 8},
+                       {4, 2, 8},
+                       {0, 2, 7},
+                       {2, 4, 7},
+                       {4, 5, 7},
+                       {5, 6, 7},
+                       {6, 0, 7}});
 }
 
 const std::vector<int> kCorners{0, 2, 5, 6};
@@ -61,7 +69,8 @@ TEST(ConditionSplit, WithoutTheSplitTheProjectionDegenerates) {
   EXPECT_NEAR(uv(8, 0), 1, 1e-12);
 
   const ConditionSplit split = condition_split(disk, kCorners);
-  const Eigen::MatrixX2d fixed = project(split.disk, floater_weights(split.disk), square_boundary());
+  const Eigen::MatrixX2d fixed =
+      project(split.disk, floater_weights(split.disk), square_boundary());
   const PlanarValidity after = check_unit_square_map(split.disk, fixed);
   EXPECT_TRUE(after.bijective);
   EXPECT_EQ(after.flipped_faces, 0);
@@ -77,7 +86,9 @@ TEST(ConditionSplit, SplitRecordLeadsBackToTheInput) {
     EXPECT_EQ(combination[0].second, 0.5);
     EXPECT_EQ(combination[1].second, 0.5);
     EXPECT_LT((0.5 * (disk.positions[combination[0].first] + disk.positions[combination[1].first]) -
-               split.positions[v]).norm(), 1e-15);
+               split.positions[v])
+                  .norm(),
+              1e-15);
   }
   for (int t = 0; t < split.triangle_count(); ++t) {
     const auto& input = disk.triangles[split.triangle_input[t]];

@@ -121,7 +121,8 @@ TEST(DiskMesh, SplitVerticesExpandToTheirInputVertices) {
   EXPECT_NEAR(total, 1, 1e-15);
   EXPECT_LT((p - twice.positions[m + 1]).norm(), 1e-15);
   EXPECT_EQ(combination.size(), once.vertex_input[c] >= 0 ? 3u : 4u);
-  EXPECT_THROW(split_edges(disk, {{disk.boundary[0], disk.boundary[2]}}), InputError);  // not an edge
+  EXPECT_THROW(split_edges(disk, {{disk.boundary[0], disk.boundary[2]}}),
+               InputError);  // not an edge
   EXPECT_THROW(split_edges(disk, {{0, 0}}), InputError);
   EXPECT_THROW(split_edges(disk, {{0, 99}}), InputError);
 }

@@ -11,9 +11,11 @@
 namespace manifold_uv {
 namespace {
 
-Eigen::MatrixX2d affine_uv(const DiskMesh& disk, const Eigen::Matrix2d& a, const Eigen::Vector2d& b) {
+Eigen::MatrixX2d affine_uv(const DiskMesh& disk, const Eigen::Matrix2d& a,
+                           const Eigen::Vector2d& b) {
   Eigen::MatrixX2d uv(disk.vertex_count(), 2);
-  for (int v = 0; v < disk.vertex_count(); ++v) uv.row(v) = (a * disk.positions[v].head<2>() + b).transpose();
+  for (int v = 0; v < disk.vertex_count(); ++v)
+    uv.row(v) = (a * disk.positions[v].head<2>() + b).transpose();
   return uv;
 }
 
@@ -36,7 +38,8 @@ TEST(Distortion, SimilaritiesAreIdeal) {
   EXPECT_EQ(d.faces, disk.triangle_count());
   // The mesh turned in space and mapped by its original coordinates.
   DiskMesh turned = disk;
-  const Eigen::Matrix3d r = Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
+  const Eigen::Matrix3d r =
+      Eigen::AngleAxisd(0.9, Eigen::Vector3d(1, 2, 3).normalized()).toRotationMatrix();
   for (auto& p : turned.positions) p = r * p;
   expect_ideal(plane_distortion(turned, affine_uv(disk, Eigen::Matrix2d::Identity(), {0, 0})));
 }
@@ -69,7 +72,9 @@ TEST(Distortion, AreaFiguresOfTwoUnequalTriangles) {
   const Distortion d = distortion(mesh, image, 0);
   EXPECT_NEAR(d.area_ratio[0], 0.5, 1e-15);
   EXPECT_NEAR(d.area_ratio[1], 1.5, 1e-15);
-  EXPECT_NEAR(d.area_rms, std::sqrt((std::log(0.5) * std::log(0.5) + std::log(1.5) * std::log(1.5)) / 2), 1e-14);
+  EXPECT_NEAR(d.area_rms,
+              std::sqrt((std::log(0.5) * std::log(0.5) + std::log(1.5) * std::log(1.5)) / 2),
+              1e-14);
   EXPECT_NEAR(d.area_max, 2, 1e-14);
   EXPECT_NEAR(d.conformal[0], 2, 1e-14);
   EXPECT_NEAR(d.conformal[1], 1.5, 1e-14);

@@ -39,7 +39,8 @@ DiskMesh fan(const std::vector<Eigen::Vector3d>& rim) {
 TEST(FloaterWeights, RegularStarGetsEqualWeights) {
   for (int n : {3, 5, 6, 9}) {
     std::vector<Eigen::Vector3d> rim;
-    for (int i = 0; i < n; ++i) rim.push_back({std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0});
+    for (int i = 0; i < n; ++i)
+      rim.push_back({std::cos(2 * M_PI * i / n), std::sin(2 * M_PI * i / n), 0});
     const FloaterWeights w = floater_weights(fan(rim));
     ASSERT_EQ(w.row_size(0), n);
     for (int k = 0; k < n; ++k) EXPECT_NEAR(w.weight[w.start[0] + k], 1.0 / n, 1e-14) << "n " << n;
@@ -55,7 +56,8 @@ TEST(FloaterWeights, PlanarStarsReproduceTheCentre) {
   for (int v = 0; v < disk.vertex_count(); ++v) {
     if (!w.row_size(v)) continue;
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int k = w.start[v]; k < w.start[v + 1]; ++k) c += w.weight[k] * disk.positions[w.neighbour[k]];
+    for (int k = w.start[v]; k < w.start[v + 1]; ++k)
+      c += w.weight[k] * disk.positions[w.neighbour[k]];
     EXPECT_LT((c - disk.positions[v]).norm(), 1e-14) << "vertex " << v;
   }
 }

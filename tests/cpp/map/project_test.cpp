@@ -37,7 +37,8 @@ FloaterWeights uniform_weights(const DiskMesh& disk) {
 }
 
 // Largest |x_v - sum_j w_vj x_j| over the vertices with free[v].
-double residual(const FloaterWeights& w, const Eigen::MatrixX2d& uv, const std::vector<char>& free) {
+double residual(const FloaterWeights& w, const Eigen::MatrixX2d& uv,
+                const std::vector<char>& free) {
   double worst = 0;
   for (int v = 0; v + 1 < static_cast<int>(w.start.size()); ++v) {
     if (!free[v] || !w.row_size(v)) continue;
@@ -53,7 +54,8 @@ TEST(Project, PlanarDiskWithConvexBoundaryIsReproduced) {
   // itself, whatever the solver.
   const DiskMesh disk = testing::grid_disk(40, 0.2, 0, 11);
   const FloaterWeights w = floater_weights(disk);
-  for (LinearSolver solver : {LinearSolver::umfpack, LinearSolver::sparse_lu, LinearSolver::bicgstab}) {
+  for (LinearSolver solver :
+       {LinearSolver::umfpack, LinearSolver::sparse_lu, LinearSolver::bicgstab}) {
     const Eigen::MatrixX2d uv = project(disk, w, own_boundary(disk), solver);
     double worst = 0;
     for (int v = 0; v < disk.vertex_count(); ++v)
