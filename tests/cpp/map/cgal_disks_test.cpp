@@ -7,6 +7,7 @@
 
 #include "manifold_uv/map/distortion.h"
 #include "manifold_uv/map/plane_builder.h"
+#include "manifold_uv/map/project.h"
 #include "manifold_uv/map/validity.h"
 #include "map/map_test_support.h"
 
@@ -82,6 +83,42 @@ TEST(CgalDisks, EveryDiskMapsBijectivelyOntoTheSquare) {
               names.size(), with_ears, with_splits, fallbacks);
   EXPECT_GT(with_ears, 0);
   EXPECT_GT(with_splits, 0);
+}
+
+TEST(CgalDisks, ReprojectionAndRelaxationKeepTheMapsValid) {
+  // Start from Tutte's uniform-weight map of the same square boundary (valid, and not
+  // Floater's), re-project inside an ellipse with Floater's weights, then relax.
+  const std::string dir = testing::cgal_meshes_dir();
+  ASSERT_FALSE(dir.empty());
+  int solved_total = 0, moves_total = 0;
+  for (const std::string& name : testing::cgal_disks()) {
+    SCOPED_TRACE(name);
+    const DiskMesh disk = testing::disk_of(testing::read_off_for_tests(dir + "/" + name));
+    PlaneMap map = build_plane_map(disk);
+    const VertexStars stars = vertex_stars(map.disk);
+    FloaterWeights uniform = map.weights;
+    for (int v = 0; v < map.disk.vertex_count(); ++v)
+      for (int k = uniform.start[v]; k < uniform.start[v + 1]; ++k)
+        uniform.weight[k] = 1.0 / uniform.row_size(v);
+    Eigen::MatrixX2d boundary_uv(map.disk.boundary.size(), 2);
+    for (std::size_t i = 0; i < map.disk.boundary.size(); ++i)
+      boundary_uv.row(i) = map.uv.row(map.disk.boundary[i]);
+    Eigen::MatrixX2d uv = project(map.disk, uniform, boundary_uv);
+    ASSERT_TRUE(check_unit_square_map(map.disk, uv).bijective);
+    Ellipse region;
+    region.centre = {0.5, 0.45};
+    region.radii = {0.4, 0.3};
+    region.angle = 0.3;
+    solved_total += reproject(map.disk, map.weights, region, uv);
+    PlanarValidity v = check_unit_square_map(map.disk, uv);
+    EXPECT_TRUE(v.bijective) << "after re-projection, flipped " << v.flipped_faces;
+    moves_total += relax(map.disk, stars, map.weights, 5, uv).moves;
+    v = check_unit_square_map(map.disk, uv);
+    EXPECT_TRUE(v.bijective) << "after relaxing, flipped " << v.flipped_faces;
+  }
+  std::printf("re-projected %d vertices, relax moved %d times\n", solved_total, moves_total);
+  EXPECT_GT(solved_total, 0);
+  EXPECT_GT(moves_total, 0);
 }
 
 }  // namespace
