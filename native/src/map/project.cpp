@@ -3,7 +3,6 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
 #include <Eigen/UmfPackSupport>
-#include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -12,6 +11,16 @@
 
 namespace manifold_uv {
 namespace {
+
+void check_sizes(const DiskMesh& disk, const FloaterWeights& weights, const Eigen::MatrixX2d& uv) {
+  const int nv = disk.vertex_count();
+  if (static_cast<int>(weights.start.size()) != nv + 1)
+    throw InputError("the weights are for " + std::to_string(weights.start.size() - 1) +
+                     " vertices, the disk has " + std::to_string(nv));
+  if (uv.rows() != nv)
+    throw InputError("uv has " + std::to_string(uv.rows()) + " rows, expected one per vertex (" +
+                     std::to_string(nv) + ")");
+}
 
 template <typename Solver>
 Eigen::MatrixX2d factor_and_solve(Solver& solver, const Eigen::SparseMatrix<double>& a,
@@ -30,11 +39,17 @@ Eigen::MatrixX2d factor_and_solve(Solver& solver, const Eigen::SparseMatrix<doub
 void solve_free(const DiskMesh& disk, const FloaterWeights& weights, const std::vector<char>& free,
                 Eigen::MatrixX2d& uv, LinearSolver solver) {
   const int nv = disk.vertex_count();
+  if (static_cast<int>(weights.start.size()) != nv + 1 || static_cast<int>(free.size()) != nv ||
+      uv.rows() != nv)
+    throw InputError("solve_free needs weights, free flags and uv for the disk's " +
+                     std::to_string(nv) + " vertices");
   std::vector<int> row(nv, -1);
   int n = 0;
   for (int v = 0; v < nv; ++v)
     if (free[v]) {
-      assert(weights.row_size(v) > 0 && "only interior vertices can be solved for");
+      if (weights.row_size(v) == 0)
+        throw InputError("vertex " + std::to_string(v) +
+                         " has no weights (a boundary vertex) and cannot be solved for");
       row[v] = n++;
     }
   if (n == 0) return;
@@ -101,10 +116,8 @@ int reproject(const DiskMesh& disk, const FloaterWeights& weights, const Ellipse
         region.centre.allFinite() && std::isfinite(region.angle)))
     throw InputError(
         "the re-projection ellipse needs a finite centre and angle and positive, finite radii");
+  check_sizes(disk, weights, uv);
   const int nv = disk.vertex_count();
-  if (uv.rows() != nv)
-    throw InputError("uv has " + std::to_string(uv.rows()) + " rows, expected one per vertex (" +
-                     std::to_string(nv) + ")");
   std::vector<char> inside(nv);
   for (int v = 0; v < nv; ++v) inside[v] = region.contains(uv.row(v).transpose());
   std::vector<char> free(nv, 0);
@@ -127,9 +140,10 @@ RelaxStats relax(const DiskMesh& disk, const VertexStars& stars, const FloaterWe
                  int steps, Eigen::MatrixX2d& uv) {
   if (steps < 0)
     throw InputError("relax needs a non-negative number of steps, got " + std::to_string(steps));
-  if (uv.rows() != disk.vertex_count())
-    throw InputError("uv has " + std::to_string(uv.rows()) + " rows, expected one per vertex (" +
-                     std::to_string(disk.vertex_count()) + ")");
+  check_sizes(disk, weights, uv);
+  if (static_cast<int>(stars.start.size()) != disk.vertex_count() + 1)
+    throw InputError("the stars are for " + std::to_string(stars.start.size() - 1) +
+                     " vertices, the disk has " + std::to_string(disk.vertex_count()));
   double total = 0;
   for (const auto& t : disk.triangles)
     total += signed_area2(uv.row(t[0]), uv.row(t[1]), uv.row(t[2]));

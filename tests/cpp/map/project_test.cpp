@@ -72,6 +72,14 @@ TEST(Project, RejectsABadBoundary) {
   Eigen::MatrixX2d b = own_boundary(disk);
   b(2, 1) = NAN;
   EXPECT_THROW(project(disk, w, b), InputError);
+  // solve_free: a boundary vertex cannot be free, and sizes must match the disk.
+  Eigen::MatrixX2d uv = Eigen::MatrixX2d::Zero(disk.vertex_count(), 2);
+  std::vector<char> free(disk.vertex_count(), 0);
+  free[disk.boundary[0]] = 1;
+  EXPECT_THROW(solve_free(disk, w, free, uv), InputError);
+  EXPECT_THROW(solve_free(disk, w, std::vector<char>(3, 0), uv), InputError);
+  EXPECT_THROW(project(disk, floater_weights(testing::grid_disk(3, 0)), own_boundary(disk)),
+               InputError);
 }
 
 TEST(Reproject, ResolvesInsideTheEllipseAndKeepsTheMapValid) {
@@ -133,6 +141,10 @@ TEST(Relax, MovesTowardFloatersMapAndKeepsItValid) {
   EXPECT_THROW(relax(disk, stars, w, -1, uv), InputError);
   Eigen::MatrixX2d short_uv = uv.topRows(3);
   EXPECT_THROW(relax(disk, stars, w, 1, short_uv), InputError);
+  const DiskMesh other = testing::grid_disk(3, 0);
+  EXPECT_THROW(relax(disk, stars, floater_weights(other), 1, uv), InputError);
+  EXPECT_THROW(relax(disk, vertex_stars(other), w, 1, uv), InputError);
+  EXPECT_THROW(reproject(disk, floater_weights(other), Ellipse(), uv), InputError);
 }
 
 TEST(Relax, StopsAtTheKernelOfANonConvexStar) {

@@ -20,9 +20,10 @@ enum class LinearSolver { umfpack, sparse_lu, bicgstab };
 
 /// Solves x_v = sum_j weight_vj x_j for every vertex v with free[v] set (all interior),
 /// the others held at uv. uv  #V by 2, read for the fixed vertices and overwritten for the
-/// free ones. Throws std::runtime_error if the solver fails (an invariant: positive weights
-/// with a fixed vertex in every component make the matrix non-singular). Cost: one sparse
-/// LU of the #free by #free matrix with O(#corners) entries.
+/// free ones. Throws InputError for sizes that do not match the disk or a free vertex
+/// without weights (a boundary vertex), std::runtime_error if the solver fails (an invariant:
+/// positive weights with a fixed vertex in every component make the matrix non-singular). Cost: one
+/// sparse LU of the #free by #free matrix with O(#corners) entries.
 void solve_free(const DiskMesh& disk, const FloaterWeights& weights, const std::vector<char>& free,
                 Eigen::MatrixX2d& uv, LinearSolver solver = LinearSolver::umfpack);
 
