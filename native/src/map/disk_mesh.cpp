@@ -202,4 +202,21 @@ std::vector<std::pair<int, double>> input_combination(const DiskMesh& disk, int 
   return merged;
 }
 
+std::vector<std::array<int, 3>> input_corner_vertices(const DiskMesh& disk,
+                                                      int input_triangle_count) {
+  std::vector<std::array<int, 3>> out(std::max(input_triangle_count, 0), {-1, -1, -1});
+  for (int t = 0; t < disk.triangle_count(); ++t) {
+    const int input = disk.triangle_input[t];
+    if (input < 0 || input >= input_triangle_count)
+      throw InputError("triangle " + std::to_string(t) + " comes from input triangle " +
+                       std::to_string(input) + ", expected 0 to " +
+                       std::to_string(input_triangle_count - 1));
+    // A piece's corner is input corner k exactly where its barycentric coordinates are e_k.
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k)
+        if (disk.triangle_bary[t][c][k] == 1) out[input][k] = disk.triangles[t][c];
+  }
+  return out;
+}
+
 }  // namespace manifold_uv

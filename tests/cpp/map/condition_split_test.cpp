@@ -102,6 +102,19 @@ TEST(ConditionSplit, SplitRecordLeadsBackToTheInput) {
   }
 }
 
+TEST(ConditionSplit, InputCornersAreFoundAmongThePieces) {
+  const DiskMesh disk = ear_and_dividing_edge();
+  const DiskMesh split = condition_split(disk, kCorners).disk;
+  const auto corners = input_corner_vertices(split, disk.triangle_count());
+  ASSERT_EQ(corners.size(), 9u);
+  for (int t = 0; t < disk.triangle_count(); ++t)
+    for (int k = 0; k < 3; ++k)
+      EXPECT_EQ(corners[t][k], disk.triangles[t][k]) << "triangle " << t << " corner " << k;
+  const auto missing = input_corner_vertices(split, 10);
+  EXPECT_EQ(missing[9], (std::array<int, 3>{-1, -1, -1}));
+  EXPECT_THROW(input_corner_vertices(split, 5), InputError);
+}
+
 TEST(ConditionSplit, RejectsBadCorners) {
   const DiskMesh disk = ear_and_dividing_edge();
   EXPECT_THROW(condition_split(disk, {0, 3}), InputError);         // too few

@@ -78,4 +78,11 @@ VertexStars vertex_stars(const DiskMesh& disk);
 /// of weight 1 for an input vertex), following vertex_parents.
 std::vector<std::pair<int, double>> input_combination(const DiskMesh& disk, int v);
 
+/// For each of the input_triangle_count triangles the disk was built from, the local
+/// vertices at its three corners (splits keep every input vertex, so a split triangle's
+/// corners are found among its pieces' corners); {-1, -1, -1} for a triangle not in the disk.
+/// Chart positions per input corner are then uv.row(result[t][k]). Cost O(#T).
+std::vector<std::array<int, 3>> input_corner_vertices(const DiskMesh& disk,
+                                                      int input_triangle_count);
+
 }  // namespace manifold_uv
