@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <string>
-#include <tuple>
 
 #include "manifold_uv/error.h"
 #include "manifold_uv/topology/hole_capping.h"
@@ -40,6 +39,11 @@ VertexStars vertex_stars(const DiskMesh& disk) {
   for (int v = 0; v < nv; ++v) {
     auto first = wedge.begin() + count[v], last = wedge.begin() + count[v + 1];
     std::sort(first, last);
+    for (auto it = first; it + 1 < last; ++it)
+      if (it->first == (it + 1)->first)
+        throw InputError("edge " + edge_name(disk, v, it->first) +
+                         " is used twice in the same direction: the faces are wound "
+                         "inconsistently or the edge is not manifold");
     const int d = static_cast<int>(last - first);
     if (d == 0)
       throw InputError("vertex " + std::to_string(disk.vertex_input[v]) + " is in no triangle");
@@ -118,29 +122,17 @@ DiskMesh make_disk(const std::vector<Eigen::Vector3d>& positions,
         {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()});
   }
 
-  // Directed edges, sorted, so that twins and repeats are found without hashing.
-  std::vector<std::pair<int, int>> directed;
-  directed.reserve(3 * triangles.size());
-  for (const auto& t : disk.triangles)
-    for (int k = 0; k < 3; ++k) directed.push_back({t[k], t[(k + 1) % 3]});
-  std::sort(directed.begin(), directed.end());
-  for (std::size_t i = 1; i < directed.size(); ++i)
-    if (directed[i] == directed[i - 1])
-      throw InputError("edge " + edge_name(disk, directed[i].first, directed[i].second) +
-                       " is used twice in the same direction: the faces are wound inconsistently "
-                       "or the edge is not manifold");
+  // The stars find repeated directed edges and non-manifold vertices; a boundary vertex's
+  // ring starts at its successor along the loop.
+  const VertexStars stars = vertex_stars(disk);
   const int nv = disk.vertex_count();
   std::vector<int> boundary_next(nv, -1);
   int boundary_edges = 0;
-  for (const auto& [a, b] : directed) {
-    if (std::binary_search(directed.begin(), directed.end(), std::make_pair(b, a))) continue;
-    ++boundary_edges;
-    if (boundary_next[a] >= 0)
-      throw InputError("vertex " + std::to_string(disk.vertex_input[a]) +
-                       " is not manifold: two boundary edges leave it");
-    boundary_next[a] = b;
-  }
-  vertex_stars(disk);  // throws for a vertex whose triangles are not one fan
+  for (int v = 0; v < nv; ++v)
+    if (stars.on_boundary[v]) {
+      boundary_next[v] = stars.ring[stars.start[v]];
+      ++boundary_edges;
+    }
 
   if (boundary_edges == 0)
     throw InputError("the surface is closed, expected a disk with one boundary loop");
