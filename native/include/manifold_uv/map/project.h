@@ -13,9 +13,9 @@ namespace manifold_uv {
 /// Sparse solvers for Floater's (non-symmetric) system. UMFPACK (its automatic strategy,
 /// which picks AMD on A + Aᵀ for this structurally symmetric matrix) is the default: on the
 /// 400k-triangle disk of bench/bench_map_disk.cpp (200k unknowns, two right-hand sides) it
-/// took 2.9-4.3 s of CPU against 8.7 s for Eigen's SparseLU and 8.1 s for BiCGSTAB with an
-/// ILUT preconditioner (Debian's reference BLAS, a shared 2-core machine); all three agree
-/// to 5e-12. The others are kept for comparison.
+/// took 3.0 s against 6.0 s for Eigen's SparseLU and 5.9 s for BiCGSTAB with an ILUT
+/// preconditioner (Debian's reference BLAS, one core); all three agree to 5e-12. The others
+/// are kept for comparison.
 enum class LinearSolver { umfpack, sparse_lu, bicgstab };
 
 /// Solves x_v = sum_j weight_vj x_j for every vertex v with free[v] set (all interior),
