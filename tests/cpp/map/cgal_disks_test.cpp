@@ -81,7 +81,8 @@ TEST(CgalDisks, EveryDiskMapsBijectivelyOntoTheSquare) {
   }
   std::printf("disks %zu, with ears %d, with dividing edges split %d, weight fallbacks %d\n",
               names.size(), with_ears, with_splits, fallbacks);
-  EXPECT_GT(with_ears, 0);
+  // An independent count (shared/paper/NOTES.md): 12 of CGAL's disks have ears.
+  EXPECT_EQ(with_ears, 12);
   EXPECT_GT(with_splits, 0);
 }
 
