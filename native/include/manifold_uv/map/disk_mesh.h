@@ -42,7 +42,7 @@ struct DiskMesh {
 /// InputError unless the triangles form one oriented manifold disk: indices in range and
 /// distinct within a triangle, no directed edge used twice (faces wound inconsistently or a
 /// non-manifold edge), every vertex's triangles one fan, exactly one boundary loop, Euler
-/// characteristic 1. Cost O(#T log #T).
+/// characteristic 1. Cost O(#T log deg) (deg the largest vertex degree).
 DiskMesh make_disk(const std::vector<Eigen::Vector3d>& positions,
                    const std::vector<std::array<int, 3>>& triangles);
 
@@ -71,7 +71,9 @@ struct VertexStars {
   const int* end(int v) const { return ring.data() + start[v + 1]; }
 };
 
-/// Rings of a disk built by make_disk (or split_edges). Cost O(#T log deg).
+/// Rings of a disk built by make_disk (or split_edges). Throws InputError for a directed
+/// edge used twice or a vertex whose triangles are not one fan (make_disk relies on it for
+/// those checks). Cost O(#T log deg).
 VertexStars vertex_stars(const DiskMesh& disk);
 
 /// The input vertices of local vertex v with their weights (a convex combination; one entry
