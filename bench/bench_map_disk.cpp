@@ -98,6 +98,7 @@ int main(int argc, char** argv) {
   PlaneMap map = build_plane_map(disk);
   std::printf("plane builder, all stages     %.3f s (CPU %.3f s) (%d dividing edges split)\n",
               t0.wall_seconds(), t0.cpu_seconds_(), map.dividing_edges);
+  std::printf("peak resident memory so far    %.0f MiB\n", peak_mib());
 
   Eigen::MatrixX2d boundary_uv(map.disk.boundary.size(), 2);
   for (std::size_t i = 0; i < map.disk.boundary.size(); ++i)
