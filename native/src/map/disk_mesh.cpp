@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <string>
-#include <tuple>
 
 #include "manifold_uv/error.h"
 #include "manifold_uv/topology/hole_capping.h"
@@ -40,8 +39,14 @@ VertexStars vertex_stars(const DiskMesh& disk) {
   for (int v = 0; v < nv; ++v) {
     auto first = wedge.begin() + count[v], last = wedge.begin() + count[v + 1];
     std::sort(first, last);
+    for (auto it = first; it + 1 < last; ++it)
+      if (it->first == (it + 1)->first)
+        throw InputError("edge " + edge_name(disk, v, it->first) +
+                         " is used twice in the same direction: the faces are wound "
+                         "inconsistently or the edge is not manifold");
     const int d = static_cast<int>(last - first);
-    if (d == 0) throw InputError("vertex " + std::to_string(disk.vertex_input[v]) + " is in no triangle");
+    if (d == 0)
+      throw InputError("vertex " + std::to_string(disk.vertex_input[v]) + " is in no triangle");
     seconds.clear();
     for (auto it = first; it != last; ++it) seconds.push_back(it->second);
     std::sort(seconds.begin(), seconds.end());
@@ -92,51 +97,45 @@ DiskMesh make_disk(const std::vector<Eigen::Vector3d>& positions,
       throw InputError("triangle " + std::to_string(t) + " repeats a vertex (" +
                        std::to_string(tri[0]) + ", " + std::to_string(tri[1]) + ", " +
                        std::to_string(tri[2]) + ")");
-    std::array<int, 3> loc;
-    for (int k = 0; k < 3; ++k) {
-      int& l = local[tri[k]];
-      if (l < 0) {
-        l = disk.vertex_count();
-        disk.positions.push_back(positions[tri[k]]);
-        disk.vertex_input.push_back(tri[k]);
-        disk.vertex_parents.push_back({-1, -1});
-      }
-      loc[k] = l;
+    for (int v : tri) {
+      if (!positions[v].allFinite())
+        throw InputError("vertex " + std::to_string(v) + " has a NaN or infinite coordinate");
+      local[v] = 0;
     }
-    if (!positions[tri[0]].allFinite() || !positions[tri[1]].allFinite() ||
-        !positions[tri[2]].allFinite())
-      throw InputError("triangle " + std::to_string(t) + " has a vertex with a NaN or infinite coordinate");
-    disk.triangles.push_back(loc);
+  }
+  // Local numbers follow the input numbers, so an all-referenced input keeps its numbering.
+  for (int v = 0; v < n_input; ++v) {
+    if (local[v] < 0) continue;
+    local[v] = disk.vertex_count();
+    disk.positions.push_back(positions[v]);
+    disk.vertex_input.push_back(v);
+    disk.vertex_parents.push_back({-1, -1});
+  }
+  disk.triangles.reserve(triangles.size());
+  disk.triangle_input.reserve(triangles.size());
+  disk.triangle_bary.reserve(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const auto& tri = triangles[t];
+    disk.triangles.push_back({local[tri[0]], local[tri[1]], local[tri[2]]});
     disk.triangle_input.push_back(static_cast<int>(t));
-    disk.triangle_bary.push_back({Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(),
-                                  Eigen::Vector3d::UnitZ()});
+    disk.triangle_bary.push_back(
+        {Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()});
   }
 
-  // Directed edges, sorted, so that twins and repeats are found without hashing.
-  std::vector<std::pair<int, int>> directed;
-  directed.reserve(3 * triangles.size());
-  for (const auto& t : disk.triangles)
-    for (int k = 0; k < 3; ++k) directed.push_back({t[k], t[(k + 1) % 3]});
-  std::sort(directed.begin(), directed.end());
-  for (std::size_t i = 1; i < directed.size(); ++i)
-    if (directed[i] == directed[i - 1])
-      throw InputError("edge " + edge_name(disk, directed[i].first, directed[i].second) +
-                       " is used twice in the same direction: the faces are wound inconsistently "
-                       "or the edge is not manifold");
+  // The stars find repeated directed edges and non-manifold vertices; a boundary vertex's
+  // ring starts at its successor along the loop.
+  const VertexStars stars = vertex_stars(disk);
   const int nv = disk.vertex_count();
   std::vector<int> boundary_next(nv, -1);
   int boundary_edges = 0;
-  for (const auto& [a, b] : directed) {
-    if (std::binary_search(directed.begin(), directed.end(), std::make_pair(b, a))) continue;
-    ++boundary_edges;
-    if (boundary_next[a] >= 0)
-      throw InputError("vertex " + std::to_string(disk.vertex_input[a]) +
-                       " is not manifold: two boundary edges leave it");
-    boundary_next[a] = b;
-  }
-  vertex_stars(disk);  // throws for a vertex whose triangles are not one fan
+  for (int v = 0; v < nv; ++v)
+    if (stars.on_boundary[v]) {
+      boundary_next[v] = stars.ring[stars.start[v]];
+      ++boundary_edges;
+    }
 
-  if (boundary_edges == 0) throw InputError("the surface is closed, expected a disk with one boundary loop");
+  if (boundary_edges == 0)
+    throw InputError("the surface is closed, expected a disk with one boundary loop");
   const int first = static_cast<int>(
       std::find_if(boundary_next.begin(), boundary_next.end(), [](int b) { return b >= 0; }) -
       boundary_next.begin());
@@ -193,6 +192,23 @@ std::vector<std::pair<int, double>> input_combination(const DiskMesh& disk, int 
       merged.push_back(e);
   }
   return merged;
+}
+
+std::vector<std::array<int, 3>> input_corner_vertices(const DiskMesh& disk,
+                                                      int input_triangle_count) {
+  std::vector<std::array<int, 3>> out(std::max(input_triangle_count, 0), {-1, -1, -1});
+  for (int t = 0; t < disk.triangle_count(); ++t) {
+    const int input = disk.triangle_input[t];
+    if (input < 0 || input >= input_triangle_count)
+      throw InputError("triangle " + std::to_string(t) + " comes from input triangle " +
+                       std::to_string(input) + ", expected 0 to " +
+                       std::to_string(input_triangle_count - 1));
+    // A piece's corner is input corner k exactly where its barycentric coordinates are e_k.
+    for (int c = 0; c < 3; ++c)
+      for (int k = 0; k < 3; ++k)
+        if (disk.triangle_bary[t][c][k] == 1) out[input][k] = disk.triangles[t][c];
+  }
+  return out;
 }
 
 }  // namespace manifold_uv

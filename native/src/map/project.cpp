@@ -3,7 +3,6 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
 #include <Eigen/UmfPackSupport>
-#include <cassert>
 #include <cmath>
 #include <stdexcept>
 #include <string>
@@ -13,13 +12,25 @@
 namespace manifold_uv {
 namespace {
 
+void check_sizes(const DiskMesh& disk, const FloaterWeights& weights, const Eigen::MatrixX2d& uv) {
+  const int nv = disk.vertex_count();
+  if (static_cast<int>(weights.start.size()) != nv + 1)
+    throw InputError("the weights are for " + std::to_string(weights.start.size() - 1) +
+                     " vertices, the disk has " + std::to_string(nv));
+  if (uv.rows() != nv)
+    throw InputError("uv has " + std::to_string(uv.rows()) + " rows, expected one per vertex (" +
+                     std::to_string(nv) + ")");
+}
+
 template <typename Solver>
 Eigen::MatrixX2d factor_and_solve(Solver& solver, const Eigen::SparseMatrix<double>& a,
                                   const Eigen::MatrixX2d& rhs) {
   solver.compute(a);
-  if (solver.info() != Eigen::Success) throw std::runtime_error("the Floater matrix could not be factored");
+  if (solver.info() != Eigen::Success)
+    throw std::runtime_error("the Floater matrix could not be factored");
   Eigen::MatrixX2d x = solver.solve(rhs);
-  if (solver.info() != Eigen::Success) throw std::runtime_error("the Floater system could not be solved");
+  if (solver.info() != Eigen::Success)
+    throw std::runtime_error("the Floater system could not be solved");
   return x;
 }
 
@@ -28,11 +39,17 @@ Eigen::MatrixX2d factor_and_solve(Solver& solver, const Eigen::SparseMatrix<doub
 void solve_free(const DiskMesh& disk, const FloaterWeights& weights, const std::vector<char>& free,
                 Eigen::MatrixX2d& uv, LinearSolver solver) {
   const int nv = disk.vertex_count();
+  if (static_cast<int>(weights.start.size()) != nv + 1 || static_cast<int>(free.size()) != nv ||
+      uv.rows() != nv)
+    throw InputError("solve_free needs weights, free flags and uv for the disk's " +
+                     std::to_string(nv) + " vertices");
   std::vector<int> row(nv, -1);
   int n = 0;
   for (int v = 0; v < nv; ++v)
     if (free[v]) {
-      assert(weights.row_size(v) > 0 && "only interior vertices can be solved for");
+      if (weights.row_size(v) == 0)
+        throw InputError("vertex " + std::to_string(v) +
+                         " has no weights (a boundary vertex) and cannot be solved for");
       row[v] = n++;
     }
   if (n == 0) return;
@@ -97,11 +114,10 @@ int reproject(const DiskMesh& disk, const FloaterWeights& weights, const Ellipse
               Eigen::MatrixX2d& uv, LinearSolver solver) {
   if (!(region.radii.x() > 0 && region.radii.y() > 0 && region.radii.allFinite() &&
         region.centre.allFinite() && std::isfinite(region.angle)))
-    throw InputError("the re-projection ellipse needs a finite centre and angle and positive, finite radii");
+    throw InputError(
+        "the re-projection ellipse needs a finite centre and angle and positive, finite radii");
+  check_sizes(disk, weights, uv);
   const int nv = disk.vertex_count();
-  if (uv.rows() != nv)
-    throw InputError("uv has " + std::to_string(uv.rows()) + " rows, expected one per vertex (" +
-                     std::to_string(nv) + ")");
   std::vector<char> inside(nv);
   for (int v = 0; v < nv; ++v) inside[v] = region.contains(uv.row(v).transpose());
   std::vector<char> free(nv, 0);
@@ -109,7 +125,8 @@ int reproject(const DiskMesh& disk, const FloaterWeights& weights, const Ellipse
   for (int v = 0; v < nv; ++v) {
     if (!inside[v] || weights.row_size(v) == 0) continue;
     bool crossing = false;
-    for (int k = weights.start[v]; k < weights.start[v + 1]; ++k) crossing |= !inside[weights.neighbour[k]];
+    for (int k = weights.start[v]; k < weights.start[v + 1]; ++k)
+      crossing |= !inside[weights.neighbour[k]];
     if (!crossing) {
       free[v] = 1;
       ++count;
@@ -121,10 +138,12 @@ int reproject(const DiskMesh& disk, const FloaterWeights& weights, const Ellipse
 
 RelaxStats relax(const DiskMesh& disk, const VertexStars& stars, const FloaterWeights& weights,
                  int steps, Eigen::MatrixX2d& uv) {
-  if (steps < 0) throw InputError("relax needs a non-negative number of steps, got " + std::to_string(steps));
-  if (uv.rows() != disk.vertex_count())
-    throw InputError("uv has " + std::to_string(uv.rows()) + " rows, expected one per vertex (" +
-                     std::to_string(disk.vertex_count()) + ")");
+  if (steps < 0)
+    throw InputError("relax needs a non-negative number of steps, got " + std::to_string(steps));
+  check_sizes(disk, weights, uv);
+  if (static_cast<int>(stars.start.size()) != disk.vertex_count() + 1)
+    throw InputError("the stars are for " + std::to_string(stars.start.size() - 1) +
+                     " vertices, the disk has " + std::to_string(disk.vertex_count()));
   double total = 0;
   for (const auto& t : disk.triangles)
     total += signed_area2(uv.row(t[0]), uv.row(t[1]), uv.row(t[2]));
@@ -143,7 +162,8 @@ RelaxStats relax(const DiskMesh& disk, const VertexStars& stars, const FloaterWe
       const int* ring = stars.begin(v);
       auto in_kernel = [&](const Eigen::Vector2d& p) {
         for (int j = 0; j < d; ++j)
-          if (!(sign * signed_area2(p, uv.row(ring[j]), uv.row(ring[(j + 1) % d])) > 0)) return false;
+          if (!(sign * signed_area2(p, uv.row(ring[j]), uv.row(ring[(j + 1) % d])) > 0))
+            return false;
         return true;
       };
       double t = 1;

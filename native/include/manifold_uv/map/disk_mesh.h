@@ -38,11 +38,11 @@ struct DiskMesh {
 };
 
 /// Builds a disk from triangles over input vertex indices. positions is indexed by input
-/// vertex; only referenced vertices are kept, numbered in order of first reference. Throws
+/// vertex; only referenced vertices are kept, numbered in the order of their input indices. Throws
 /// InputError unless the triangles form one oriented manifold disk: indices in range and
 /// distinct within a triangle, no directed edge used twice (faces wound inconsistently or a
 /// non-manifold edge), every vertex's triangles one fan, exactly one boundary loop, Euler
-/// characteristic 1. Cost O(#T log #T).
+/// characteristic 1. Cost O(#T log deg) (deg the largest vertex degree).
 DiskMesh make_disk(const std::vector<Eigen::Vector3d>& positions,
                    const std::vector<std::array<int, 3>>& triangles);
 
@@ -71,11 +71,20 @@ struct VertexStars {
   const int* end(int v) const { return ring.data() + start[v + 1]; }
 };
 
-/// Rings of a disk built by make_disk (or split_edges). Cost O(#T log deg).
+/// Rings of a disk built by make_disk (or split_edges). Throws InputError for a directed
+/// edge used twice or a vertex whose triangles are not one fan (make_disk relies on it for
+/// those checks). Cost O(#T log deg).
 VertexStars vertex_stars(const DiskMesh& disk);
 
 /// The input vertices of local vertex v with their weights (a convex combination; one entry
 /// of weight 1 for an input vertex), following vertex_parents.
 std::vector<std::pair<int, double>> input_combination(const DiskMesh& disk, int v);
+
+/// For each of the input_triangle_count triangles the disk was built from, the local
+/// vertices at its three corners (splits keep every input vertex, so a split triangle's
+/// corners are found among its pieces' corners); {-1, -1, -1} for a triangle not in the disk.
+/// Chart positions per input corner are then uv.row(result[t][k]). Cost O(#T).
+std::vector<std::array<int, 3>> input_corner_vertices(const DiskMesh& disk,
+                                                      int input_triangle_count);
 
 }  // namespace manifold_uv

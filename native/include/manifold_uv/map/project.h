@@ -10,16 +10,20 @@
 
 namespace manifold_uv {
 
-/// Sparse solvers for Floater's (non-symmetric) system. UMFPACK is the default: on the
-/// 400k-triangle benchmark disk it factors and solves in a fraction of SparseLU's time and
-/// BiCGSTAB needs thousands of iterations (see bench/bench_map_disk.cpp and the README).
+/// Sparse solvers for Floater's (non-symmetric) system. UMFPACK (its automatic strategy,
+/// which picks AMD on A + Aᵀ for this structurally symmetric matrix) is the default: on the
+/// 400k-triangle disk of bench/bench_map_disk.cpp (200k unknowns, two right-hand sides) it
+/// took 3.0 s against 6.0 s for Eigen's SparseLU and 5.9 s for BiCGSTAB with an ILUT
+/// preconditioner (Debian's reference BLAS, one core); all three agree to 5e-12. The others
+/// are kept for comparison.
 enum class LinearSolver { umfpack, sparse_lu, bicgstab };
 
 /// Solves x_v = sum_j weight_vj x_j for every vertex v with free[v] set (all interior),
 /// the others held at uv. uv  #V by 2, read for the fixed vertices and overwritten for the
-/// free ones. Throws std::runtime_error if the solver fails (an invariant: positive weights
-/// with a fixed vertex in every component make the matrix non-singular). Cost: one sparse
-/// LU of the #free by #free matrix with O(#corners) entries.
+/// free ones. Throws InputError for sizes that do not match the disk or a free vertex
+/// without weights (a boundary vertex), std::runtime_error if the solver fails (an invariant:
+/// positive weights with a fixed vertex in every component make the matrix non-singular). Cost: one
+/// sparse LU of the #free by #free matrix with O(#corners) entries.
 void solve_free(const DiskMesh& disk, const FloaterWeights& weights, const std::vector<char>& free,
                 Eigen::MatrixX2d& uv, LinearSolver solver = LinearSolver::umfpack);
 
