@@ -128,12 +128,16 @@ def view_rotation(direction, up):
 def partition_colours(atlas, centres, Q):
     chart = atlas.partition_chart(centres)
     assert chart.min() >= 0 and chart.max() < atlas.chart_count
+    st = atlas.canonical_to_charts(centres)[np.arange(len(chart)), chart]
+    assert np.all(np.isfinite(st)), "a partition chart does not hold its point"
     return np.repeat(PALETTE[chart], Q.shape[1], axis=0)  # face colour on each of its corners
 
 
 def blend_colours(atlas, V, Q):
     B = atlas.blend(V)
     assert np.all(np.isfinite(B)) and np.allclose(B.sum(axis=1), 1, atol=1e-9)
+    outside = np.isnan(atlas.canonical_to_charts(V)[:, :, 0])
+    assert np.all(B[outside] == 0), "a blend is nonzero outside its chart"
     return (B @ PALETTE[:atlas.chart_count])[Q.ravel()]
 
 
@@ -168,6 +172,7 @@ def setup_scene():
     scene.render.image_settings.file_format = "PNG"
     scene.render.image_settings.color_mode = "RGB"
     scene.render.image_settings.compression = 90
+    scene.render.dither_intensity = 0.0  # no noise: flat colours compress, bytes stay put
     for key in dir(scene.render):  # no date, render time etc. in the PNG: same input, same bytes
         if key.startswith("use_stamp"):
             setattr(scene.render, key, False)
