@@ -84,3 +84,70 @@ def new_mesh(name, V, loop_vertices, face_sizes):
         mesh.polygons.foreach_set("loop_total", face_sizes.astype(np.int32))
     mesh.update(calc_edges=True)
     return mesh
+
+
+PREFIX = "muv_"
+UV_MAP_LIMIT = 8  # Blender 3.x/4.x keep at most 8 UV maps per mesh.
+
+
+def own_layer_names(mesh):
+    """(UV maps, generic attributes) of `mesh` whose names start with muv_, sorted."""
+    uv = sorted(layer.name for layer in mesh.uv_layers if layer.name.startswith(PREFIX))
+    uv_names = set(uv)
+    attributes = sorted(a.name for a in mesh.attributes
+                        if a.name.startswith(PREFIX) and a.name not in uv_names)
+    return uv, attributes
+
+
+def foreign_uv_maps(mesh):
+    """Names of the UV maps that Parameterize did not write (they keep their slots)."""
+    return [layer.name for layer in mesh.uv_layers if not layer.name.startswith(PREFIX)]
+
+
+def remove_own_layers(mesh):
+    """Removes every muv_ UV map and attribute, so that a re-run replaces them."""
+    for name in own_layer_names(mesh)[0]:
+        mesh.uv_layers.remove(mesh.uv_layers[name])
+    # From 3.5 on UV maps are attributes too, and gone by now; look the rest up afresh.
+    for name in own_layer_names(mesh)[1]:
+        if name in mesh.attributes:
+            mesh.attributes.remove(mesh.attributes[name])
+
+
+def write_uv_map(mesh, name, uv):
+    """A new UV map `name` holding uv (L,2)."""
+    layer = mesh.uv_layers.new(name=name, do_init=False)
+    if layer is None:
+        raise RuntimeError(f"mesh '{mesh.name}': Blender refused UV map {name} (the limit is "
+                           f"{UV_MAP_LIMIT})")
+    layer.data.foreach_set("uv", np.ascontiguousarray(uv, dtype=np.float32).ravel())
+    return layer
+
+
+def write_attribute(mesh, name, kind, domain, values):
+    """A new generic attribute `name` of type kind ('FLOAT', 'FLOAT2', 'INT') on `domain`."""
+    attribute = mesh.attributes.new(name, kind, domain)
+    key = "vector" if kind == 'FLOAT2' else "value"
+    dtype = np.int32 if kind == 'INT' else np.float32
+    attribute.data.foreach_set(key, np.ascontiguousarray(values, dtype=dtype).ravel())
+    return attribute
+
+
+def read_corner_floats(mesh, name, width):
+    """(L, width) float64 of the UV map or corner attribute `name` (for tests and previews)."""
+    L = len(mesh.loops)
+    if name in mesh.uv_layers:
+        out = np.empty(2 * L, dtype=np.float32)
+        mesh.uv_layers[name].data.foreach_get("uv", out)
+    else:
+        out = np.empty(width * L, dtype=np.float32)
+        key = "vector" if width == 2 else "value"
+        mesh.attributes[name].data.foreach_get(key, out)
+    return out.reshape(L, width).astype(np.float64) if width > 1 else out.astype(np.float64)
+
+
+def read_face_values(mesh, name, dtype=np.float32):
+    """(F,) of the face attribute `name`."""
+    out = np.empty(len(mesh.polygons), dtype=dtype)
+    mesh.attributes[name].data.foreach_get("value", out)
+    return out

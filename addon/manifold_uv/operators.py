@@ -5,8 +5,8 @@ add-on registers, and says what is missing, even when the native module is not b
 """
 import bpy
 
-from . import mesh_io
-from .properties import store_analysis
+from . import layers, materials, mesh_io
+from .properties import PREVIEW_MODES, store_analysis, store_map
 
 
 def selected_meshes(context):
@@ -93,7 +93,203 @@ class MANIFOLD_UV_OT_analyze(bpy.types.Operator):
         return {'FINISHED'}
 
 
-CLASSES = (MANIFOLD_UV_OT_analyze,)
+def chart_name(c):
+    return f"{mesh_io.PREFIX}chart_{c}"
+
+
+def blend_name(c):
+    return f"{mesh_io.PREFIX}blend_{c}"
+
+
+ATLAS = mesh_io.PREFIX + "atlas"
+PARTITION = mesh_io.PREFIX + "partition"
+DISTORTION_AREA = mesh_io.PREFIX + "distortion_area"
+DISTORTION_CONFORMAL = mesh_io.PREFIX + "distortion_conformal"
+
+
+def chart_uv_maps(foreign_uv_maps, chart_count):
+    """How many charts get a UV map: what is left of the 8-map budget after the UV maps
+    already there and muv_atlas. Raises ValueError when muv_atlas itself finds no slot."""
+    free = mesh_io.UV_MAP_LIMIT - foreign_uv_maps - 1
+    if free < 0:
+        raise ValueError(f"the mesh has {foreign_uv_maps} UV maps already, so there is no slot "
+                         f"left for {ATLAS} (Blender keeps at most {mesh_io.UV_MAP_LIMIT})")
+    return min(free, chart_count)
+
+
+class MapPlan:
+    """Everything Parameterize writes on one mesh, computed before the mesh is touched."""
+
+    def __init__(self, obj, mesh, result, arrays, uv_charts):
+        self.obj = obj
+        self.mesh = mesh
+        self.result = result
+        self.arrays = arrays
+        self.uv_charts = uv_charts
+
+    def write(self):
+        """Replaces the mesh's muv_ layers by the planned ones (numpy + foreach_set only)."""
+        mesh, arrays = self.mesh, self.arrays
+        mesh_io.remove_own_layers(mesh)
+        atlas = mesh_io.write_uv_map(mesh, ATLAS, self.result.corner_atlas_uv)
+        for c in range(arrays.chart_count):
+            if c < self.uv_charts:
+                mesh_io.write_uv_map(mesh, chart_name(c), arrays.chart_uv[c])
+            else:
+                mesh_io.write_attribute(mesh, chart_name(c), 'FLOAT2', 'CORNER',
+                                        arrays.chart_uv[c])
+            mesh_io.write_attribute(mesh, blend_name(c), 'FLOAT', 'CORNER', arrays.blend[c])
+        mesh_io.write_attribute(mesh, PARTITION, 'INT', 'FACE', arrays.partition)
+        mesh_io.write_attribute(mesh, DISTORTION_AREA, 'FLOAT', 'FACE', arrays.area)
+        mesh_io.write_attribute(mesh, DISTORTION_CONFORMAL, 'FLOAT', 'FACE', arrays.conformal)
+        mesh.uv_layers.active = atlas
+        mesh.update()
+
+
+def plan_map(core, obj, settings):
+    """The MapPlan of `obj`; raises ValueError for a bad mesh or a map that is not bijective."""
+    mesh = mesh_io.object_mesh(obj)
+    V, loop_vertices, face_sizes = mesh_io.mesh_arrays(mesh)
+    result = core.parameterize(V, (loop_vertices, face_sizes),
+                               cap_holes=settings.cap_holes.lower(),
+                               texture_size=int(settings.texture_size),
+                               padding=int(settings.padding))
+    for index, component in enumerate(result.components):
+        if not component.bijective:
+            failure = component.to_dict().get("failure") or "the map could not be verified"
+            raise ValueError(f"component {index} (genus {component.genus} "
+                             f"{component.manifold}) has no bijective map: {failure}")
+    arrays = layers.corner_layers(result, V, face_sizes, core.atlas)
+    uv_charts = chart_uv_maps(len(mesh_io.foreign_uv_maps(mesh)), arrays.chart_count)
+    return MapPlan(obj, mesh, result, arrays, uv_charts)
+
+
+class Progress:
+    """The window manager's progress bar when there is one, log lines under -b."""
+
+    def __init__(self, context, steps):
+        self.wm = getattr(context, "window_manager", None)
+        if self.wm is not None:
+            self.wm.progress_begin(0, max(steps, 1))
+        self.step = 0
+
+    def advance(self, text):
+        self.step += 1
+        if self.wm is not None:
+            self.wm.progress_update(self.step)
+        if bpy.app.background:
+            print("manifold_uv.parameterize: " + text)
+
+    def end(self):
+        if self.wm is not None:
+            self.wm.progress_end()
+
+
+def _figure(value):
+    """A distortion figure for the log; the core gives None where no face had area."""
+    return "n/a" if value is None else f"{value:.3g}"
+
+
+def describe_map(name, result, plan):
+    """'Torus: torus 9 charts, area rms 0.782; 9 islands, utilisation 78%, 6 of 9 charts as
+    UV maps'."""
+    parts = "; ".join(f"{c.manifold} {c.charts} charts, area rms "
+                      f"{_figure(c.distortion.area_rms)}" for c in result.components)
+    return (f"{name}: {parts}; {result.atlas.islands} islands, utilisation "
+            f"{result.atlas.utilisation:.0%}, {plan.uv_charts} of {plan.arrays.chart_count} "
+            "charts as UV maps")
+
+
+class MANIFOLD_UV_OT_parameterize(bpy.types.Operator):
+    """Map each selected mesh bijectively onto its manifold and write the charts, blend
+    weights, partition, distortion and packed atlas on the mesh"""
+    bl_idname = "manifold_uv.parameterize"
+    bl_label = "Parameterize"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        return bool(selected_meshes(context))
+
+    def execute(self, context):
+        try:
+            core = load_core()
+        except (ImportError, RuntimeError) as error:
+            self.report({'ERROR'}, str(error))
+            return {'CANCELLED'}
+        settings = context.scene.manifold_uv
+        objects = selected_meshes(context)
+        progress = Progress(context, 2 * len(objects))
+        plans = []
+        # Every object is mapped before anything is written: one bad mesh cancels the run and
+        # leaves every mesh as it was.
+        try:
+            for obj in objects:
+                try:
+                    plan = plan_map(core, obj, settings)
+                except ValueError as error:
+                    self.report({'ERROR'}, f"{obj.name}: {error}")
+                    return {'CANCELLED'}
+                plans.append(plan)
+                progress.advance(f"{obj.name}: mapped in {plan.result.seconds:.3f} s")
+            summaries = [describe_map(p.obj.name, p.result, p) for p in plans]
+            editing = [p.obj for p in plans if p.obj.mode == 'EDIT']
+            # Edit mode keeps its own copy of the mesh and would write it back over the layers.
+            if editing:
+                bpy.ops.object.mode_set(mode='OBJECT')
+            for plan, summary in zip(plans, summaries):
+                plan.write()
+                progress.advance(summary)
+            if editing:
+                bpy.ops.object.mode_set(mode='EDIT')
+        finally:
+            progress.end()
+        settings.maps.clear()
+        for plan in plans:
+            store_map(settings, plan.obj.name, plan.result, plan.uv_charts)
+            if bpy.app.background and (plan.arrays.fallback_corners or plan.arrays.unheld_faces):
+                print(f"manifold_uv.parameterize: {plan.obj.name}: "
+                      f"{plan.arrays.unheld_faces} polygons held by no single chart, "
+                      f"{plan.arrays.fallback_corners} corners with vanishing blend weights")
+        self.report({'INFO'}, " | ".join(summaries))
+        return {'FINISHED'}
+
+
+def parameterized(obj):
+    return obj.type == 'MESH' and ATLAS in obj.data.uv_layers
+
+
+class MANIFOLD_UV_OT_preview_charts(bpy.types.Operator):
+    """Show the charts on each selected parameterized mesh with the material MUV_Preview:
+    blended checkers (seamless) or the partition"""
+    bl_idname = "manifold_uv.preview_charts"
+    bl_label = "Preview Charts"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    mode: bpy.props.EnumProperty(name="Mode", items=PREVIEW_MODES, default='CHECKER')
+
+    @classmethod
+    def poll(cls, context):
+        return any(parameterized(o) for o in selected_meshes(context))
+
+    def invoke(self, context, event):
+        self.mode = context.scene.manifold_uv.preview_mode
+        return self.execute(context)
+
+    def execute(self, context):
+        objects = [o for o in selected_meshes(context) if parameterized(o)]
+        if not objects:
+            self.report({'ERROR'}, "no selected mesh has been parameterized (run Parameterize)")
+            return {'CANCELLED'}
+        names = []
+        for obj in objects:
+            material = materials.build_preview(obj, self.mode)
+            names.append(f"{obj.name}: {material.name}")
+        self.report({'INFO'}, f"{self.mode.lower()} preview: " + ", ".join(names))
+        return {'FINISHED'}
+
+
+CLASSES = (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_parameterize, MANIFOLD_UV_OT_preview_charts)
 
 
 def register():

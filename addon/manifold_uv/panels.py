@@ -1,7 +1,8 @@
 """Sidebar panels (3D View and UV Editor). Draw only: they never call the native code."""
 import bpy
 
-from .operators import MANIFOLD_UV_OT_analyze
+from .operators import (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_parameterize,
+                        MANIFOLD_UV_OT_preview_charts)
 
 
 def component_lines(entry):
@@ -14,6 +15,39 @@ def component_lines(entry):
             f"loops {entry.boundary_loops}, capped {entry.holes_capped}, "
             f"orientable {'yes' if entry.orientable else 'no'}",
             f"{entry.faces} faces, {entry.triangles} triangles, {entry.vertices} vertices")
+
+
+def map_lines(entry):
+    """The label texts of one stored component map, as the panel shows them."""
+    return (f"{entry.component}: {entry.manifold}, {entry.charts} charts, "
+            f"bijective {'yes' if entry.bijective else 'no'}",
+            f"area rms {entry.area_rms:.3g}, max {entry.area_max:.3g}",
+            f"conformal mean {entry.conformal_mean:.3g}, max {entry.conformal_max:.3g}",
+            f"{entry.islands} islands, utilisation {entry.utilisation:.0%}, "
+            f"{entry.uv_charts} charts as UV maps")
+
+
+def draw_maps(layout, settings):
+    """Draws the Parameterize and Preview Charts options, buttons and stored maps."""
+    column = layout.column(align=True)
+    column.prop(settings, "texture_size")
+    column.prop(settings, "padding")
+    layout.operator(MANIFOLD_UV_OT_parameterize.bl_idname, icon='UV')
+    layout.prop(settings, "preview_mode")
+    # The button's invoke() takes the mode from the settings.
+    layout.operator(MANIFOLD_UV_OT_preview_charts.bl_idname, icon='MATERIAL')
+    if not len(settings.maps):
+        layout.label(text="No map yet")
+        return
+    for name in settings.objects_in_maps():
+        box = layout.box()
+        box.label(text=name, icon='UV')
+        for entry in settings.maps:
+            if entry.object_name != name:
+                continue
+            column = box.column(align=True)
+            for text in map_lines(entry):
+                column.label(text=text)
 
 
 def draw_settings(layout, settings):
@@ -53,7 +87,27 @@ class MANIFOLD_UV_PT_image_editor(ManifoldUVPanel, bpy.types.Panel):
     bl_space_type = 'IMAGE_EDITOR'
 
 
-CLASSES = (MANIFOLD_UV_PT_view3d, MANIFOLD_UV_PT_image_editor)
+class ManifoldUVMapPanel:
+    bl_label = "Manifold UV Map"
+    bl_region_type = 'UI'
+    bl_category = "Manifold UV"
+
+    def draw(self, context):
+        draw_maps(self.layout, context.scene.manifold_uv)
+
+
+class MANIFOLD_UV_PT_view3d_map(ManifoldUVMapPanel, bpy.types.Panel):
+    bl_idname = "MANIFOLD_UV_PT_view3d_map"
+    bl_space_type = 'VIEW_3D'
+
+
+class MANIFOLD_UV_PT_image_editor_map(ManifoldUVMapPanel, bpy.types.Panel):
+    bl_idname = "MANIFOLD_UV_PT_image_editor_map"
+    bl_space_type = 'IMAGE_EDITOR'
+
+
+CLASSES = (MANIFOLD_UV_PT_view3d, MANIFOLD_UV_PT_image_editor, MANIFOLD_UV_PT_view3d_map,
+           MANIFOLD_UV_PT_image_editor_map)
 
 
 def register():

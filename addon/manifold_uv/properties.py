@@ -1,17 +1,26 @@
 """The add-on's scene settings: one PropertyGroup on bpy.types.Scene.manifold_uv.
 
-It holds the options of the operators and the last analysis, one entry per component of each
-analysed object, which the panels draw.
+It holds the options of the operators, the last analysis and the last map, one entry per
+component of each analysed or mapped object, which the panels draw.
 """
 import bpy
-from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, IntProperty,
-                       PointerProperty, StringProperty)
+from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty,
+                       IntProperty, PointerProperty, StringProperty)
 
 CAP_HOLES_ITEMS = (
     ('AUTO', "Auto", "Genus 0 with one or two boundary loops stays a plane or a cylinder; "
      "everything else has its holes capped"),
     ('ALL', "All", "Cap every boundary loop"),
 )
+
+PREVIEW_MODES = (
+    ('CHECKER', "Checker", "A checker per chart, weighted by the chart's blend weight and "
+     "summed: seamless across chart overlaps"),
+    ('PARTITION', "Partition", "One colour per partition chart"),
+)
+
+DISTORTION_FIELDS = ("area_rms", "area_max", "conformal_mean", "conformal_max", "stretch_l2",
+                     "stretch_linf")
 
 
 class MANIFOLD_UV_PG_component(bpy.types.PropertyGroup):
@@ -33,22 +42,77 @@ class MANIFOLD_UV_PG_component(bpy.types.PropertyGroup):
     edges: IntProperty(name="Edges", min=0)
 
 
+class MANIFOLD_UV_PG_map(bpy.types.PropertyGroup):
+    """The map of one component of one parameterized object (the CLI `map` fields) and the
+    object's atlas figures, repeated on each of its components."""
+    object_name: StringProperty(name="Object")
+    component: IntProperty(name="Component", min=0)
+    manifold: StringProperty(name="Manifold")
+    genus: IntProperty(name="Genus", min=0)
+    charts: IntProperty(name="Charts", min=0)
+    bijective: BoolProperty(name="Bijective")
+    flipped_faces: IntProperty(name="Flipped Faces", min=0)
+    area_rms: FloatProperty(name="Area RMS", description="Area-weighted RMS of log area ratio")
+    area_max: FloatProperty(name="Area Max")
+    conformal_mean: FloatProperty(name="Conformal Mean", description="Mean of sigma1/sigma2")
+    conformal_max: FloatProperty(name="Conformal Max")
+    stretch_l2: FloatProperty(name="Stretch L2")
+    stretch_linf: FloatProperty(name="Stretch Linf")
+    islands: IntProperty(name="Islands", min=0)
+    utilisation: FloatProperty(name="Utilisation", subtype='FACTOR', min=0.0, max=1.0)
+    uv_charts: IntProperty(name="Charts as UV Maps", min=0)
+
+
 class MANIFOLD_UV_PG_settings(bpy.types.PropertyGroup):
     cap_holes: EnumProperty(name="Cap Holes", items=CAP_HOLES_ITEMS, default='AUTO',
                             description="Which boundary loops are capped before a manifold "
                             "is chosen")
     results: CollectionProperty(type=MANIFOLD_UV_PG_component, name="Results")
+    texture_size: IntProperty(name="Texture Size", default=1024, min=1, soft_max=8192,
+                              description="Pixels per side of the texture the atlas is packed for")
+    padding: IntProperty(name="Padding", default=4, min=0, soft_max=64,
+                         description="Pixels between atlas islands")
+    preview_mode: EnumProperty(name="Preview", items=PREVIEW_MODES, default='CHECKER',
+                               description="What Preview Charts shows")
+    maps: CollectionProperty(type=MANIFOLD_UV_PG_map, name="Maps")
 
     def objects_in_results(self):
         """Names of the analysed objects, in the order they were stored."""
-        names = []
-        for entry in self.results:
-            if entry.object_name not in names:
-                names.append(entry.object_name)
-        return names
+        return _object_names(self.results)
+
+    def objects_in_maps(self):
+        """Names of the parameterized objects, in the order they were stored."""
+        return _object_names(self.maps)
 
 
-CLASSES = (MANIFOLD_UV_PG_component, MANIFOLD_UV_PG_settings)
+def _object_names(entries):
+    names = []
+    for entry in entries:
+        if entry.object_name not in names:
+            names.append(entry.object_name)
+    return names
+
+
+CLASSES = (MANIFOLD_UV_PG_component, MANIFOLD_UV_PG_map, MANIFOLD_UV_PG_settings)
+
+
+def store_map(settings, object_name, result, uv_charts):
+    """Appends one entry per component of `result` (a core.parameterize result) to the maps."""
+    for index, component in enumerate(result.components):
+        entry = settings.maps.add()
+        entry.object_name = object_name
+        entry.component = index
+        entry.manifold = component.manifold
+        entry.genus = int(component.genus)
+        entry.charts = int(component.charts)
+        entry.bijective = bool(component.bijective)
+        entry.flipped_faces = int(component.flipped_faces)
+        for field in DISTORTION_FIELDS:
+            value = getattr(component.distortion, field)
+            setattr(entry, field, float(value) if value is not None else float("nan"))
+        entry.islands = int(result.atlas.islands)
+        entry.utilisation = float(result.atlas.utilisation)
+        entry.uv_charts = int(uv_charts)
 
 
 def store_analysis(settings, object_name, analysis):

@@ -1,0 +1,132 @@
+"""The per-corner and per-face arrays that Parameterize writes on a mesh, from a
+core.parameterize result. numpy only (no bpy), so the arrays are computed, and checked, before
+the mesh is touched.
+
+Layout: L loops (corners of the input polygons, Blender's mesh.loops) and F polygons.
+- chart_uv (C, L, 2): chart c's coordinates at each corner, 0 where chart c does not hold the
+  corner's polygon. C is the largest chart count over the components.
+- blend (C, L): chart c's blend weight at each corner, renormalised over the charts holding the
+  polygon, so each corner's weights sum to 1; 0 where chart c does not hold the polygon.
+- partition (F,), area (F,), conformal (F,): muv_partition and the two distortion layers.
+"""
+import numpy as np
+
+
+class CornerLayers:
+    """The arrays above, and counts the log reports (fallback_corners, unheld_faces)."""
+
+    def __init__(self, chart_uv, blend, partition, area, conformal, fallback_corners,
+                 unheld_faces):
+        self.chart_uv = chart_uv
+        self.blend = blend
+        self.partition = partition
+        self.area = area
+        self.conformal = conformal
+        self.fallback_corners = fallback_corners
+        self.unheld_faces = unheld_faces
+
+    @property
+    def chart_count(self):
+        return self.chart_uv.shape[0]
+
+
+def _triangle_areas(V, triangles):
+    a, b, c = (V[triangles[:, k]] for k in range(3))
+    return 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+
+
+def _face_mean(values, weights, faces, face_count):
+    """Per face, the weights-weighted mean of the values over its triangles, leaving NaN (not
+    measured: zero-area mesh triangles) out; the plain mean where the weights add up to 0;
+    1 (no distortion) where every value is NaN. An infinite value (a triangle whose image is
+    degenerate) makes its face's mean infinite. Cost O(T)."""
+    finite = ~np.isnan(values)
+    v = np.where(finite, values, 0.0)
+    w = np.where(finite, weights, 0.0)
+    weighted = np.bincount(faces, np.where(w > 0, w * v, 0.0), face_count)
+    total = np.bincount(faces, w, face_count)
+    plain = np.bincount(faces, v, face_count)
+    count = np.bincount(faces, finite.astype(np.float64), face_count)
+    out = np.ones(face_count)
+    use_weighted = total > 0
+    out[use_weighted] = weighted[use_weighted] / total[use_weighted]
+    use_plain = ~use_weighted & (count > 0)
+    out[use_plain] = plain[use_plain] / count[use_plain]
+    return out
+
+
+def corner_layers(result, V, face_sizes, atlas_of):
+    """The arrays of a core.parameterize `result` for a mesh with positions V (N,3) and
+    polygons of face_sizes (F,). atlas_of(kind, genus) returns the core.Atlas of a component
+    (its blend() gives the partition of unity). Cost O(L·C + T·C).
+
+    A polygon is held by chart c when all its triangles have finite chart_st in c. A polygon
+    held by no chart (possible for a large polygon over a chart border) takes, at each corner,
+    the charts that hold the triangle that corner was last read from; they are counted in
+    unheld_faces. Where the blend weights of the holding charts vanish at a corner (its point
+    lies where only non-holding charts blend), the corner takes weight 1 in the first holding
+    chart, counted in fallback_corners.
+    """
+    V = np.asarray(V, dtype=np.float64)
+    face_sizes = np.asarray(face_sizes)
+    F = face_sizes.size
+    L = int(face_sizes.sum())
+    C = max((int(c.charts) for c in result.components), default=0)
+    face_of_loop = np.repeat(np.arange(F), face_sizes)
+    chart_uv = np.zeros((C, L, 2))
+    blend = np.zeros((C, L))
+    area = np.ones(F)
+    conformal = np.ones(F)
+    fallback = 0
+    unheld = 0
+    for component in result.components:
+        cc = int(component.charts)
+        T = len(component.triangles)
+        if T == 0:
+            continue
+        faces = np.asarray(component.triangle_face, dtype=np.int64)
+        corners = np.asarray(component.triangle_corner, dtype=np.int64).reshape(-1)
+        chart_st = np.asarray(component.chart_st, dtype=np.float64).reshape(T * 3, cc, 2)
+        triangle_held = np.isfinite(chart_st).all(axis=2).reshape(T, 3, cc).all(axis=1)
+        # A polygon is held where every one of its triangles is: count the triangles that are.
+        held_count = np.zeros((F, cc), dtype=np.int64)
+        np.add.at(held_count, faces, triangle_held.astype(np.int64))
+        triangle_count = np.bincount(faces, minlength=F)
+        face_held = (held_count == triangle_count[:, None]) & (triangle_count[:, None] > 0)
+        weights = atlas_of(component.manifold, component.genus).blend(
+            np.asarray(component.corner_canonical, dtype=np.float64).reshape(-1, 3))
+        loop_st = np.zeros((L, cc, 2))
+        loop_weight = np.zeros((L, cc))
+        loop_triangle_held = np.zeros((L, cc), dtype=bool)
+        # Every corner of a polygon is a corner of one of its triangles; copies agree.
+        loop_st[corners] = chart_st
+        loop_weight[corners] = weights
+        loop_triangle_held[corners] = np.repeat(triangle_held, 3, axis=0)
+        loops = np.unique(corners)
+        held = face_held[face_of_loop[loops]]
+        no_chart = ~held.any(axis=1)
+        unheld += int(np.unique(face_of_loop[loops][no_chart]).size)
+        held[no_chart] = loop_triangle_held[loops][no_chart]
+        w = np.where(held, loop_weight[loops], 0.0)
+        total = w.sum(axis=1)
+        vanishing = total <= 1e-12
+        fallback += int(np.count_nonzero(vanishing))
+        if vanishing.any():
+            first = np.argmax(held[vanishing], axis=1)
+            w[vanishing] = 0.0
+            w[np.flatnonzero(vanishing), first] = 1.0
+            total = w.sum(axis=1)
+        w /= total[:, None]
+        st = np.where(held[:, :, None], loop_st[loops], 0.0)
+        st[~np.isfinite(st)] = 0.0
+        chart_uv[:cc, loops] = st.transpose(1, 0, 2)
+        blend[:cc, loops] = w.T
+        face_mask = np.zeros(F, dtype=bool)
+        face_mask[faces] = True
+        tri_area = _triangle_areas(V, np.asarray(component.triangles, dtype=np.int64))
+        native = component._native
+        area[face_mask] = _face_mean(np.asarray(native.area_ratio), tri_area, faces, F)[face_mask]
+        conformal[face_mask] = _face_mean(np.asarray(native.conformal), tri_area, faces,
+                                          F)[face_mask]
+    partition = np.asarray(result.face_partition, dtype=np.int32)
+    return CornerLayers(chart_uv, blend, partition, area, conformal, fallback, unheld)
