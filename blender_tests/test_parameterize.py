@@ -392,5 +392,37 @@ def helpers_map_objects():
     return bpy.context.scene.manifold_uv.objects_in_maps()
 
 
+def blend_jump(mesh):
+    """The largest difference between the blend weights of one chart at two corners of the
+    same vertex: the seam the per-polygon renormalisation leaves in the blended texture."""
+    loop_vertices = mesh_io.mesh_arrays(mesh)[1]
+    jump = 0.0
+    c = 0
+    while f"muv_blend_{c}" in mesh.attributes:
+        w = mesh_io.read_corner_floats(mesh, f"muv_blend_{c}", 1)
+        hi = np.full(len(mesh.vertices), -np.inf)
+        lo = np.full(len(mesh.vertices), np.inf)
+        np.maximum.at(hi, loop_vertices, w)
+        np.minimum.at(lo, loop_vertices, w)
+        jump = max(jump, float((hi - lo).max()))
+        c += 1
+    return jump
+
+
+class BlendSeamTest(unittest.TestCase):
+    def test_blend_jump_at_vertices_shrinks_under_refinement(self):
+        jumps = []
+        for major, minor in ((48, 12), (96, 24), (192, 48)):
+            reset()
+            bpy.ops.mesh.primitive_torus_add(major_segments=major, minor_segments=minor)
+            parameterize()
+            jumps.append(blend_jump(bpy.context.active_object.data))
+        print(f"\n  torus blend jump at a vertex, 48x12 / 96x24 / 192x48: "
+              + " / ".join(f"{j:.2e}" for j in jumps))
+        self.assertGreater(jumps[0], 0.0)
+        self.assertLess(jumps[1], 0.5 * jumps[0])
+        self.assertLess(jumps[2], 0.5 * jumps[1])
+
+
 if __name__ == "__main__":
     unittest.main()

@@ -4,7 +4,7 @@ CHECKER: per chart c a checker texture on chart c's coordinates (a UV Map node f
 stored as a UV map, an Attribute node for a FLOAT2 corner attribute), multiplied by chart c's
 blend weight (muv_blend_c) and summed over the charts. The weights are a partition of unity, so
 the sum changes continuously across the charts' overlaps: the texture has no seams (the paper's
-Fig. 8). Each chart's checker has its own hue, so the overlaps show as cross-fades.
+Fig. 8). Each chart's checker is dark and one hue of its own, so the overlaps show as cross-fades.
 PARTITION: a hue per partition chart, from the face attribute muv_partition.
 """
 import colorsys
@@ -57,7 +57,7 @@ def _checker_colour(tree, mesh):
         _, coordinates = _chart_coordinates(nodes, mesh, c, y)
         checker = _node(nodes, "ShaderNodeTexChecker", (-700, y), label=f"chart {c}")
         checker.inputs["Scale"].default_value = CHECKER_SCALE
-        checker.inputs["Color1"].default_value = (0.95, 0.95, 0.95, 1.0)
+        checker.inputs["Color1"].default_value = (0.08, 0.08, 0.08, 1.0)
         checker.inputs["Color2"].default_value = chart_hue(c, count)
         links.new(coordinates, checker.inputs["Vector"])
         weight = _node(nodes, "ShaderNodeAttribute", (-700, y - 150), attribute_type='GEOMETRY',
