@@ -272,10 +272,6 @@ class MANIFOLD_UV_OT_preview_charts(bpy.types.Operator):
     def poll(cls, context):
         return any(parameterized(o) for o in selected_meshes(context))
 
-    def invoke(self, context, event):
-        self.mode = context.scene.manifold_uv.preview_mode
-        return self.execute(context)
-
     def execute(self, context):
         objects = [o for o in selected_meshes(context) if parameterized(o)]
         if not objects:

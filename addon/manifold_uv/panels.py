@@ -34,8 +34,8 @@ def draw_maps(layout, settings):
     column.prop(settings, "padding")
     layout.operator(MANIFOLD_UV_OT_parameterize.bl_idname, icon='UV')
     layout.prop(settings, "preview_mode")
-    # The button's invoke() takes the mode from the settings.
-    layout.operator(MANIFOLD_UV_OT_preview_charts.bl_idname, icon='MATERIAL')
+    preview = layout.operator(MANIFOLD_UV_OT_preview_charts.bl_idname, icon='MATERIAL')
+    preview.mode = settings.preview_mode
     if not len(settings.maps):
         layout.label(text="No map yet")
         return
