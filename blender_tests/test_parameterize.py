@@ -417,7 +417,7 @@ class BlendSeamTest(unittest.TestCase):
             bpy.ops.mesh.primitive_torus_add(major_segments=major, minor_segments=minor)
             parameterize()
             jumps.append(blend_jump(bpy.context.active_object.data))
-        print(f"\n  torus blend jump at a vertex, 48x12 / 96x24 / 192x48: "
+        print("\n  torus blend jump at a vertex, 48x12 / 96x24 / 192x48: "
               + " / ".join(f"{j:.2e}" for j in jumps))
         self.assertGreater(jumps[0], 0.0)
         self.assertLess(jumps[1], 0.5 * jumps[0])

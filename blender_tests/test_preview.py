@@ -11,7 +11,7 @@ import bpy
 import numpy as np
 
 import helpers
-from manifold_uv import materials, operators
+from manifold_uv import operators
 
 
 def reset():
