@@ -205,7 +205,7 @@ def render(name, kind, genus, param, resolution, views, lighting, outdir):
     placed = [V @ view_rotation(d, up).T for d, up in views]
     gap = 0.25 * max(np.ptp(P[:, 0]) for P in placed)
     x = 0.0
-    for i, P in enumerate(placed):  # side by side along x, in the camera plane x-z
+    for P in placed:  # side by side along x, in the camera plane x-z
         P[:, 0] += x - P[:, 0].min()
         x = P[:, 0].max() + gap
     allP = np.concatenate(placed)
