@@ -48,21 +48,32 @@ def describe_analysis(name, analysis):
     return f"{name}: {_count(len(analysis.components), 'component')}: {parts}"
 
 
-class MANIFOLD_UV_OT_analyze(bpy.types.Operator):
-    """Find the genus, boundary loops and fitting manifold of each selected mesh"""
-    bl_idname = "manifold_uv.analyze"
-    bl_label = "Analyze Topology"
-    bl_options = {'REGISTER', 'UNDO'}
+def core_or_report(operator):
+    """The core module, or None after the operator reported why it cannot load."""
+    try:
+        return load_core()
+    except (ImportError, RuntimeError) as error:
+        operator.report({'ERROR'}, str(error))
+        return None
+
+
+class _OnSelectedMeshes:
+    """The mesh operators run on the selected meshes."""
 
     @classmethod
     def poll(cls, context):
         return bool(selected_meshes(context))
 
+
+class MANIFOLD_UV_OT_analyze(_OnSelectedMeshes, bpy.types.Operator):
+    """Find the genus, boundary loops and fitting manifold of each selected mesh"""
+    bl_idname = "manifold_uv.analyze"
+    bl_label = "Analyze Topology"
+    bl_options = {'REGISTER', 'UNDO'}
+
     def execute(self, context):
-        try:
-            core = load_core()
-        except (ImportError, RuntimeError) as error:
-            self.report({'ERROR'}, str(error))
+        core = core_or_report(self)
+        if core is None:
             return {'CANCELLED'}
         settings = context.scene.manifold_uv
         cap_holes = settings.cap_holes.lower()
@@ -200,22 +211,16 @@ def describe_map(name, result, plan):
             "charts as UV maps")
 
 
-class MANIFOLD_UV_OT_parameterize(bpy.types.Operator):
+class MANIFOLD_UV_OT_parameterize(_OnSelectedMeshes, bpy.types.Operator):
     """Map each selected mesh bijectively onto its manifold and write the charts, blend
     weights, partition, distortion and packed atlas on the mesh"""
     bl_idname = "manifold_uv.parameterize"
     bl_label = "Parameterize"
     bl_options = {'REGISTER', 'UNDO'}
 
-    @classmethod
-    def poll(cls, context):
-        return bool(selected_meshes(context))
-
     def execute(self, context):
-        try:
-            core = load_core()
-        except (ImportError, RuntimeError) as error:
-            self.report({'ERROR'}, str(error))
+        core = core_or_report(self)
+        if core is None:
             return {'CANCELLED'}
         settings = context.scene.manifold_uv
         objects = selected_meshes(context)
