@@ -60,6 +60,11 @@ LocalSurface local_surface(const PolygonMesh& mesh, const Topology& topo, int co
   return s;
 }
 
+// The local surface's triangles are already wound as their component's orientation says.
+HalfedgeMesh oriented_halfedges(const PolygonMesh& mesh) {
+  return HalfedgeMesh(mesh, std::vector<char>(mesh.face_count(), 0));
+}
+
 // Per capped triangle, its corners as one connected copy in the map's coordinates: chart
 // (u, v) for plane, cylinder and torus (the cover, so possibly outside [0,1)), points on the
 // sphere for the sphere.
@@ -140,8 +145,7 @@ void assign_sphere_charts(const Atlas& atlas, Built& b) {
 
 Built build_torus(const LocalSurface& s, const Atlas& atlas, double diagonal) {
   Built b;
-  const Topology t = analyze(s.mesh);
-  const HalfedgeMesh he(s.mesh, t.flipped);
+  const HalfedgeMesh he = oriented_halfedges(s.mesh);
   const HomologyBasis basis = homology_basis(he, s.mesh.positions);
   const PeriodicMap map = periodic_harmonic_map(he, basis, symmetric_mean_value_weights(he, s.mesh.positions));
   b.loops_length = basis.total_length / diagonal;
@@ -180,8 +184,7 @@ Built build_cylinder(const LocalSurface& s, const Atlas& atlas) {
     annulus.triangle_bary.push_back({Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()});
   }
   {
-    const Topology t = analyze(s.mesh);
-    const HalfedgeMesh he(s.mesh, t.flipped);
+    const HalfedgeMesh he = oriented_halfedges(s.mesh);
     std::vector<std::array<int, 2>> split;
     for (int h : same_rim_edges(he)) split.push_back({he.tail(h), he.head(h)});
     if (!split.empty()) annulus = split_edges(annulus, split);
@@ -189,8 +192,7 @@ Built build_cylinder(const LocalSurface& s, const Atlas& atlas) {
   PolygonMesh solve_mesh;
   solve_mesh.positions = annulus.positions;
   for (const auto& t : annulus.triangles) solve_mesh.add_face({t[0], t[1], t[2]});
-  const Topology t = analyze(solve_mesh);
-  const HalfedgeMesh he(solve_mesh, t.flipped);
+  const HalfedgeMesh he = oriented_halfedges(solve_mesh);
   PeriodicMap map = periodic_strip_map(he, solve_mesh.positions, symmetric_mean_value_weights(he, solve_mesh.positions));
   double area = 0;
   for (int f = 0; f < he.face_count(); ++f) area += signed_area(cover_triangle(he, map, f));
@@ -231,8 +233,7 @@ Built build_cylinder(const LocalSurface& s, const Atlas& atlas) {
 
 Built build_sphere(const LocalSurface& s, const Atlas& atlas) {
   Built b;
-  const Topology t = analyze(s.mesh);
-  const HalfedgeMesh he(s.mesh, t.flipped);
+  const HalfedgeMesh he = oriented_halfedges(s.mesh);
   const SphereMapResult map = convex_sphere_map(he, symmetric_mean_value_weights(he, s.mesh.positions));
   b.images.vertex = map.position;
   double solid = 0;
