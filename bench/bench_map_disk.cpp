@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <random>
 
+#include "manifold_uv/huge_pages.h"
 #include "manifold_uv/map/condition_split.h"
 #include "manifold_uv/map/distortion.h"
 #include "manifold_uv/map/floater_weights.h"
@@ -43,6 +44,7 @@ static double peak_mib() {
 }
 
 int main(int argc, char** argv) {
+  use_huge_pages(argv);
   const int n = argc > 1 ? std::atoi(argv[1]) : 448;
   std::mt19937 rng(42);
   std::uniform_real_distribution<double> jitter(-0.2, 0.2);

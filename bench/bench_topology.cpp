@@ -5,8 +5,7 @@
 #include <cstdio>
 #include <cstdlib>
 
-#include <malloc.h>
-
+#include "manifold_uv/huge_pages.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
 #include "manifold_uv/mesh/triangulation.h"
 #include "manifold_uv/topology/topology.h"
@@ -34,9 +33,7 @@ int main(int argc, char** argv) {
       mesh.add_face({a, b, c});
       mesh.add_face({a, c, d});
     }
-  // Keep freed memory in the heap so that later runs measure the algorithms, not page faults.
-  mallopt(M_MMAP_THRESHOLD, 1 << 30);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  use_huge_pages(argv);
   std::printf("mesh: %d vertices, %d triangles\n", mesh.vertex_count(), mesh.face_count());
 
   // Run 0 touches fresh memory (page faults dominate on a VM); later runs reuse the heap, as

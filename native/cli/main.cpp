@@ -5,8 +5,10 @@
 
 #include "commands.h"
 #include "manifold_uv/error.h"
+#include "manifold_uv/huge_pages.h"
 
 int main(int argc, char** argv) {
+  manifold_uv::use_huge_pages(argv);
   CLI::App app{"manifold_uv: parameterization of meshes of any topology by manifolds"};
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, manifold_uv::cli::Action>> commands;
