@@ -153,3 +153,23 @@ def test_atlas_front_round_trip_and_partition_of_unity():
         B = a.blend(P)
         assert np.abs(B.sum(axis=1) - 1).max() < 1e-12 and B.min() >= 0
         assert ((a.partition_chart(P) >= 0) & (a.partition_chart(P) < a.chart_count)).all()
+
+
+def _without_seconds(report):
+    if isinstance(report, dict):
+        return {k: _without_seconds(v) for k, v in report.items() if k != "seconds"}
+    if isinstance(report, list):
+        return [_without_seconds(v) for v in report]
+    return report
+
+
+def test_map_outputs_are_reproduced_bit_for_bit(cli, tmp_path):
+    import os
+    path = cgal_data.mesh_path("elk.off")
+    runs = []
+    for n, env in enumerate([{}, {}, {"MANIFOLD_UV_NO_HUGE_PAGES": "1"}]):
+        p = subprocess.run([cli, "map", path, "--json", "--out", str(tmp_path / f"r{n}")],
+                           capture_output=True, text=True, env={**os.environ, **env})
+        assert p.returncode == 0, p.stderr
+        runs.append((_without_seconds(json.loads(p.stdout)), (tmp_path / f"r{n}.obj").read_bytes()))
+    assert runs[0] == runs[1] == runs[2]
