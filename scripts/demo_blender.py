@@ -1,6 +1,7 @@
 """Inside blender -b: enable the add-on, build example meshes, run Analyze Topology on them
-and print each object's report, then map each object onto its manifold (the native map, until
-the Parameterize operator lands) and print the map's verification and distortion. Extra
+and print each object's report, then Parameterize each object (charts, blend weights,
+partition, distortion and the packed atlas written on the mesh), print the map's verification
+and distortion, and put the blended checker preview on them. Extra
 arguments after "--" are mesh files (OBJ, OFF, PLY)."""
 import os
 import sys
@@ -12,7 +13,7 @@ sys.path.insert(0, os.path.join(REPO, "addon"))
 sys.path.insert(0, os.path.join(REPO, "tests"))
 
 import manifold_uv  # noqa: E402
-from manifold_uv import _native, core, mesh_io  # noqa: E402
+from manifold_uv import _native, mesh_io  # noqa: E402
 
 
 def examples():
@@ -55,20 +56,30 @@ def main():
     if "FINISHED" not in result:
         sys.exit(1)
 
+    # Parameterize each object on its own: the operator leaves a whole selection untouched
+    # when one object cannot be mapped (genus >= 2 maps land with issue 5).
     print(f"\n{'object':28} {'comp':>4} {'manifold':9} {'charts':>6} {'bijective':>9} {'flipped':>7} "
-          f"{'area_rms':>8} {'conformal':>9} {'islands':>7} {'seconds':>7}")
-    failed = False
+          f"{'area_rms':>8} {'conformal':>9} {'islands':>7} {'layers':>6}")
     for obj in sorted(bpy.data.objects, key=lambda o: o.name):
-        V, loops, sizes = mesh_io.mesh_arrays(obj.data)
-        r = core.parameterize(V, (loops, sizes))
-        for i, c in enumerate(r.components):
-            d = c.distortion
-            print(f"{obj.name:28} {i:>4} {c.manifold:9} {c.charts:>6} {str(c.bijective):>9} "
-                  f"{c.flipped_faces:>7} {d.area_rms:>8.3f} {d.conformal_mean:>9.3f} "
-                  f"{r.atlas.islands:>7} {c.seconds:>7.3f}")
-            failed = failed or not c.bijective
-    if failed:
-        print("some map could not be verified bijective (genus >= 2 maps land with issue 5)")
+        bpy.ops.object.select_all(action="DESELECT")
+        obj.select_set(True)
+        bpy.context.view_layer.objects.active = obj
+        try:
+            result = bpy.ops.manifold_uv.parameterize()
+        except RuntimeError:  # the operator's error report, printed above
+            result = {"CANCELLED"}
+        layers = sum(1 for a in obj.data.attributes if a.name.startswith("muv_"))
+        layers += sum(1 for u in obj.data.uv_layers if u.name.startswith("muv_"))
+        if "FINISHED" not in result:
+            print(f"{obj.name:28} {'-':>4} not mapped: see the error above")
+            continue
+        for m in (m for m in props.maps if m.object_name == obj.name):
+            print(f"{obj.name:28} {m.component:>4} {m.manifold:9} {m.charts:>6} {str(m.bijective):>9} "
+                  f"{m.flipped_faces:>7} {m.area_rms:>8.3f} {m.conformal_mean:>9.3f} {m.islands:>7} "
+                  f"{layers:>6}")
+    bpy.ops.object.select_all(action="SELECT")
+    bpy.ops.manifold_uv.preview_charts(mode="CHECKER")
+    print("Preview Charts: material MUV_Preview on the mapped objects")
 
 
 main()
