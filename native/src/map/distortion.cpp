@@ -85,16 +85,16 @@ Distortion distortion(const std::vector<std::array<Eigen::Vector3d, 3>>& mesh,
     out.area_max = std::max(out.area_max, std::max(r, 1 / r));
     conformal_sum += d.mesh_area * c;
     out.conformal_max = std::max(out.conformal_max, c);
-    // The image -> mesh map has singular values 1/σ2 ≥ 1/σ1; Sander weighs by image area.
-    if (d.image_area > 0)
-      stretch2_sum += d.image_area * (1 / (d.sigma1 * d.sigma1) + 1 / (d.sigma2 * d.sigma2)) / 2;
+    // The image -> mesh map has singular values 1/σ2 ≥ 1/σ1; Sander et al. (2001) weigh the
+    // squared per-triangle stretch by the triangle's surface area.
+    stretch2_sum += d.mesh_area * (1 / (d.sigma1 * d.sigma1) + 1 / (d.sigma2 * d.sigma2)) / 2;
     sigma2_min = std::min(sigma2_min, d.sigma2);
   }
   out.area_rms = std::sqrt(log2_sum / mesh_total);
   out.conformal_mean = conformal_sum / mesh_total;
   // Scaling the image by s = sqrt(ΣA^mesh / ΣA^image) makes the areas agree.
   const double inv_s = std::sqrt(image_total / mesh_total);
-  out.stretch_l2 = image_total > 0 ? inv_s * std::sqrt(stretch2_sum / image_total) : INFINITY;
+  out.stretch_l2 = image_total > 0 ? inv_s * std::sqrt(stretch2_sum / mesh_total) : INFINITY;
   out.stretch_linf = sigma2_min > 0 ? inv_s / sigma2_min : INFINITY;
   return out;
 }

@@ -80,9 +80,9 @@ TEST(Distortion, AreaFiguresOfTwoUnequalTriangles) {
   EXPECT_NEAR(d.conformal[1], 1.5, 1e-14);
   EXPECT_NEAR(d.conformal_mean, 1.75, 1e-14);
   EXPECT_NEAR(d.conformal_max, 2, 1e-14);
-  // Image areas 1 and 3 against mesh areas 1/2 and 1/2: 1/s = sqrt(4 / 1) = 2.
-  // L2² = (1 (1/4 + 1) / 2 + 3 (1/4 + 1/9) / 2) / 4, L∞ = 2 / 1.
-  EXPECT_NEAR(d.stretch_l2, 2 * std::sqrt((1.25 / 2 + 3 * (0.25 + 1.0 / 9) / 2) / 4), 1e-14);
+  // Image areas 1 and 3 against mesh areas 1/2 and 1/2: 1/s = sqrt(4 / 1) = 2. Sander et
+  // al. weigh by surface area: L2² = (½ (1/4 + 1) / 2 + ½ (1/4 + 1/9) / 2) / 1, L∞ = 2 / 1.
+  EXPECT_NEAR(d.stretch_l2, 2 * std::sqrt((0.5 * 1.25 / 2 + 0.5 * (0.25 + 1.0 / 9) / 2) / 1), 1e-14);
   EXPECT_NEAR(d.stretch_linf, 2, 1e-14);
 }
 
