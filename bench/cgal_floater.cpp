@@ -7,6 +7,8 @@
 // solver (Eigen BiCGSTAB with an incomplete-LUT preconditioner). Writes OUT.obj with one `vt`
 // per vertex (faces `f v/v`) and prints one JSON line: parameterization seconds, total seconds
 // (reading included, writing excluded), vertex and face counts and CGAL's status.
+#include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Simple_cartesian.h>
 #include <CGAL/Surface_mesh.h>
 #include <CGAL/Surface_mesh_parameterization/Circular_border_parameterizer_3.h>
@@ -14,8 +16,6 @@
 #include <CGAL/Surface_mesh_parameterization/Mean_value_coordinates_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/Square_border_parameterizer_3.h>
 #include <CGAL/Surface_mesh_parameterization/parameterize.h>
-#include <CGAL/Polygon_mesh_processing/border.h>
-#include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <chrono>
 #include <cstdio>
@@ -85,8 +85,7 @@ int main(int argc, char** argv) {
   const double total_seconds = SecondsSince(start);
 
   if (status != SMP::OK) {
-    std::cerr << "error: CGAL parameterization failed: " << SMP::get_error_message(status)
-              << "\n";
+    std::cerr << "error: CGAL parameterization failed: " << SMP::get_error_message(status) << "\n";
     return 3;
   }
 
@@ -113,7 +112,8 @@ int main(int argc, char** argv) {
   std::printf(
       "{\"read_seconds\": %.6f, \"seconds\": %.6f, \"total_seconds\": %.6f, \"vertices\": %zu, "
       "\"faces\": %zu, \"border\": \"%s\", \"status\": \"%s\"}\n",
-      read_seconds, param_seconds, total_seconds, static_cast<std::size_t>(mesh.number_of_vertices()),
+      read_seconds, param_seconds, total_seconds,
+      static_cast<std::size_t>(mesh.number_of_vertices()),
       static_cast<std::size_t>(mesh.number_of_faces()), border_kind.c_str(),
       SMP::get_error_message(status));
   return 0;

@@ -38,7 +38,7 @@ def read_off(path):
 
 
 def read_obj(path):
-    """V (n,3), F (m,3) vertex indices, UV (m,3,2) per corner (None without vt) of a triangle OBJ."""
+    """V (n,3), F (m,3) vertex indices, UV (m,3,2) per corner (None without vt), triangle OBJ."""
     v, vt, f = [], [], []
     with open(path) as file:
         for line in file:
