@@ -57,10 +57,9 @@ def blender_line(stdout):
 
 
 def distortion(V, F, UV):
-    """area_rms, conformal_mean, stretch_l2 (Sander, image-area weighted as the project's
-    distortion.cpp), stretch_l2_mesh (weighted by mesh area instead), flipped faces (UV
-    orientation against the majority, zero UV area included), of corner UVs UV (m,3,2) on the
-    mesh (V, F)."""
+    """area_rms, conformal_mean, stretch_l2 (Sander et al. 2001: weighted by surface area, as
+    the project's distortion.cpp), flipped faces (UV orientation against the majority, zero UV
+    area included), of corner UVs UV (m,3,2) on the mesh (V, F)."""
     P = V[F]
     e1, e2 = P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]
     l1 = np.linalg.norm(e1, axis=1)
@@ -89,16 +88,12 @@ def distortion(V, F, UV):
         log_r = np.log(r)
         conformal = np.where(s2 > 0, s1 / s2, np.inf)
         per_face = (1 / s1**2 + 1 / s2**2) / 2
-        stretch2 = np.where(image_area > 0, image_area * per_face, 0)
     major = 1 if (signed > 0).sum() >= (signed < 0).sum() else -1
     return {
         "area_rms": float(np.sqrt((mesh_area * log_r**2).sum() / mesh_total)),
         "conformal_mean": float((mesh_area * conformal).sum() / mesh_total),
         "stretch_l2": float(np.sqrt(image_total / mesh_total)
-                            * np.sqrt(stretch2.sum() / image_total)),
-        # The same with mesh-area weights, which counts shrunken triangles in full.
-        "stretch_l2_mesh": float(np.sqrt(image_total / mesh_total)
-                                 * np.sqrt((mesh_area * per_face).sum() / mesh_total)),
+                            * np.sqrt((mesh_area * per_face).sum() / mesh_total)),
         "flipped": int((np.sign(signed) != major).sum()),
     }
 
@@ -215,10 +210,10 @@ def disks(args, work):
         for name, seconds, wall, mb, d, islands in results:
             rows.append([name, triangles, f"{seconds:.2f}", f"{wall:.2f}", f"{mb:.0f}",
                          f"{seconds / base:.1f}", f"{d['area_rms']:.4f}",
-                         f"{d['conformal_mean']:.4f}", f"{d['stretch_l2']:.4f}",
-                         f"{d['stretch_l2_mesh']:.4g}", d["flipped"], islands])
+                         f"{d['conformal_mean']:.4f}", f"{d['stretch_l2']:.4g}",
+                         d["flipped"], islands])
     return table(["method", "triangles", "seconds", "wall s", "peak MB", "x ours", "area_rms",
-                  "conformal_mean", "stretch_l2", "stretch_l2 mesh-w", "flipped", "islands"], rows)
+                  "conformal_mean", "stretch_l2", "flipped", "islands"], rows)
 
 
 def closed(args, work):
