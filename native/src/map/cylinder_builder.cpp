@@ -1,0 +1,72 @@
+#include <cmath>
+
+#include "component_builders.h"
+#include "manifold_uv/map/disk_mesh.h"
+#include "manifold_uv/map/edge_split.h"
+#include "manifold_uv/map/periodic_strip_map.h"
+#include "manifold_uv/map/symmetric_weights.h"
+
+namespace manifold_uv::detail {
+
+// The annulus onto the flat cylinder; same-rim edges are split first (their midpoints become
+// interior vertices of the solve only: outputs stay on the input triangles).
+ComponentImage build_cylinder(const LocalSurface& s, const Atlas& atlas) {
+  ComponentImage b;
+  DiskMesh annulus;
+  annulus.positions = s.mesh.positions;
+  for (int f = 0; f < s.mesh.face_count(); ++f)
+    annulus.triangles.push_back({s.mesh.corner_vertex[3 * f], s.mesh.corner_vertex[3 * f + 1], s.mesh.corner_vertex[3 * f + 2]});
+  for (int v = 0; v < annulus.vertex_count(); ++v) annulus.vertex_input.push_back(v), annulus.vertex_parents.push_back({-1, -1});
+  for (int t = 0; t < annulus.triangle_count(); ++t) {
+    annulus.triangle_input.push_back(t);
+    annulus.triangle_bary.push_back({Eigen::Vector3d::UnitX(), Eigen::Vector3d::UnitY(), Eigen::Vector3d::UnitZ()});
+  }
+  {
+    const HalfedgeMesh he = oriented_halfedges(s.mesh);
+    std::vector<std::array<int, 2>> split;
+    for (int h : same_rim_edges(he)) split.push_back({he.tail(h), he.head(h)});
+    if (!split.empty()) annulus = split_edges(annulus, split);
+  }
+  PolygonMesh solve_mesh;
+  solve_mesh.positions = annulus.positions;
+  for (const auto& t : annulus.triangles) solve_mesh.add_face({t[0], t[1], t[2]});
+  const HalfedgeMesh he = oriented_halfedges(solve_mesh);
+  PeriodicMap map = periodic_strip_map(he, solve_mesh.positions, symmetric_mean_value_weights(he, solve_mesh.positions));
+  double area = 0;
+  for (int f = 0; f < he.face_count(); ++f) area += signed_area(cover_triangle(he, map, f));
+  if (area < 0) {  // mirror s so that the map keeps the orientation, then wrap into [0,1)
+    std::vector<int> cell(map.position.size(), 0);
+    for (std::size_t v = 0; v < map.position.size(); ++v) {
+      double& x = map.position[v].x();
+      x = -x;
+      if (x < 0) x += 1, cell[v] = -1;
+    }
+    for (int h = 0; h < he.halfedge_count(); ++h)
+      map.shift[h].x() = -map.shift[h].x() + cell[he.head(h)] - cell[he.tail(h)];
+    area = -area;
+  }
+  for (int f = 0; f < he.face_count(); ++f)
+    if (!(signed_area(cover_triangle(he, map, f)) > 0)) ++b.flipped;
+  // Outputs on the input triangles: the corners' nearest copies in the cover.
+  b.vertex.resize(s.mesh.vertex_count());
+  for (int v = 0; v < s.mesh.vertex_count(); ++v) {
+    const Eigen::Vector2d& p = map.position[v];
+    b.vertex[v] = {std::cos(2 * M_PI * p.x()), p.y() - 0.5, std::sin(2 * M_PI * p.x())};
+  }
+  for (int f = 0; f < s.mesh.face_count(); ++f) {
+    std::array<Eigen::Vector3d, 3> c;
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector2d& p = map.position[s.mesh.corner_vertex[3 * f + k]];
+      c[k] = {p.x(), p.y(), 0};
+      if (k > 0) c[k].x() -= std::round(c[k].x() - c[0].x());
+    }
+    b.corners.push_back(c);
+  }
+  assign_periodic_charts(atlas, false, b);
+  b.valid = b.flipped == 0 && std::abs(area - 1) < 1e-9;
+  if (!b.valid)
+    b.failure = std::to_string(b.flipped) + " faces not positive in the cylinder's cover, area " + std::to_string(area);
+  return b;
+}
+
+}  // namespace manifold_uv::detail

@@ -1,0 +1,37 @@
+#include "component_builders.h"
+#include "manifold_uv/map/disk_mesh.h"
+#include "manifold_uv/map/plane_builder.h"
+#include "manifold_uv/map/validity.h"
+
+namespace manifold_uv::detail {
+
+// The disk onto the unit square (§5.4.1), checked on the split disk; the outputs stay on the
+// input triangles, whose corners are input vertices.
+ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int component,
+                           const Triangulation& triangulation, const LocalSurface& s) {
+  ComponentImage b;
+  const PlaneMap plane = build_plane_map(make_disk(mesh, topo, component, triangulation));
+  const PlanarValidity validity = check_unit_square_map(plane.disk, plane.uv);
+  std::vector<int> disk_of_input(mesh.vertex_count(), -1);
+  for (int d = 0; d < plane.disk.vertex_count(); ++d)
+    if (plane.disk.vertex_input[d] >= 0) disk_of_input[plane.disk.vertex_input[d]] = d;
+  b.vertex.resize(s.mesh.vertex_count());
+  for (int v = 0; v < s.mesh.vertex_count(); ++v) {
+    const int d = disk_of_input[s.input_vertex[v]];
+    b.vertex[v] = {plane.uv(d, 0), plane.uv(d, 1), 0};
+  }
+  for (int f = 0; f < s.mesh.face_count(); ++f) {
+    std::array<Eigen::Vector3d, 3> p;
+    for (int k = 0; k < 3; ++k) p[k] = b.vertex[s.mesh.corner_vertex[3 * f + k]];
+    b.corners.push_back(p);
+  }
+  b.triangle_chart.assign(b.corners.size(), 0);
+  for (const auto& p : b.corners) b.corner_st.push_back({p[0].head<2>(), p[1].head<2>(), p[2].head<2>()});
+  b.valid = validity.bijective;
+  if (!b.valid)
+    b.failure = std::to_string(validity.flipped_faces) + " faces flipped in the square, area error " +
+                std::to_string(validity.area_error);
+  return b;
+}
+
+}  // namespace manifold_uv::detail
