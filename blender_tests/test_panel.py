@@ -30,6 +30,9 @@ class Layout:
     def column(self, **_):
         return Layout(self.log)
 
+    def row(self, **_):
+        return type(self)(self.log)
+
     def labels(self):
         return [text for kind, text in self.log if kind == "label"]
 

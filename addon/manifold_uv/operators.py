@@ -3,9 +3,11 @@
 The core (and through it the native module) is imported when an operator runs, so that the
 add-on registers, and says what is missing, even when the native module is not built.
 """
+import os
+
 import bpy
 
-from . import layers, materials, mesh_io
+from . import export, layers, materials, mesh_io
 from .properties import PREVIEW_MODES, store_analysis, store_map
 
 
@@ -290,7 +292,56 @@ class MANIFOLD_UV_OT_preview_charts(bpy.types.Operator):
         return {'FINISHED'}
 
 
-CLASSES = (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_parameterize, MANIFOLD_UV_OT_preview_charts)
+class MANIFOLD_UV_OT_export_game(_OnSelectedMeshes, bpy.types.Operator):
+    """Export the selected parameterized meshes (glTF binary or FBX) with the packed atlas
+    muv_atlas as their first UV set"""
+    bl_idname = "manifold_uv.export_game"
+    bl_label = "Export for Games"
+    bl_options = {'REGISTER'}
+
+    filepath: bpy.props.StringProperty(name="File Path", subtype='FILE_PATH')
+    format: bpy.props.EnumProperty(name="Format", items=export.FORMATS, default='GLB')
+
+    def invoke(self, context, event):
+        if not self.filepath:
+            stem = bpy.path.display_name_from_filepath(bpy.data.filepath) or "untitled"
+            self.filepath = stem + export.EXTENSIONS[self.format]
+        context.window_manager.fileselect_add(self)
+        return {'RUNNING_MODAL'}
+
+    def execute(self, context):
+        objects = selected_meshes(context)
+        missing = [o.name for o in objects if not parameterized(o)]
+        if missing:
+            self.report({'ERROR'}, "not parameterized (no UV map " + ATLAS + ", run "
+                        "Parameterize): " + ", ".join(missing))
+            return {'CANCELLED'}
+        if not self.filepath:
+            self.report({'ERROR'}, "no file path given")
+            return {'CANCELLED'}
+        filepath = bpy.path.abspath(self.filepath)
+        if not os.path.isdir(os.path.dirname(os.path.abspath(filepath))):
+            self.report({'ERROR'}, f"the folder of {filepath} does not exist")
+            return {'CANCELLED'}
+        editing = [o for o in objects if o.mode == 'EDIT']
+        # Edit mode keeps its own copy of the mesh; the export copies the object-mode mesh.
+        if editing:
+            bpy.ops.object.mode_set(mode='OBJECT')
+        try:
+            export.export_objects(context, objects, filepath, self.format)
+        except (RuntimeError, OSError) as error:
+            self.report({'ERROR'}, f"export to {filepath} failed: {error}")
+            return {'CANCELLED'}
+        finally:
+            if editing:
+                bpy.ops.object.mode_set(mode='EDIT')
+        self.report({'INFO'}, f"{self.format}: {len(objects)} objects to {filepath} ("
+                    f"{os.path.getsize(filepath)} bytes): " + ", ".join(o.name for o in objects))
+        return {'FINISHED'}
+
+
+CLASSES = (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_parameterize, MANIFOLD_UV_OT_preview_charts,
+           MANIFOLD_UV_OT_export_game)
 
 
 def register():

@@ -1,8 +1,9 @@
 """Sidebar panels (3D View and UV Editor). Draw only: they never call the native code."""
 import bpy
 
-from .operators import (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_parameterize,
-                        MANIFOLD_UV_OT_preview_charts)
+from . import export
+from .operators import (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_export_game,
+                        MANIFOLD_UV_OT_parameterize, MANIFOLD_UV_OT_preview_charts)
 
 
 def component_lines(entry):
@@ -36,6 +37,11 @@ def draw_maps(layout, settings):
     layout.prop(settings, "preview_mode")
     preview = layout.operator(MANIFOLD_UV_OT_preview_charts.bl_idname, icon='MATERIAL')
     preview.mode = settings.preview_mode
+    row = layout.row(align=True)
+    for format, label, _ in export.FORMATS:
+        button = row.operator(MANIFOLD_UV_OT_export_game.bl_idname, text=f"Export {format}",
+                              icon='EXPORT')
+        button.format = format
     if not len(settings.maps):
         layout.label(text="No map yet")
         return
