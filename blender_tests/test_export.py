@@ -2,6 +2,7 @@
 the scene left as it was, FBX, refusal of unparameterized meshes, determinism."""
 import json
 import os
+import shutil
 import struct
 import tempfile
 import time
@@ -79,6 +80,9 @@ class ExportTest(unittest.TestCase):
     def setUp(self):
         test_parameterize.reset()
         self.folder = tempfile.mkdtemp(prefix="muv_export_test_")
+
+    def tearDown(self):
+        shutil.rmtree(self.folder, ignore_errors=True)
 
     def add_parameterized(self):
         bpy.ops.mesh.primitive_torus_add()
@@ -185,6 +189,13 @@ class ExportTest(unittest.TestCase):
             export(os.path.join(self.folder, "no", "such", "scene.glb"))
         self.assertEqual(scene_state(), before)
         self.assertEqual(os.listdir(self.folder), [])
+
+    def test_panel_has_an_export_button_per_format(self):
+        import test_map_panel
+        layout = test_map_panel.draw_maps()
+        buttons = [layout.log[i + 1][1] for i, entry in enumerate(layout.log)
+                   if entry == ("operator", "manifold_uv.export_game")]
+        self.assertEqual([b.format for b in buttons], ["GLB", "FBX"])
 
     def test_failing_exporter_leaves_nothing(self):
         from manifold_uv import export as export_module
