@@ -190,6 +190,19 @@ class ExportTest(unittest.TestCase):
         self.assertEqual(scene_state(), before)
         self.assertEqual(os.listdir(self.folder), [])
 
+    def test_export_from_edit_mode_returns_to_edit_mode(self):
+        bpy.ops.mesh.primitive_torus_add()
+        self.assertEqual(bpy.ops.manifold_uv.parameterize(), {'FINISHED'})
+        bpy.ops.object.mode_set(mode='EDIT')
+        path = os.path.join(self.folder, "edit.glb")
+        try:
+            self.assertEqual(export(path), {'FINISHED'})
+            self.assertEqual(bpy.data.objects["Torus"].mode, 'EDIT')
+        finally:
+            bpy.ops.object.mode_set(mode='OBJECT')
+        document, binary = read_glb(path)
+        self.check_texcoords(document, binary, bpy.data.objects["Torus"])
+
     def test_panel_has_an_export_button_per_format(self):
         import test_map_panel
         layout = test_map_panel.draw_maps()
