@@ -1,5 +1,6 @@
 #include "component_builders.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace manifold_uv::detail {
@@ -59,7 +60,12 @@ HalfedgeMesh oriented_halfedges(const PolygonMesh& mesh) {
   return HalfedgeMesh(mesh, std::vector<char>(mesh.face_count(), 0));
 }
 
-void assign_periodic_charts(const Atlas& atlas, bool wrap_t, ComponentImage& b) {
+namespace {
+
+// Each triangle gets the chart where its corners lie farthest inside (the most central one).
+// place(t, c, st, margin) puts triangle t in chart c, or returns false where c does not hold it.
+template <typename Place>
+void assign_charts(const Atlas& atlas, ComponentImage& b, Place place) {
   const int T = static_cast<int>(b.corners.size());
   b.triangle_chart.assign(T, -1);
   b.corner_st.assign(T, {});
@@ -68,30 +74,30 @@ void assign_periodic_charts(const Atlas& atlas, bool wrap_t, ComponentImage& b) 
     for (int c = 0; c < atlas.chart_count(); ++c) {
       std::array<Eigen::Vector2d, 3> st;
       double margin;
-      if (periodic_chart(b.corners[t], c, wrap_t, st, margin) && margin > best)
-        best = margin, b.triangle_chart[t] = c, b.corner_st[t] = st;
+      if (place(t, c, st, margin) && margin > best) best = margin, b.triangle_chart[t] = c, b.corner_st[t] = st;
     }
   }
 }
 
+}  // namespace
+
+void assign_periodic_charts(const Atlas& atlas, bool wrap_t, ComponentImage& b) {
+  assign_charts(atlas, b, [&](int t, int c, std::array<Eigen::Vector2d, 3>& st, double& margin) {
+    return periodic_chart(b.corners[t], c, wrap_t, st, margin);
+  });
+}
+
 void assign_sphere_charts(const Atlas& atlas, ComponentImage& b) {
-  const int T = static_cast<int>(b.corners.size());
-  b.triangle_chart.assign(T, -1);
-  b.corner_st.assign(T, {});
-  for (int t = 0; t < T; ++t) {
-    double best = -1;
-    for (int c = 0; c < atlas.chart_count(); ++c) {
-      std::array<Eigen::Vector2d, 3> st;
-      double margin = 1e300;
-      bool held = true;
-      for (int k = 0; k < 3 && held; ++k) {
-        const auto jet = atlas.canonical_to_chart(c, b.corners[t][k]);
-        if (!jet) held = false;
-        else st[k] = jet->value, margin = std::min({margin, st[k].x(), 1 - st[k].x(), st[k].y(), 1 - st[k].y()});
-      }
-      if (held && margin > best) best = margin, b.triangle_chart[t] = c, b.corner_st[t] = st;
+  assign_charts(atlas, b, [&](int t, int c, std::array<Eigen::Vector2d, 3>& st, double& margin) {
+    margin = 1e300;
+    for (int k = 0; k < 3; ++k) {
+      const auto jet = atlas.canonical_to_chart(c, b.corners[t][k]);
+      if (!jet) return false;
+      st[k] = jet->value;
+      margin = std::min({margin, st[k].x(), 1 - st[k].x(), st[k].y(), 1 - st[k].y()});
     }
-  }
+    return true;
+  });
 }
 
 }  // namespace manifold_uv::detail
