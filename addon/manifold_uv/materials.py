@@ -93,6 +93,13 @@ def _partition_colour(tree, mesh):
     return colour.outputs["Color"]
 
 
+def colour(tree, mesh, mode):
+    """Adds to node tree `tree` the nodes computing the preview colour of `mesh` for mode
+    'CHECKER' (the blended checkers) or 'PARTITION', and returns their colour output socket
+    (None for a mesh without charts). Bake Atlas Texture bakes the same socket."""
+    return _checker_colour(tree, mesh) if mode == 'CHECKER' else _partition_colour(tree, mesh)
+
+
 def preview_material(obj):
     """The object's MUV_Preview material, or a new one (Blender numbers further copies)."""
     for material in bpy.data.materials:
@@ -116,9 +123,9 @@ def build_preview(obj, mode):
     output = _node(tree.nodes, "ShaderNodeOutputMaterial", (300, 0))
     shader = _node(tree.nodes, "ShaderNodeBsdfPrincipled", (0, 0))
     tree.links.new(shader.outputs["BSDF"], output.inputs["Surface"])
-    colour = _checker_colour(tree, mesh) if mode == 'CHECKER' else _partition_colour(tree, mesh)
-    if colour is not None:
-        tree.links.new(colour, shader.inputs["Base Color"])
+    socket = colour(tree, mesh, mode)
+    if socket is not None:
+        tree.links.new(socket, shader.inputs["Base Color"])
     if not obj.material_slots:
         mesh.materials.append(material)
     else:

@@ -7,7 +7,7 @@ import os
 
 import bpy
 
-from . import export, layers, materials, mesh_io
+from . import bake, export, layers, materials, mesh_io
 from .properties import PREVIEW_MODES, store_analysis, store_map
 
 
@@ -292,6 +292,46 @@ class MANIFOLD_UV_OT_preview_charts(bpy.types.Operator):
         return {'FINISHED'}
 
 
+class MANIFOLD_UV_OT_bake_atlas(bpy.types.Operator):
+    """Bake the blended chart preview of each selected parameterized mesh into one image on
+    muv_atlas (Cycles on the CPU), with a margin so that no seam bleeds"""
+    bl_idname = "manifold_uv.bake_atlas"
+    bl_label = "Bake Atlas Texture"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        return any(parameterized(o) for o in selected_meshes(context))
+
+    def execute(self, context):
+        objects = selected_meshes(context)
+        missing = [o.name for o in objects if not parameterized(o)]
+        if not objects or missing:
+            self.report({'ERROR'}, "not parameterized (no UV map " + ATLAS + ", run "
+                        "Parameterize): " + (", ".join(missing) or "no mesh selected"))
+            return {'CANCELLED'}
+        settings = context.scene.manifold_uv
+        size = int(settings.texture_size)
+        margin = bake.margin_pixels(settings.padding)
+        log = (lambda text: print("manifold_uv.bake_atlas: " + text)) if bpy.app.background \
+            else None
+        editing = [o for o in objects if o.mode == 'EDIT']
+        # Edit mode keeps its own copy of the mesh; the bake copies the object-mode mesh.
+        if editing:
+            bpy.ops.object.mode_set(mode='OBJECT')
+        try:
+            images = bake.bake_objects(context, objects, size, margin, log)
+        except RuntimeError as error:
+            self.report({'ERROR'}, f"bake failed: {error}")
+            return {'CANCELLED'}
+        finally:
+            if editing:
+                bpy.ops.object.mode_set(mode='EDIT')
+        self.report({'INFO'}, f"baked {size}x{size}, margin {margin} px: " +
+                    ", ".join(f"{name}: {image.name}" for name, image in images.items()))
+        return {'FINISHED'}
+
+
 class MANIFOLD_UV_OT_export_game(_OnSelectedMeshes, bpy.types.Operator):
     """Export the selected parameterized meshes (glTF binary or FBX) with the packed atlas
     muv_atlas as their first UV set"""
@@ -341,7 +381,7 @@ class MANIFOLD_UV_OT_export_game(_OnSelectedMeshes, bpy.types.Operator):
 
 
 CLASSES = (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_parameterize, MANIFOLD_UV_OT_preview_charts,
-           MANIFOLD_UV_OT_export_game)
+           MANIFOLD_UV_OT_bake_atlas, MANIFOLD_UV_OT_export_game)
 
 
 def register():

@@ -2,8 +2,9 @@
 import bpy
 
 from . import export
-from .operators import (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_export_game,
-                        MANIFOLD_UV_OT_parameterize, MANIFOLD_UV_OT_preview_charts)
+from .operators import (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_bake_atlas,
+                        MANIFOLD_UV_OT_export_game, MANIFOLD_UV_OT_parameterize,
+                        MANIFOLD_UV_OT_preview_charts)
 
 
 def component_lines(entry):
@@ -37,6 +38,7 @@ def draw_maps(layout, settings):
     layout.prop(settings, "preview_mode")
     preview = layout.operator(MANIFOLD_UV_OT_preview_charts.bl_idname, icon='MATERIAL')
     preview.mode = settings.preview_mode
+    layout.operator(MANIFOLD_UV_OT_bake_atlas.bl_idname, icon='RENDER_STILL')
     row = layout.row(align=True)
     for format, label, _ in export.FORMATS:
         button = row.operator(MANIFOLD_UV_OT_export_game.bl_idname, text=f"Export {format}",
