@@ -111,7 +111,9 @@ def run_file(path, out_dir, blender, texture_size=None, render_size=None,
         except OSError as error:
             return record(f"cannot run blender '{blender}': {error.strerror or error}")
         if completed.returncode != 0:
-            return record(f"{path}: {_failure_text(scratch, completed)}")
+            text = _failure_text(scratch, completed)
+            named = text.startswith((path, os.path.abspath(path)))
+            return record(text if named else f"{path}: {text}")
         produced = {ext: os.path.join(scratch, stem(path) + ext) for ext in OUTPUTS}
         missing = [os.path.basename(p) for p in produced.values() if not os.path.isfile(p)]
         if missing:
