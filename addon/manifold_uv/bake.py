@@ -41,6 +41,8 @@ def atlas_image(obj_name, size):
         image.source = 'GENERATED'
         image.generated_width, image.generated_height = size, size
     image.generated_color = BACKGROUND
+    # Nothing in the scene shows the atlas yet; without a fake user a saved .blend drops it.
+    image.use_fake_user = True
     image.pixels.foreach_set(np.tile(np.asarray(BACKGROUND, np.float32), size * size))
     return image
 

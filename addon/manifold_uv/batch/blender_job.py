@@ -88,7 +88,9 @@ def import_file(package_name, path):
         elif ext == ".ply":
             status = bpy.ops.import_mesh.ply(filepath=path)
         elif ext in (".gltf", ".glb"):
-            status = bpy.ops.import_scene.gltf(filepath=path)
+            # glTF stores a vertex per distinct normal and UV; the map needs them welded.
+            status = bpy.ops.import_scene.gltf(filepath=path, merge_vertices=True,
+                                               import_shading='SMOOTH')
         elif ext == ".blend":
             with bpy.data.libraries.load(path, link=False) as (source, target):
                 target.objects = list(source.objects)
