@@ -6,6 +6,7 @@ import os
 import shutil
 import tempfile
 import unittest
+import zipfile
 
 import bpy
 import numpy as np
@@ -146,6 +147,19 @@ class BatchInBlenderTest(unittest.TestCase):
             b.pop("seconds")
         got.pop("uv_charts")
         self.assertEqual(got, expected)
+
+
+class BatchPackagingTest(unittest.TestCase):
+    def test_zip_holds_the_batch_package(self):
+        archive = os.environ.get("MANIFOLD_UV_ZIP", "")
+        self.assertTrue(os.path.isfile(archive), f"MANIFOLD_UV_ZIP={archive!r} is not a file: "
+                        "build it with `cmake --build build --target addon_zip`")
+        with zipfile.ZipFile(archive) as z:
+            names = set(z.namelist())
+        for name in ("__init__.py", "__main__.py", "job.py", "blender_job.py", "png.py",
+                     "summary.py"):
+            self.assertIn("manifold_uv/batch/" + name, names)
+        self.assertIn("manifold_uv/bake.py", names)
 
 
 if __name__ == "__main__":
