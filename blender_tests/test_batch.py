@@ -83,6 +83,18 @@ class BatchInBlenderTest(unittest.TestCase):
                 analysis = core.analyze(V, (loop_vertices, face_sizes))
                 self.assertEqual([c.manifold for c in analysis.components], ["torus"])
 
+    def test_blend_with_several_objects_gives_the_meshes_by_name(self):
+        ring = torus().name
+        bpy.ops.mesh.primitive_ico_sphere_add(location=(5, 0, 0))
+        bpy.context.active_object.name = "Ball"
+        bpy.ops.object.camera_add()
+        path = os.path.join(self.folder, "scene.blend")
+        bpy.data.libraries.write(path, set(bpy.data.objects))
+        test_parameterize.reset()
+        objects = blender_job.import_file(blender_job.package(), path)
+        self.assertEqual([o.name for o in objects], ["Ball", ring])
+        self.assertEqual([o.type for o in bpy.context.scene.objects], ['MESH', 'MESH'])
+
     def test_import_refuses_a_file_without_faces(self):
         path = os.path.join(self.folder, "points.obj")
         with open(path, "w") as f:
