@@ -347,6 +347,17 @@ def test_failed_run_leaves_no_outputs(tmp_path, fake_blender, mode, words):
     assert os.listdir(out) == []
 
 
+def test_serial_batch_removes_scratch_a_killed_run_left(tmp_path, fake_blender):
+    out = tmp_path / "out"
+    (out / ".good.muv-dead1234").mkdir(parents=True)
+    (out / ".good.muv-dead1234" / "good.glb").write_text("partial")
+    (out / ".other.muv-keep").mkdir()
+    path = mesh_file(tmp_path, "good.off", "ok")
+    assert batch_main.main(["--out", str(out), "--blender", fake_blender, path]) == 0
+    assert sorted(os.listdir(out)) == sorted([".other.muv-keep", "batch.json"] +
+                                             ["good" + e for e in job.OUTPUTS])
+
+
 def test_run_file_refuses_before_starting_blender(tmp_path):
     out = tmp_path / "out"
     out.mkdir()

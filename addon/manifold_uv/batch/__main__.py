@@ -104,6 +104,7 @@ def resolve(args):
 def run_serial(files, out_dir, blender, options):
     records = []
     for index, path in enumerate(files):
+        job.remove_stale_scratch(path, out_dir)  # left by a batch killed mid-file
         record = job.run_file(path, out_dir, blender, **options)
         state = "ok" if record["ok"] else "FAILED: " + record["error"]
         print(f"[{index + 1}/{len(files)}] {path}: {record['seconds']:.1f} s, {state}",

@@ -6,6 +6,7 @@ writes <stem>.blend, .glb, .json and .png into a scratch folder inside the outpu
 Only when Blender succeeded are they renamed (os.replace, same file system) to
 DIR/<stem>.*, the JSON report last, so a killed run leaves no partial outputs in DIR.
 """
+import glob
 import os
 import shutil
 import subprocess
@@ -31,6 +32,19 @@ def stem(path):
 def output_paths(path, out_dir):
     """{extension: DIR/<stem><extension>} of the four outputs of `path`."""
     return {ext: os.path.join(out_dir, stem(path) + ext) for ext in OUTPUTS}
+
+
+def scratch_prefix(path):
+    """Name prefix of the scratch folders of `path` inside the output folder."""
+    return f".{stem(path)}.muv-"
+
+
+def remove_stale_scratch(path, out_dir):
+    """Removes scratch folders of `path` that a killed batch left in `out_dir`; only call it
+    when no run of `path` into `out_dir` is in progress."""
+    pattern = os.path.join(glob.escape(out_dir), glob.escape(scratch_prefix(path)) + "*")
+    for folder in glob.glob(pattern):
+        shutil.rmtree(folder, ignore_errors=True)
 
 
 def blender_command(blender, path, scratch, texture_size=None, render_size=None):
@@ -100,7 +114,7 @@ def run_file(path, out_dir, blender, texture_size=None, render_size=None,
     problem = _check_input(path)
     if problem is not None:
         return record(problem)
-    scratch = tempfile.mkdtemp(prefix=f".{stem(path)}.muv-", dir=out_dir)
+    scratch = tempfile.mkdtemp(prefix=scratch_prefix(path), dir=out_dir)
     try:
         command = blender_command(blender, path, scratch, texture_size, render_size)
         try:
