@@ -1,14 +1,14 @@
 """The add-on on large closed meshes (issue 7 item 9): build, analyse, map and write into Blender.
 
-    blender -b --factory-startup --python bench/bench_addon.py -- [FACES...]
+    blender -b --factory-startup --python bench/bench_addon.py -- [--stages-only] [FACES...]
 
 For each FACES (default 100000 and 1000000) a closed quad torus of about that many faces
 (meshgen.quad_grid wrapped both ways, nu = 2.5 nv) is built into a Blender mesh from arrays,
 then timed stage by stage as the operators run them: Analyze Topology (the operator), and
 Parameterize split into reading the mesh (mesh_io.mesh_arrays), the native map
 (core.parameterize), the per-corner layers (layers.corner_layers) and writing them onto the
-mesh (MapPlan.write), and the Parameterize operator end to end, in wall-clock and CPU
-seconds. Prints a table and one JSON
+mesh (MapPlan.write), and the Parameterize operator end to end (which maps again; left out
+with --stages-only), in wall-clock and CPU seconds. Prints a table and one JSON
 line starting `BENCH ` per size. Peak memory is the process's resident high-water mark
 (ru_maxrss), so sizes run smallest first. The target of the issue: about 3 s for 100k faces.
 It prints figures and is not a test.
@@ -63,7 +63,7 @@ def clear():
         bpy.data.meshes.remove(mesh)
 
 
-def bench(faces):
+def bench(faces, operator=True):
     from manifold_uv import core, layers, mesh_io, operators
     clear()
     clock = Clock()
@@ -87,7 +87,9 @@ def bench(faces):
     plan = operators.MapPlan(obj, mesh, result, corner,
                              operators.chart_uv_maps(0, corner.chart_count))
     clock.time("write", plan.write)
-    assert clock.time("parameterize_operator", bpy.ops.manifold_uv.parameterize) == {'FINISHED'}
+    if operator:
+        assert clock.time("parameterize_operator",
+                          bpy.ops.manifold_uv.parameterize) == {'FINISHED'}
     component = result.components[0]
     record = {"faces": len(mesh.polygons), "vertices": len(mesh.vertices),
               "loops": len(mesh.loops), "manifold": component.manifold,
@@ -99,21 +101,22 @@ def bench(faces):
 
 def main():
     argv = sys.argv[sys.argv.index("--") + 1:] if "--" in sys.argv else []
-    sizes = sorted(int(a) for a in argv) or [100_000, 1_000_000]
+    operator = "--stages-only" not in argv
+    sizes = sorted(int(a) for a in argv if a != "--stages-only") or [100_000, 1_000_000]
     manifold_uv.register()
     print(f"baseline peak RSS {peak_mb():.0f} MB (Blender itself)")
     header = ("faces", "build", "analyze", "read", "map", "layers", "write", "param op",
               "peak MB")
     print(" ".join(f"{h:>9}" for h in header))
     for faces in sizes:
-        r = bench(faces)
+        r = bench(faces, operator)
         s = r["stages"]
         row = (r["faces"], s["build"], s["analyze_operator"], s["read_mesh"], s["map"],
-               s["layers"], s["write"], s["parameterize_operator"], r["peak_rss_mb"])
+               s["layers"], s["write"], s.get("parameterize_operator", "-"), r["peak_rss_mb"])
         print(" ".join(f"{v:>9}" for v in row), flush=True)
         c = r["cpu_stages"]
         cpu = ("  cpu s", c["build"], c["analyze_operator"], c["read_mesh"], c["map"],
-               c["layers"], c["write"], c["parameterize_operator"], "")
+               c["layers"], c["write"], c.get("parameterize_operator", "-"), "")
         print(" ".join(f"{v:>9}" for v in cpu), flush=True)
         print("BENCH " + json.dumps(r, sort_keys=True), flush=True)
 
