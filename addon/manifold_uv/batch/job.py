@@ -123,7 +123,7 @@ def run_file(path, out_dir, blender, texture_size=None, render_size=None,
         except subprocess.TimeoutExpired:
             return record(f"{path}: blender did not finish within {timeout:g} s")
         except OSError as error:
-            return record(f"cannot run blender '{blender}': {error.strerror or error}")
+            return record(f"{path}: cannot run blender '{blender}': {error.strerror or error}")
         if completed.returncode != 0:
             text = _failure_text(scratch, completed)
             named = text.startswith((path, os.path.abspath(path)))
