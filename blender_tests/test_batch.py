@@ -1,9 +1,11 @@
 """The batch inside Blender: blender_job's import of every format (OBJ, PLY, glTF, .blend, OFF
-through the native reader) and one job.run_file whose .blend, read back, holds what
-Parameterize writes on the same mesh in this session, and whose report holds the map fields."""
+through the native reader), and the batch command over a folder with one bad file: exit 1,
+the bad file in batch.json's failed, and the good file's .blend, read back, holding what
+Parameterize writes on the same mesh in this session, its report holding the map fields."""
 import json
 import os
 import shutil
+import subprocess
 import tempfile
 import unittest
 import zipfile
@@ -109,16 +111,31 @@ class BatchInBlenderTest(unittest.TestCase):
             blender_job.import_file(blender_job.package(), broken)
         self.assertIn("cannot read the file", str(caught.exception))
 
-    def test_run_file_writes_what_parameterize_writes(self):
+    def test_batch_over_a_folder_writes_what_parameterize_writes(self):
         obj = torus()
-        path = os.path.join(self.folder, "ring.off")
+        inputs = os.path.join(self.folder, "in")
+        os.mkdir(inputs)
+        path = os.path.join(inputs, "ring.off")
         write_off(path, obj.data)
+        bad = os.path.join(inputs, "fan.obj")  # three triangles on one edge: non-manifold
+        with open(bad, "w") as f:
+            f.write("v 0 0 0\nv 1 0 0\nv 0.5 1 0\nv 0.5 -1 0\nv 0.5 0 1\n"
+                    "f 1 2 3\nf 2 1 4\nf 1 2 5\n")
         out = os.path.join(self.folder, "out")
-        os.mkdir(out)
-        record = job.run_file(path, out, bpy.app.binary_path, texture_size=64, render_size=48)
-        self.assertTrue(record["ok"], record["error"])
-        print(f"batch: one Blender job in {record['seconds']:.1f} s")
-        self.assertEqual(sorted(os.listdir(out)), ["ring" + e for e in sorted(job.OUTPUTS)])
+        command = ["/usr/bin/python3", "-m", "manifold_uv.batch", "--out", out, "--blender",
+                   bpy.app.binary_path, "--texture-size", "64", "--render-size", "48", inputs]
+        addon = os.path.dirname(os.path.dirname(os.path.abspath(core.__file__)))
+        batch = subprocess.run(command, capture_output=True, text=True, timeout=1200,
+                               env=dict(os.environ, PYTHONPATH=addon))
+        print(batch.stdout + batch.stderr)
+        self.assertEqual(batch.returncode, 1, batch.stderr)
+        with open(os.path.join(out, "batch.json")) as f:
+            summary = json.load(f)
+        self.assertEqual((summary["files"], summary["succeeded"]), (2, 1))
+        self.assertEqual([f["file"] for f in summary["failed"]], [bad])
+        self.assertIn("non-manifold", summary["failed"][0]["error"])
+        self.assertEqual(sorted(os.listdir(out)),
+                         sorted(["batch.json"] + ["ring" + e for e in job.OUTPUTS]))
         # The same mesh, parameterized here with the same settings.
         test_parameterize.reset()
         V, loop_vertices, face_sizes = core_mesh = mesh_io.mesh_arrays(
