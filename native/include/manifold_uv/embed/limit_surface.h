@@ -1,0 +1,107 @@
+#pragma once
+/// \file The input polygon mesh's subdivision limit surface, evaluated exactly per base face
+/// with OpenSubdiv's Bfr, closest points on it, and the comparison of a manifold surface
+/// against it (issue #6, item 4). OpenSubdiv stays behind a pimpl.
+///
+/// Scheme: Loop when every face is a triangle, Catmull-Clark ("catmark") otherwise. Boundaries
+/// interpolate edges and corners (Sdc VTX_BOUNDARY_EDGE_AND_CORNER: a boundary vertex of
+/// valence two stays a sharp corner, so an open quad grid keeps its four corners). Face-varying
+/// data is not used.
+///
+/// What (face, u, v) means: Bfr's own parameterization of base face `face`.
+///  - Loop, triangles: u, v >= 0, u + v <= 1; the face's corners 0, 1, 2 sit at (0,0), (1,0),
+///    (0,1).
+///  - Catmark, quads: (u, v) in [0,1]^2; corners 0..3 at (0,0), (1,0), (1,1), (0,1).
+///  - Catmark, triangles and n-gons (N != 4): Bfr's quadrangulated sub-faces. The face is split
+///    into N quads, one per corner; sub-face i occupies the tile [x, x+1/2] x [y, y+1/2] with
+///    x = i mod W, y = floor(i / W), W = ceil(sqrt(N)); the tile's origin is corner i and its
+///    (x+1/2, y+1/2) corner is the face centre. Points between tiles are outside the domain.
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "manifold_uv/mesh/polygon_mesh.h"
+
+namespace manifold_uv {
+
+/// The limit surface at one (face, u, v).
+struct LimitPoint {
+  /// Position S(u, v) and unit normal (Su x Sv) / |Su x Sv|, which follows the mesh's winding.
+  Eigen::Vector3d position, normal;
+  /// Gaussian curvature K = (LN - M^2) / (EG - F^2) and mean curvature
+  /// H = (EN - 2FM + GL) / (2 (EG - F^2)), with L = Suu.n, M = Suv.n, N = Svv.n; H > 0 on a
+  /// sphere whose normals point outwards (the convention of INTERFACES.md).
+  double gaussian, mean;
+  /// First and second partial derivatives in the face's (u, v).
+  Eigen::Vector3d du, dv, duu, duv, dvv;
+};
+
+/// The foot point of one query on the limit surface.
+struct ClosestPoint {
+  /// Euclidean distance from the query to the foot point (absolute, in mesh units).
+  double distance;
+  /// Base face and Bfr coordinates (see the file comment) of the foot point.
+  int face;
+  double u, v;
+};
+
+/// The input polygon mesh's limit surface (Bfr). Surfaces per face are built on demand and
+/// cached; the class is deterministic but not thread-safe.
+class LimitSurface {
+ public:
+  /// mesh  a polygon mesh that passes validate() and is edge-manifold (every edge in one or two
+  ///       faces, consistently oriented); otherwise throws InputError.
+  /// Cost: O(#F) to build the topology; closest-point structures are built on first use.
+  explicit LimitSurface(const PolygonMesh& mesh);
+  ~LimitSurface();
+  LimitSurface(LimitSurface&&) noexcept;
+  LimitSurface& operator=(LimitSurface&&) noexcept;
+  LimitSurface(const LimitSurface&) = delete;
+  LimitSurface& operator=(const LimitSurface&) = delete;
+
+  /// "loop" for an all-triangle mesh, "catmark" otherwise.
+  const std::string& scheme() const;
+  /// #F, the number of base faces.
+  int face_count() const;
+
+  /// Position, derivatives, normal and curvatures at (u, v) of base face `face` (coordinates as
+  /// in the file comment). Throws InputError for a face index out of range or a non-finite
+  /// (u, v). Cost: O(patch size) once the face's surface is cached.
+  LimitPoint evaluate(int face, double u, double v) const;
+
+  /// Whether (u, v) lies in the domain of base face `face` (within `tolerance`).
+  bool in_domain(int face, double u, double v, double tolerance = 1e-12) const;
+
+  /// points  #P query points; returns #P closest points on the limit surface.
+  /// A kd-tree over dense samples of every patch seeds a few projected Newton steps on the
+  /// patch, continued on the neighbouring faces when the foot point reaches a patch edge.
+  /// Cost: about #F * 36 evaluations to build (once), then O(log #F + patch) per query.
+  std::vector<ClosestPoint> closest_points(const std::vector<Eigen::Vector3d>& points) const;
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// The fields `opensubdiv` of `manifold-uv embed` (INTERFACES.md).
+struct LimitComparison {
+  std::string scheme;
+  /// RMS and max closest-point distance from the samples to the limit surface, divided by the
+  /// bounding diagonal.
+  double distance_rms, distance_max;
+  /// RMS over the samples of (K_sample - K_limit(foot point)), times diagonal^2 (so it is
+  /// scale-free: a sphere of any size whose diameter is the diagonal has K * diagonal^2 = 4).
+  double gaussian_rms_difference;
+};
+
+/// limit     the input mesh's limit surface
+/// diagonal  the input mesh's bounding diagonal (bounding_diagonal(mesh)), > 0
+/// samples   #S points of the manifold surface, gaussian #S their Gaussian curvature
+/// Throws InputError for mismatched sizes, no samples, a non-positive diagonal or non-finite
+/// input. Cost: one closest_points() query per sample.
+LimitComparison compare_with_limit(const LimitSurface& limit, double diagonal,
+                                   const std::vector<Eigen::Vector3d>& samples,
+                                   const std::vector<double>& gaussian);
+
+}  // namespace manifold_uv
