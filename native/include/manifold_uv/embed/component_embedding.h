@@ -1,0 +1,72 @@
+#pragma once
+/// \file The embedding of a whole mesh (`manifold-uv embed`, core.embed): per component its
+/// map (§5), chart embeddings fitted to the vertices (§6), the blended surface evaluated at
+/// mesh points (triangle, barycentric) through the map, its area, its distance from the
+/// vertices and its comparison with OpenSubdiv's limit surface.
+#include <memory>
+#include <optional>
+#include <string>
+
+#include "manifold_uv/embed/embedding.h"
+#include "manifold_uv/embed/limit_surface.h"
+#include "manifold_uv/embed/spline_embedding.h"
+#include "manifold_uv/map/parameterization.h"
+
+namespace manifold_uv {
+
+enum class EmbedMethod { spline, rbf, rbf_exact };
+
+/// "spline", "rbf", "rbf-exact".
+std::string to_string(EmbedMethod method);
+/// Inverse of to_string; throws InputError naming the accepted words.
+EmbedMethod embed_method_from_string(const std::string& word);
+
+struct EmbedOptions {
+  EmbedMethod method = EmbedMethod::spline;
+  MapOptions map;
+  SplineOptions spline;
+  /// Compare with OpenSubdiv's limit surface (the `opensubdiv` fields).
+  bool compare_limit = true;
+};
+
+struct ComponentEmbedding {
+  ComponentMap map;
+  /// Null when the map is not bijective (`failure` says why).
+  std::shared_ptr<const Embedding> surface;
+  std::string failure;
+  EmbedMethod method = EmbedMethod::spline;
+  /// |E(v) − v| over the component's vertices, relative to the bounding diagonal.
+  double vertex_error_max = 0, vertex_error_rms = 0;
+  /// Total area of the smooth surface (quadrature over the triangles' manifold images).
+  double area = 0;
+  std::optional<LimitComparison> opensubdiv;
+  double seconds = 0;
+
+  /// The surface at barycentric coordinates `bary` of the component's triangle t (an index
+  /// into map.triangles), evaluated in map.triangle_chart[t]. Throws InputError for a triangle
+  /// out of range, a triangle no chart holds, or a component without a surface.
+  SurfacePoint evaluate(int triangle, const Eigen::Vector3d& bary) const;
+  /// The same point's chart and chart coordinates.
+  ChartPoint chart_point(int triangle, const Eigen::Vector3d& bary) const;
+};
+
+struct MeshEmbedding {
+  std::vector<ComponentEmbedding> components;
+  double seconds = 0;
+};
+
+/// Fits the chart embeddings of one mapped component. positions: the input mesh's #V
+/// positions. Throws InputError for rbf-exact above kRbfExactMaxCentres vertices in a chart.
+std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
+                                               const std::vector<Eigen::Vector3d>& positions,
+                                               EmbedMethod method, const SplineOptions& spline = {});
+
+/// Embeds one mapped component of `mesh`: fit, vertex errors, area (no OpenSubdiv comparison,
+/// which needs the whole mesh). A map that is not bijective gives no surface and its failure.
+ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map, const EmbedOptions& options);
+
+/// Maps and embeds every component. Components whose map is not bijective carry no surface
+/// and their `failure` (the CLI exits 3 for them).
+MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options = {});
+
+}  // namespace manifold_uv

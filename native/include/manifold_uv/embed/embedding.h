@@ -1,0 +1,38 @@
+#pragma once
+/// \file The embedded manifold of §6, eq. 52: E(p) = Σ_c B_c(α_c(p)) E_c(α_c(p)), evaluated in
+/// any one chart with its first and second derivatives (chain rule through the transitions and
+/// the blend jets).
+#include <memory>
+#include <vector>
+
+#include "manifold_uv/embed/chart_embedding.h"
+#include "manifold_uv/embed/differential_geometry.h"
+
+namespace manifold_uv {
+
+class Embedding {
+ public:
+  /// charts: one embedding per chart of the atlas (null for a chart without samples, which
+  /// then takes no part in the blend). orientation as in surface_point().
+  Embedding(std::shared_ptr<const Atlas> atlas, std::vector<std::unique_ptr<ChartEmbedding>> charts,
+            int orientation);
+
+  const Atlas& atlas() const { return *atlas_; }
+  int orientation() const { return orientation_; }
+  const ChartEmbedding* chart_embedding(int c) const { return charts_[c].get(); }
+
+  /// E ∘ α_c⁻¹ and its derivatives in chart c's (s, t). Throws InputError unless chart c holds
+  /// st, or when no fitted chart covers the point. Cost: one transition, proto-blend and chart
+  /// embedding per overlapping chart.
+  ChartJet<3> jet(int c, const Eigen::Vector2d& st) const;
+  /// surface_point(jet(c, st), orientation()).
+  SurfacePoint point(int c, const Eigen::Vector2d& st) const;
+
+ private:
+  std::shared_ptr<const Atlas> atlas_;
+  std::vector<std::unique_ptr<ChartEmbedding>> charts_;
+  std::vector<std::vector<int>> neighbours_;  // per chart: itself and the charts overlapping it
+  int orientation_;
+};
+
+}  // namespace manifold_uv

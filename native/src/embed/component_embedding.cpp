@@ -1,0 +1,182 @@
+#include "manifold_uv/embed/component_embedding.h"
+
+#include <chrono>
+#include <cmath>
+#include <thread>
+
+#include "manifold_uv/embed/rbf_embedding.h"
+#include "manifold_uv/embed/surface_area.h"
+#include "manifold_uv/error.h"
+
+namespace manifold_uv {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+// +1 when the triangles keep the mesh's winding in their charts' (s, t), −1 when the charts
+// reverse it (the atlas's charts all share one orientation; the vote only guards against a
+// few degenerate triangles).
+int chart_orientation(const ComponentMap& map) {
+  long long positive = 0, negative = 0;
+  for (std::size_t t = 0; t < map.triangles.size(); ++t) {
+    if (map.triangle_chart[t] < 0) continue;
+    const auto& c = map.corner_st[t];
+    const double area = (c[1] - c[0]).x() * (c[2] - c[0]).y() - (c[1] - c[0]).y() * (c[2] - c[0]).x();
+    positive += area > 0;
+    negative += area < 0;
+  }
+  return positive >= negative ? 1 : -1;
+}
+
+std::unique_ptr<ChartEmbedding> fit_chart(const ChartSamples& samples, EmbedMethod method,
+                                          const SplineOptions& spline) {
+  switch (method) {
+    case EmbedMethod::spline:
+      if (samples.st.empty()) return nullptr;
+      return fit_spline(samples, spline);
+    case EmbedMethod::rbf:
+      if (samples.st.size() < 3) return nullptr;
+      return fit_rbf_reduced(samples);
+    case EmbedMethod::rbf_exact:
+      if (samples.st.size() < 3) return nullptr;
+      return fit_rbf_exact(samples);
+  }
+  return nullptr;
+}
+
+}  // namespace
+
+std::string to_string(EmbedMethod method) {
+  switch (method) {
+    case EmbedMethod::spline:
+      return "spline";
+    case EmbedMethod::rbf:
+      return "rbf";
+    case EmbedMethod::rbf_exact:
+      return "rbf-exact";
+  }
+  return "unknown";
+}
+
+EmbedMethod embed_method_from_string(const std::string& word) {
+  for (EmbedMethod m : {EmbedMethod::spline, EmbedMethod::rbf, EmbedMethod::rbf_exact})
+    if (word == to_string(m)) return m;
+  throw InputError("unknown embedding method \"" + word + "\": expected one of spline, rbf, rbf-exact");
+}
+
+std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
+                                               const std::vector<Eigen::Vector3d>& positions,
+                                               EmbedMethod method, const SplineOptions& spline) {
+  if (map.vertex_ids.size() != map.vertex_canonical.size())
+    throw InputError("the component map has " + std::to_string(map.vertex_ids.size()) + " vertex ids but " +
+                     std::to_string(map.vertex_canonical.size()) + " canonical points");
+  std::shared_ptr<const Atlas> atlas = make_atlas(map.manifold, map.genus);
+  const int charts = atlas->chart_count();
+  std::vector<ChartSamples> samples(charts);
+  std::vector<std::vector<int>> sample_of(charts, std::vector<int>(positions.size(), -1));
+  for (std::size_t i = 0; i < map.vertex_ids.size(); ++i) {
+    const int v = map.vertex_ids[i];
+    if (v < 0 || v >= static_cast<int>(positions.size()))
+      throw InputError("vertex id " + std::to_string(v) + " of the component map is outside the " +
+                       std::to_string(positions.size()) + " mesh positions");
+    for (int c = 0; c < charts; ++c)
+      if (const auto jet = atlas->canonical_to_chart(c, map.vertex_canonical[i])) {
+        sample_of[c][v] = static_cast<int>(samples[c].st.size());
+        samples[c].st.push_back(jet->value);
+        samples[c].position.push_back(positions[v]);
+      }
+  }
+  for (auto& s : samples) s.spacing.assign(s.st.size(), INFINITY);
+  // Each sample's shortest edge in the chart, for the spline's parameter corrections.
+  for (const auto& tri : map.triangles)
+    for (int k = 0; k < 3; ++k)
+      for (int c = 0; c < charts; ++c) {
+        const int a = sample_of[c][tri[k]], b = sample_of[c][tri[(k + 1) % 3]];
+        if (a < 0 || b < 0) continue;
+        const double d = (samples[c].st[a] - samples[c].st[b]).norm();
+        samples[c].spacing[a] = std::min(samples[c].spacing[a], d);
+        samples[c].spacing[b] = std::min(samples[c].spacing[b], d);
+      }
+  // Charts are fitted independently: two workers take every other chart (the result does not
+  // depend on which worker fits which chart).
+  std::vector<std::unique_ptr<ChartEmbedding>> fitted(charts);
+  std::vector<std::exception_ptr> errors(charts);
+  auto work = [&](int first) {
+    for (int c = first; c < charts; c += 2) {
+      try {
+        fitted[c] = fit_chart(samples[c], method, spline);
+      } catch (...) {
+        errors[c] = std::current_exception();
+      }
+    }
+  };
+  std::thread second(work, 1);
+  work(0);
+  second.join();
+  for (const auto& e : errors)
+    if (e) std::rethrow_exception(e);
+  return std::make_shared<Embedding>(atlas, std::move(fitted), chart_orientation(map));
+}
+
+ChartPoint ComponentEmbedding::chart_point(int triangle, const Eigen::Vector3d& bary) const {
+  if (triangle < 0 || triangle >= static_cast<int>(map.triangles.size()))
+    throw InputError("triangle " + std::to_string(triangle) + " is out of range: the component has " +
+                     std::to_string(map.triangles.size()) + " triangles");
+  if (!surface) throw InputError("the component has no smooth surface: " + failure);
+  const int c = map.triangle_chart[triangle];
+  if (c < 0) throw InputError("triangle " + std::to_string(triangle) + " lies in no single chart");
+  if (!bary.allFinite()) throw InputError("the barycentric coordinates for triangle " + std::to_string(triangle) + " are not finite");
+  return {c, surface->atlas().triangle_point(c, map.corner_st[triangle], bary)};
+}
+
+SurfacePoint ComponentEmbedding::evaluate(int triangle, const Eigen::Vector3d& bary) const {
+  const ChartPoint p = chart_point(triangle, bary);
+  return surface->point(p.chart, p.st);
+}
+
+ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map, const EmbedOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  ComponentEmbedding e;
+  e.method = options.method;
+  e.map = std::move(map);
+  if (!e.map.bijective) {
+    e.failure = e.map.failure.empty() ? "the map is not bijective" : e.map.failure;
+    return e;
+  }
+  e.surface = fit_embedding(e.map, mesh.positions, options.method, options.spline);
+  const double diagonal = bounding_diagonal(mesh);
+  // Each vertex once, through the first triangle that has it.
+  std::vector<char> seen(mesh.vertex_count(), 0);
+  double sum = 0;
+  long long count = 0;
+  for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
+    if (e.map.triangle_chart[t] < 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int v = e.map.triangles[t][k];
+      if (seen[v]) continue;
+      seen[v] = 1;
+      const Eigen::Vector3d p = e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
+      const double d = (p - mesh.positions[v]).norm() / diagonal;
+      e.vertex_error_max = std::max(e.vertex_error_max, d);
+      sum += d * d;
+      ++count;
+    }
+  }
+  e.vertex_error_rms = count ? std::sqrt(sum / count) : 0.0;
+  e.area = surface_area(*e.surface, e.map);
+  e.seconds = seconds_since(start) + e.map.seconds;
+  return e;
+}
+
+MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
+  const auto start = std::chrono::steady_clock::now();
+  Parameterization p = parameterize(mesh, options.map);
+  MeshEmbedding result;
+  for (ComponentMap& map : p.components) result.components.push_back(embed_component(mesh, std::move(map), options));
+  result.seconds = seconds_since(start);
+  return result;
+}
+
+}  // namespace manifold_uv

@@ -1,0 +1,77 @@
+// The spline embedding against analytic surfaces of about 10k vertices (issue #6, item 3):
+// Gaussian and mean curvature within 1% RMS, total area within 0.1%. "Ideal" maps take each
+// vertex to its exact canonical point and measure the embedding alone; the builders' maps
+// add their own distortion.
+#include "embed_test_support.h"
+
+namespace manifold_uv::testing {
+namespace {
+
+void expect_accurate(const char* name, const AnalyticSurface& s, const ComponentEmbedding& e) {
+  ASSERT_TRUE(e.surface) << e.failure;
+  const Accuracy a = measure(e, s);
+  print(name, "spline", a, e);
+  EXPECT_LT(a.gaussian_rms, 0.01);
+  EXPECT_LT(a.mean_rms, 0.01);
+  EXPECT_LT(a.area_error, 1e-3);
+}
+
+ComponentEmbedding embed_ideal(const AnalyticSurface& s, ManifoldKind kind,
+                               const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& canonical) {
+  return embed_component(s.mesh, ideal_map(s.mesh, kind, canonical), {});
+}
+
+ComponentEmbedding embed_mapped(const AnalyticSurface& s, ManifoldKind kind) {
+  MeshEmbedding m = embed_with(s.mesh, EmbedMethod::spline);
+  EXPECT_EQ(m.components.size(), 1u);
+  EXPECT_EQ(m.components[0].map.manifold, kind);
+  return std::move(m.components[0]);
+}
+
+Eigen::Vector3d disk_canonical(const Eigen::Vector3d& p) { return {(p.x() + 1) / 2, (p.y() + 1) / 2, 0}; }
+
+TEST(SplineAccuracy, SphereIdealMap) {
+  const AnalyticSurface s = sphere_surface(2.0, 5);
+  expect_accurate("sphere (ideal map)", s, embed_ideal(s, ManifoldKind::sphere, sphere_canonical));
+}
+
+TEST(SplineAccuracy, TorusIdealMap) {
+  const AnalyticSurface s = torus_surface(3.0, 1.0, 144, 70);
+  expect_accurate("torus (ideal map)", s,
+                  embed_ideal(s, ManifoldKind::torus, [](const Eigen::Vector3d& p) { return torus_canonical(p, 3.0); }));
+}
+
+TEST(SplineAccuracy, ParaboloidDiskIdealMap) {
+  const AnalyticSurface s = paraboloid_surface(0.5, 57);
+  expect_accurate("paraboloid (ideal map)", s, embed_ideal(s, ManifoldKind::plane, disk_canonical));
+}
+
+TEST(SplineAccuracy, TorusMapped) {
+  const AnalyticSurface s = torus_surface(3.0, 1.0, 144, 70);
+  expect_accurate("torus (mapped)", s, embed_mapped(s, ManifoldKind::torus));
+}
+
+TEST(SplineAccuracy, CylinderMapped) {
+  const AnalyticSurface s = cylinder_surface(1.0, 2.0, 128, 80);
+  expect_accurate("cylinder (mapped)", s, embed_mapped(s, ManifoldKind::cylinder));
+}
+
+// The sphere builder's and the disk-to-square map's distortion (area_max in the hundreds,
+// conformal corners) limits what any chart fit can recover: the figures are printed, and the
+// surface must still pass near every vertex (5% of the diagonal for the sphere, whose map has
+// area_max near 1000, 1% for the disk) and keep the disk's area.
+TEST(SplineAccuracy, SphereAndParaboloidMapped) {
+  const AnalyticSurface sphere = sphere_surface(2.0, 5), disk = paraboloid_surface(0.5, 57);
+  const ComponentEmbedding a = embed_mapped(sphere, ManifoldKind::sphere);
+  const ComponentEmbedding b = embed_mapped(disk, ManifoldKind::plane);
+  ASSERT_TRUE(a.surface && b.surface);
+  print("sphere (mapped)", "spline", measure(a, sphere), a);
+  const Accuracy d = measure(b, disk);
+  print("paraboloid (mapped)", "spline", d, b);
+  EXPECT_LT(a.vertex_error_max, 0.05);
+  EXPECT_LT(b.vertex_error_max, 0.01);
+  EXPECT_LT(d.area_error, 1e-3);
+}
+
+}  // namespace
+}  // namespace manifold_uv::testing
