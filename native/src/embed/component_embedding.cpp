@@ -31,14 +31,14 @@ int chart_orientation(const ComponentMap& map) {
 }
 
 std::unique_ptr<ChartEmbedding> fit_chart(const ChartSamples& samples, EmbedMethod method,
-                                          const SplineOptions& spline) {
+                                          const SplineOptions& spline, int rbf_centres) {
   switch (method) {
     case EmbedMethod::spline:
       if (samples.st.empty()) return nullptr;
       return fit_spline(samples, spline);
     case EmbedMethod::rbf:
       if (samples.st.size() < 3) return nullptr;
-      return fit_rbf_reduced(samples);
+      return fit_rbf_reduced(samples, rbf_centres);
     case EmbedMethod::rbf_exact:
       if (samples.st.size() < 3) return nullptr;
       return fit_rbf_exact(samples);
@@ -68,7 +68,8 @@ EmbedMethod embed_method_from_string(const std::string& word) {
 
 std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
                                                const std::vector<Eigen::Vector3d>& positions,
-                                               EmbedMethod method, const SplineOptions& spline) {
+                                               EmbedMethod method, const SplineOptions& spline,
+                                               int rbf_centres) {
   if (map.vertex_ids.size() != map.vertex_canonical.size())
     throw InputError("the component map has " + std::to_string(map.vertex_ids.size()) + " vertex ids but " +
                      std::to_string(map.vertex_canonical.size()) + " canonical points");
@@ -106,7 +107,7 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
   auto work = [&](int first) {
     for (int c = first; c < charts; c += 2) {
       try {
-        fitted[c] = fit_chart(samples[c], method, spline);
+        fitted[c] = fit_chart(samples[c], method, spline, rbf_centres);
       } catch (...) {
         errors[c] = std::current_exception();
       }
@@ -145,7 +146,7 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map, co
     e.failure = e.map.failure.empty() ? "the map is not bijective" : e.map.failure;
     return e;
   }
-  e.surface = fit_embedding(e.map, mesh.positions, options.method, options.spline);
+  e.surface = fit_embedding(e.map, mesh.positions, options.method, options.spline, options.rbf_centres);
   const double diagonal = bounding_diagonal(mesh);
   // Each vertex once, through the first triangle that has it.
   std::vector<char> seen(mesh.vertex_count(), 0);

@@ -9,6 +9,7 @@
 
 #include "manifold_uv/embed/embedding.h"
 #include "manifold_uv/embed/limit_surface.h"
+#include "manifold_uv/embed/rbf_embedding.h"
 #include "manifold_uv/embed/spline_embedding.h"
 #include "manifold_uv/map/parameterization.h"
 
@@ -25,6 +26,8 @@ struct EmbedOptions {
   EmbedMethod method = EmbedMethod::spline;
   MapOptions map;
   SplineOptions spline;
+  /// Centres per chart of the reduced RBF (`rbf`).
+  int rbf_centres = kRbfReducedCentres;
   /// Compare with OpenSubdiv's limit surface (the `opensubdiv` fields).
   bool compare_limit = true;
 };
@@ -59,7 +62,8 @@ struct MeshEmbedding {
 /// positions. Throws InputError for rbf-exact above kRbfExactMaxCentres vertices in a chart.
 std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
                                                const std::vector<Eigen::Vector3d>& positions,
-                                               EmbedMethod method, const SplineOptions& spline = {});
+                                               EmbedMethod method, const SplineOptions& spline = {},
+                                               int rbf_centres = kRbfReducedCentres);
 
 /// Embeds one mapped component of `mesh`: fit, vertex errors, area (no OpenSubdiv comparison,
 /// which needs the whole mesh). A map that is not bijective gives no surface and its failure.
