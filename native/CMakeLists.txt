@@ -4,7 +4,8 @@ file(GLOB_RECURSE MANIFOLD_UV_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 add_library(manifold_uv STATIC ${MANIFOLD_UV_SOURCES})
 target_include_directories(manifold_uv PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(manifold_uv PUBLIC Eigen3::Eigen nlohmann_json::nlohmann_json
-                      PRIVATE tinyobjloader::tinyobjloader Threads::Threads suitesparse)
+                      PRIVATE tinyobjloader::tinyobjloader Threads::Threads suitesparse
+                              opensubdiv_cpu)
 target_compile_options(manifold_uv PRIVATE -Wall -Wextra)
 
 file(GLOB MANIFOLD_UV_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cli/*.cpp)

@@ -15,7 +15,11 @@
 ///  - Catmark, triangles and n-gons (N != 4): Bfr's quadrangulated sub-faces. The face is split
 ///    into N quads, one per corner; sub-face i occupies the tile [x, x+1/2] x [y, y+1/2] with
 ///    x = i mod W, y = floor(i / W), W = ceil(sqrt(N)); the tile's origin is corner i and its
-///    (x+1/2, y+1/2) corner is the face centre. Points between tiles are outside the domain.
+///    (x+1/2, y+1/2) corner is the face centre, its u runs along the edge from corner i to
+///    corner i+1. Points between tiles are outside the domain.
+/// A face that topology analysis re-orients (wound against the rest of its component) is handed
+/// to OpenSubdiv reversed, corners 0, N-1, ..., 1, and its (u, v) refer to that order; so
+/// normals follow each component's majority winding.
 #include <Eigen/Core>
 #include <memory>
 #include <string>
@@ -30,8 +34,9 @@ struct LimitPoint {
   /// Position S(u, v) and unit normal (Su x Sv) / |Su x Sv|, which follows the mesh's winding.
   Eigen::Vector3d position, normal;
   /// Gaussian curvature K = (LN - M^2) / (EG - F^2) and mean curvature
-  /// H = (EN - 2FM + GL) / (2 (EG - F^2)), with L = Suu.n, M = Suv.n, N = Svv.n; H > 0 on a
-  /// sphere whose normals point outwards (the convention of INTERFACES.md).
+  /// H = -(EN - 2FM + GL) / (2 (EG - F^2)), with L = Suu.n, M = Suv.n, N = Svv.n, so H > 0 on a
+  /// sphere whose normals point outwards (the convention of INTERFACES.md). All three are 0
+  /// where the tangent frame degenerates (Su x Sv = 0).
   double gaussian, mean;
   /// First and second partial derivatives in the face's (u, v).
   Eigen::Vector3d du, dv, duu, duv, dvv;
@@ -79,8 +84,10 @@ class LimitSurface {
   /// Cost: about #F * 36 evaluations to build (once), then O(log #F + patch) per query.
   std::vector<ClosestPoint> closest_points(const std::vector<Eigen::Vector3d>& points) const;
 
- private:
+  /// The OpenSubdiv side, opaque here (defined in native/src/embed/limit_surface_impl.h).
   struct Impl;
+
+ private:
   std::unique_ptr<Impl> impl_;
 };
 
