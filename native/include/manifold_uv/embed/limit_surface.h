@@ -52,7 +52,7 @@ struct ClosestPoint {
 };
 
 /// The input polygon mesh's limit surface (Bfr). Surfaces per face are built on demand and
-/// cached; the class is deterministic but not thread-safe.
+/// kept; the class is deterministic but not thread-safe (not even its const methods).
 class LimitSurface {
  public:
   /// mesh  a polygon mesh that passes validate() and is edge-manifold (every edge in one or two
@@ -81,7 +81,8 @@ class LimitSurface {
   /// points  #P query points; returns #P closest points on the limit surface.
   /// A kd-tree over dense samples of every patch seeds a few projected Newton steps on the
   /// patch, continued on the neighbouring faces when the foot point reaches a patch edge.
-  /// Cost: about #F * 36 evaluations to build (once), then O(log #F + patch) per query.
+  /// Cost: 16 evaluations per quad or triangle (9 per n-gon sub-face) and a kd-tree to build,
+  /// once (about 1 s for 100k faces); then 20k to 60k queries per second (bench_limit).
   std::vector<ClosestPoint> closest_points(const std::vector<Eigen::Vector3d>& points) const;
 
   /// The OpenSubdiv side, opaque here (defined in native/src/embed/limit_surface_impl.h).
