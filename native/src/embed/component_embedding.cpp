@@ -171,11 +171,37 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map, co
   return e;
 }
 
+LimitComparison compare_component(const ComponentEmbedding& e, const LimitSurface& limit, double diagonal) {
+  std::vector<Eigen::Vector3d> samples;
+  std::vector<double> gaussian;
+  const Eigen::Vector3d centroid = Eigen::Vector3d::Constant(1.0 / 3);
+  for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
+    if (e.map.triangle_chart[t] < 0) continue;
+    const SurfacePoint p = e.evaluate(static_cast<int>(t), centroid);
+    if (!std::isfinite(p.gaussian) || !p.position.allFinite()) continue;
+    samples.push_back(p.position);
+    gaussian.push_back(p.gaussian);
+  }
+  return compare_with_limit(limit, diagonal, samples, gaussian);
+}
+
 MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Parameterization p = parameterize(mesh, options.map);
   MeshEmbedding result;
   for (ComponentMap& map : p.components) result.components.push_back(embed_component(mesh, std::move(map), options));
+  if (options.compare_limit) {
+    const auto limit_start = std::chrono::steady_clock::now();
+    const LimitSurface limit(mesh);
+    const double diagonal = bounding_diagonal(mesh);
+    const double share = seconds_since(limit_start) / std::max<std::size_t>(result.components.size(), 1);
+    for (ComponentEmbedding& e : result.components) {
+      if (!e.surface) continue;
+      const auto component_start = std::chrono::steady_clock::now();
+      e.opensubdiv = compare_component(e, limit, diagonal);
+      e.seconds += share + seconds_since(component_start);
+    }
+  }
   result.seconds = seconds_since(start);
   return result;
 }

@@ -14,6 +14,15 @@ void expect_accurate(const char* name, const AnalyticSurface& s, const Component
   EXPECT_LT(a.gaussian_rms, 0.01);
   EXPECT_LT(a.mean_rms, 0.01);
   EXPECT_LT(a.area_error, 1e-3);
+  const LimitSurface limit(s.mesh);
+  const Accuracy l = limit_accuracy(e, s, limit);
+  const LimitComparison c = compare_component(e, limit, bounding_diagonal(s.mesh));
+  std::printf("[ figures  ] %s %s limit: K rms %.3e, H rms %.3e; spline to limit: distance rms %.3e max %.3e, "
+              "K difference rms %.3e (x diagonal^2)\n",
+              name, c.scheme.c_str(), l.gaussian_rms, l.mean_rms, c.distance_rms, c.distance_max, c.gaussian_rms_difference);
+  // Both surfaces approximate the same analytic one: they lie within a small fraction of the
+  // diagonal of each other.
+  EXPECT_LT(c.distance_max, 1e-2);
 }
 
 ComponentEmbedding embed_ideal(const AnalyticSurface& s, ManifoldKind kind,

@@ -43,6 +43,28 @@ inline Accuracy measure(const ComponentEmbedding& e, const AnalyticSurface& s) {
   return a;
 }
 
+/// The OpenSubdiv limit surface of the same mesh against the same truth, at the feet of the
+/// embedding's triangle centroids (issue #6, item 4: both surfaces side by side).
+inline Accuracy limit_accuracy(const ComponentEmbedding& e, const AnalyticSurface& s, const LimitSurface& limit) {
+  std::vector<Eigen::Vector3d> samples;
+  for (int t = 0; t < static_cast<int>(e.map.triangles.size()); ++t)
+    samples.push_back(e.evaluate(t, Eigen::Vector3d::Constant(1.0 / 3)).position);
+  double dk = 0, dh = 0, tk = 0, th = 0;
+  for (const ClosestPoint& foot : limit.closest_points(samples)) {
+    const LimitPoint p = limit.evaluate(foot.face, foot.u, foot.v);
+    const Curvature c = s.curvature(p.position);
+    dk += (p.gaussian - c.gaussian) * (p.gaussian - c.gaussian);
+    dh += (p.mean - c.mean) * (p.mean - c.mean);
+    tk += c.gaussian * c.gaussian;
+    th += c.mean * c.mean;
+  }
+  Accuracy a{};
+  a.gaussian_rms = std::sqrt(dk / (tk > 1e-12 * th ? tk : th));
+  a.mean_rms = std::sqrt(dh / th);
+  a.samples = static_cast<int>(samples.size());
+  return a;
+}
+
 inline void print(const char* name, const char* method, const Accuracy& a, const ComponentEmbedding& e) {
   std::printf("[ figures  ] %s %s: K rms %.3e, H rms %.3e, area %.3e, vertex max %.3e (%d samples, %.2f s)\n",
               name, method, a.gaussian_rms, a.mean_rms, a.area_error, a.vertex_error_max, a.samples, e.seconds);
