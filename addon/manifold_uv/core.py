@@ -210,3 +210,68 @@ def parameterize(V, F, cap_holes="auto", texture_size=1024, padding=4):
     for name, value in arrays.items():
         setattr(result, name, value)
     return result
+
+
+METHODS = ("spline", "rbf", "rbf-exact")
+
+
+class SurfacePoints:
+    """The smooth surface at K mesh points: position, normal (K,3), gaussian, mean, k1, k2 (K,),
+    d1, d2 (K,3) and area_element (K,) (in the evaluating chart)."""
+
+    def __init__(self, arrays):
+        for name, value in arrays.items():
+            setattr(self, name, value)
+
+
+class ComponentEmbedding(Result):
+    """One component's smooth surface (§6): the CLI `embed` fields, evaluate() and tessellate()."""
+
+    def __init__(self, native):
+        super().__init__(json.loads(native.report_json))
+        self._native = native
+        self.triangles = native.triangles
+
+    def evaluate(self, triangles, bary):
+        """The surface at barycentric coordinates bary (K,3) of triangles (K,) (indices into
+        this component's `triangles`, numbered as parameterize() numbers them)."""
+        if not self._native.has_surface:
+            raise ValueError(f"this component has no smooth surface: {self.failure}")
+        t = _index_array(triangles, "triangles", 1)
+        b = _points(bary, "bary", 3)
+        if b.shape[0] != t.shape[0]:
+            raise ValueError(f"triangles has {t.shape[0]} entries but bary has {b.shape[0]} rows")
+        count = self._native.triangle_count
+        bad = np.flatnonzero((t < 0) | (t >= count))
+        if bad.size:
+            raise ValueError(f"triangles[{int(bad[0])}] = {int(t[bad[0]])} is out of range: the component "
+                             f"has {count} triangles (expected 0 <= index < {count})")
+        if not np.all(np.isfinite(b)):
+            raise ValueError(f"bary row {int(np.flatnonzero(~np.isfinite(b).all(1))[0])} is not finite")
+        return SurfacePoints(self._native.evaluate(np.ascontiguousarray(t, dtype=np.int32), b))
+
+    def tessellate(self, k=3):
+        """A watertight mesh of the smooth surface, every triangle split into k² triangles:
+        (positions (P,3), normals (P,3), triangles (T·k², 3))."""
+        if isinstance(k, bool) or not isinstance(k, (int, np.integer)) or k < 1:
+            raise ValueError(f"k should be an int >= 1; got {k!r}")
+        if not self._native.has_surface:
+            raise ValueError(f"this component has no smooth surface: {self.failure}")
+        return self._native.tessellate(int(k))
+
+
+def embed(V, F, method="spline", cap_holes="auto"):
+    """Smooth embedding of every component (§6): chart embeddings (`spline`, `rbf`, or the dense
+    `rbf-exact`) blended into one surface, as ``manifold-uv embed --json`` reports it; each
+    component also has evaluate(triangles, bary) and tessellate(k)."""
+    V = _positions(V)
+    loops, sizes = _faces(F, V.shape[0])
+    if method not in METHODS:
+        raise ValueError(f"method should be one of {METHODS}; got {method!r}")
+    text, components = _load_native().embed(V, loops, sizes, method, _cap_holes(cap_holes))
+    fields = json.loads(text)
+    embeddings = [ComponentEmbedding(c) for c in components]
+    fields["components"] = [e.to_dict() for e in embeddings]
+    result = Result(fields)
+    result.components = embeddings
+    return result

@@ -10,5 +10,6 @@ using Action = std::function<int()>;
 
 Action add_analyze(CLI::App& app);
 Action add_map(CLI::App& app);
+Action add_embed(CLI::App& app);
 
 }  // namespace manifold_uv::cli

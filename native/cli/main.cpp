@@ -12,7 +12,7 @@ int main(int argc, char** argv) {
   CLI::App app{"manifold_uv: parameterization of meshes of any topology by manifolds"};
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, manifold_uv::cli::Action>> commands;
-  for (auto add : {manifold_uv::cli::add_analyze, manifold_uv::cli::add_map}) {
+  for (auto add : {manifold_uv::cli::add_analyze, manifold_uv::cli::add_map, manifold_uv::cli::add_embed}) {
     auto action = add(app);
     commands.emplace_back(app.get_subcommands({}).back(), action);
   }

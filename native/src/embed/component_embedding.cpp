@@ -4,6 +4,7 @@
 #include <cmath>
 #include <thread>
 
+#include "manifold_uv/embed/mesh_point.h"
 #include "manifold_uv/embed/rbf_embedding.h"
 #include "manifold_uv/embed/surface_area.h"
 #include "manifold_uv/error.h"
@@ -122,14 +123,9 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
 }
 
 ChartPoint ComponentEmbedding::chart_point(int triangle, const Eigen::Vector3d& bary) const {
-  if (triangle < 0 || triangle >= static_cast<int>(map.triangles.size()))
-    throw InputError("triangle " + std::to_string(triangle) + " is out of range: the component has " +
-                     std::to_string(map.triangles.size()) + " triangles");
   if (!surface) throw InputError("the component has no smooth surface: " + failure);
-  const int c = map.triangle_chart[triangle];
-  if (c < 0) throw InputError("triangle " + std::to_string(triangle) + " lies in no single chart");
-  if (!bary.allFinite()) throw InputError("the barycentric coordinates for triangle " + std::to_string(triangle) + " are not finite");
-  return {c, surface->atlas().triangle_point(c, map.corner_st[triangle], bary)};
+  const MeshPointChart p = mesh_point_chart(surface->atlas(), map, triangle, bary);
+  return {p.chart, p.st};
 }
 
 SurfacePoint ComponentEmbedding::evaluate(int triangle, const Eigen::Vector3d& bary) const {
@@ -146,27 +142,40 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map, co
     e.failure = e.map.failure.empty() ? "the map is not bijective" : e.map.failure;
     return e;
   }
-  e.surface = fit_embedding(e.map, mesh.positions, options.method, options.spline, options.rbf_centres);
-  const double diagonal = bounding_diagonal(mesh);
-  // Each vertex once, through the first triangle that has it.
-  std::vector<char> seen(mesh.vertex_count(), 0);
-  double sum = 0;
-  long long count = 0;
-  for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
-    if (e.map.triangle_chart[t] < 0) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int v = e.map.triangles[t][k];
-      if (seen[v]) continue;
-      seen[v] = 1;
-      const Eigen::Vector3d p = e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
-      const double d = (p - mesh.positions[v]).norm() / diagonal;
-      e.vertex_error_max = std::max(e.vertex_error_max, d);
-      sum += d * d;
-      ++count;
-    }
+  if (e.map.faces_without_chart > 0) {
+    e.failure = std::to_string(e.map.faces_without_chart) +
+                " faces lie in no single chart: the smooth surface cannot be evaluated on them";
+    return e;
   }
-  e.vertex_error_rms = count ? std::sqrt(sum / count) : 0.0;
-  e.area = surface_area(*e.surface, e.map);
+  e.surface = fit_embedding(e.map, mesh.positions, options.method, options.spline, options.rbf_centres);
+  // A mesh of a few huge triangles can have triangles whose image leaves every chart that
+  // holds their corners (a 12-triangle cube on the sphere): the component is then reported
+  // without a surface, like an unverified map.
+  try {
+    const double diagonal = bounding_diagonal(mesh);
+    // Each vertex once, through the first triangle that has it.
+    std::vector<char> seen(mesh.vertex_count(), 0);
+    double sum = 0;
+    long long count = 0;
+    for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
+      if (e.map.triangle_chart[t] < 0) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int v = e.map.triangles[t][k];
+        if (seen[v]) continue;
+        seen[v] = 1;
+        const Eigen::Vector3d p = e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
+        const double d = (p - mesh.positions[v]).norm() / diagonal;
+        e.vertex_error_max = std::max(e.vertex_error_max, d);
+        sum += d * d;
+        ++count;
+      }
+    }
+    e.vertex_error_rms = count ? std::sqrt(sum / count) : 0.0;
+    e.area = surface_area(*e.surface, e.map);
+  } catch (const InputError& error) {
+    e.surface = nullptr;
+    e.failure = error.what();
+  }
   e.seconds = seconds_since(start) + e.map.seconds;
   return e;
 }

@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "manifold_uv/embed/mesh_point.h"
+
 namespace manifold_uv {
 namespace {
 
@@ -22,13 +24,13 @@ double surface_area(const Embedding& surface, const ComponentMap& map) {
   constexpr double h = 1e-6;
   double area = 0;
   for (std::size_t t = 0; t < map.triangles.size(); ++t) {
-    const int c = map.triangle_chart[t];
-    if (c < 0) continue;
-    const auto& corners = map.corner_st[t];
-    auto at = [&](double u, double v) { return atlas.triangle_point(c, corners, {1 - u - v, u, v}); };
+    if (map.triangle_chart[t] < 0) continue;
     double triangle = 0;
     for (const Node& q : kRule) {
-      const Eigen::Vector2d st = at(q.u, q.v);
+      const MeshPointChart p = mesh_point_chart(atlas, map, static_cast<int>(t), {1 - q.u - q.v, q.u, q.v});
+      const int c = p.chart;
+      auto at = [&](double u, double v) { return atlas.triangle_point(c, p.corners, {1 - u - v, u, v}); };
+      const Eigen::Vector2d& st = p.st;
       const Eigen::Vector2d du = (at(q.u + h, q.v) - at(q.u - h, q.v)) / (2 * h);
       const Eigen::Vector2d dv = (at(q.u, q.v + h) - at(q.u, q.v - h)) / (2 * h);
       const double jacobian = std::abs(du.x() * dv.y() - du.y() * dv.x());

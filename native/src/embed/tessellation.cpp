@@ -2,6 +2,8 @@
 
 #include <unordered_map>
 
+#include "manifold_uv/embed/mesh_point.h"
+
 #include "manifold_uv/error.h"
 
 namespace manifold_uv {
@@ -46,7 +48,8 @@ Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k
           continue;
         }
         const Eigen::Vector3d bary(double(b[0]) / k, double(b[1]) / k, double(b[2]) / k);
-        const SurfacePoint p = surface.point(c, atlas.triangle_point(c, map.corner_st[t], bary));
+        const MeshPointChart q = mesh_point_chart(atlas, map, static_cast<int>(t), bary);
+        const SurfacePoint p = surface.point(q.chart, q.st);
         const int index = static_cast<int>(out.positions.size());
         out.positions.push_back(p.position);
         out.normals.push_back(p.normal);

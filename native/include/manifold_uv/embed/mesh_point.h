@@ -1,0 +1,25 @@
+#pragma once
+/// \file Mesh points (triangle, barycentric) in chart coordinates, through the map: the
+/// triangle's own chart first, and where a large triangle's image leaves that chart between
+/// its corners, another chart that holds all three corners.
+#include <array>
+
+#include "manifold_uv/atlas/atlas.h"
+#include "manifold_uv/map/parameterization.h"
+
+namespace manifold_uv {
+
+struct MeshPointChart {
+  int chart;
+  /// The triangle's corners in `chart` and the point itself.
+  std::array<Eigen::Vector2d, 3> corners;
+  Eigen::Vector2d st;
+};
+
+/// Throws InputError for a triangle out of range, non-finite barycentric coordinates, or a point
+/// that none of the charts holding the triangle's corners holds. Cost: one triangle_point, more
+/// only on the fallback.
+MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int triangle,
+                                const Eigen::Vector3d& bary);
+
+}  // namespace manifold_uv

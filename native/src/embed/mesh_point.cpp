@@ -1,0 +1,43 @@
+#include "manifold_uv/embed/mesh_point.h"
+
+#include <cmath>
+
+#include "manifold_uv/error.h"
+
+namespace manifold_uv {
+
+MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int triangle,
+                                const Eigen::Vector3d& bary) {
+  const int T = static_cast<int>(map.triangles.size());
+  if (triangle < 0 || triangle >= T)
+    throw InputError("triangle " + std::to_string(triangle) + " is out of range: the component has " +
+                     std::to_string(T) + " triangles");
+  if (!bary.allFinite())
+    throw InputError("the barycentric coordinates for triangle " + std::to_string(triangle) + " are not finite");
+  MeshPointChart p;
+  p.chart = map.triangle_chart[triangle];
+  if (p.chart < 0) throw InputError("triangle " + std::to_string(triangle) + " lies in no single chart");
+  p.corners = map.corner_st[triangle];
+  p.st = atlas.triangle_point(p.chart, p.corners, bary);
+  if (atlas.in_chart(p.chart, p.st)) return p;
+  const int C = map.charts;
+  if (static_cast<std::size_t>(T) * 3 * C * 2 == map.chart_st.size()) {
+    for (int c = 0; c < C; ++c) {
+      if (c == map.triangle_chart[triangle]) continue;
+      std::array<Eigen::Vector2d, 3> corners;
+      bool held = true;
+      for (int k = 0; k < 3 && held; ++k) {
+        const double* q = &map.chart_st[((static_cast<std::size_t>(triangle) * 3 + k) * C + c) * 2];
+        corners[k] = {q[0], q[1]};
+        held = corners[k].allFinite();
+      }
+      if (!held) continue;
+      const Eigen::Vector2d st = atlas.triangle_point(c, corners, bary);
+      if (atlas.in_chart(c, st)) return {c, corners, st};
+    }
+  }
+  throw InputError("the point at barycentric coordinates of triangle " + std::to_string(triangle) +
+                   " lies outside every chart that holds the triangle's corners");
+}
+
+}  // namespace manifold_uv
