@@ -3,6 +3,7 @@
 /// any one chart with its first and second derivatives (chain rule through the transitions and
 /// the blend jets).
 #include <memory>
+#include <optional>
 #include <vector>
 
 #include "manifold_uv/embed/chart_embedding.h"
@@ -32,7 +33,15 @@ class Embedding {
   std::shared_ptr<const Atlas> atlas_;
   std::vector<std::unique_ptr<ChartEmbedding>> charts_;
   std::vector<std::vector<int>> neighbours_;  // per chart: itself and the charts overlapping it
+  // Plane, cylinder and torus: every transition is a translation by the period lattice (checked
+  // by probing at construction), offsets_[c][k] the ones that occur, so that eq. 52 needs no
+  // trip through the canonical surface. Empty for the sphere and the n-holed torus.
+  std::vector<std::vector<std::vector<Eigen::Vector2d>>> offsets_;
+  bool translations_ = false;
   int orientation_;
+
+  std::optional<ChartJet<2>> chart_transition(int c, int k, const Eigen::Vector2d& st,
+                                              const std::optional<ChartJet<3>>& canonical) const;
 };
 
 }  // namespace manifold_uv
