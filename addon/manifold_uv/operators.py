@@ -4,11 +4,14 @@ The core (and through it the native module) is imported when an operator runs, s
 add-on registers, and says what is missing, even when the native module is not built.
 """
 import os
+import time
 
 import bpy
+import numpy as np
 
-from . import bake, export, layers, materials, mesh_io
-from .properties import PREVIEW_MODES, store_analysis, store_map
+from . import bake, compare, export, layers, materials, mesh_io, smooth
+from .properties import (PREVIEW_MODES, store_analysis, store_comparison, store_map,
+                         store_smooth)
 
 
 def selected_meshes(context):
@@ -180,18 +183,19 @@ def plan_map(core, obj, settings):
 class Progress:
     """The window manager's progress bar when there is one, log lines under -b."""
 
-    def __init__(self, context, steps):
+    def __init__(self, context, steps, operator="manifold_uv.parameterize"):
         self.wm = getattr(context, "window_manager", None)
         if self.wm is not None:
             self.wm.progress_begin(0, max(steps, 1))
         self.step = 0
+        self.operator = operator
 
     def advance(self, text):
         self.step += 1
         if self.wm is not None:
             self.wm.progress_update(self.step)
         if bpy.app.background:
-            print("manifold_uv.parameterize: " + text)
+            print(self.operator + ": " + text)
 
     def end(self):
         if self.wm is not None:
@@ -380,7 +384,149 @@ class MANIFOLD_UV_OT_export_game(_OnSelectedMeshes, bpy.types.Operator):
         return {'FINISHED'}
 
 
+def describe_smooth(plan, seconds):
+    """'Torus: spline, 1 component, 10368 points, 20736 triangles, vertex error max 0.0123,
+    2.1 s'."""
+    components = plan.result.components
+    worst = max((c.vertex_error_max or 0.0) for c in components)
+    return (f"{plan.source.name}: {components[0].method}, {_count(len(components), 'component')}, "
+            f"{len(plan.surface.positions)} points, {len(plan.surface.triangles)} triangles, "
+            f"vertex error max {worst:.3g}, {seconds:.2f} s")
+
+
+class MANIFOLD_UV_OT_smooth_surface(_OnSelectedMeshes, bpy.types.Operator):
+    """Fit the smooth surface of each selected mesh (its manifold embedded by splines or RBFs)
+    and create <name>_smooth: the surface tessellated, with Gaussian and mean curvature per
+    point, coloured as the paper's Fig. 7 (blue flat, red positive, green negative)"""
+    bl_idname = "manifold_uv.smooth_surface"
+    bl_label = "Generate Smooth Surface"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    def execute(self, context):
+        core = core_or_report(self)
+        if core is None:
+            return {'CANCELLED'}
+        settings = context.scene.manifold_uv
+        method = smooth.method_word(settings.smooth_method)
+        density = int(settings.smooth_density)
+        objects = selected_meshes(context)
+        progress = Progress(context, 2 * len(objects), "manifold_uv.smooth_surface")
+        plans, summaries = [], []
+        # Every surface is fitted before anything is created: one failure leaves the scene
+        # as it was.
+        try:
+            for obj in objects:
+                start = time.perf_counter()
+                try:
+                    plan = smooth.plan_smooth(core, obj, method, density,
+                                              settings.cap_holes.lower())
+                    smooth.check_name_free(plan)
+                except ValueError as error:
+                    self.report({'ERROR'}, f"{obj.name}: {error}")
+                    return {'CANCELLED'}
+                plans.append(plan)
+                summaries.append(describe_smooth(plan, time.perf_counter() - start))
+                progress.advance(summaries[-1])
+            for plan in plans:
+                smooth.write_object(plan)
+                store_smooth(settings, plan.source.name, plan.result, plan.surface)
+                progress.advance(f"{plan.name} written")
+        finally:
+            progress.end()
+        self.report({'INFO'}, " | ".join(summaries))
+        return {'FINISHED'}
+
+
+def smooth_pairs(context):
+    """(source, smooth object) of every selected mesh that is a smooth object or has one, by
+    source name; raises ValueError naming a selected mesh that is neither."""
+    pairs = {}
+    for obj in selected_meshes(context):
+        if obj.get(smooth.TAG) is not None:
+            source = smooth.source_of(obj)
+            if source is None:
+                raise ValueError(f"{obj.name}: its source object {obj.get(smooth.TAG)} is gone")
+            pairs[source.name] = (source, obj)
+        elif obj.name not in pairs:
+            made = smooth.smooth_object_of(obj.name)
+            if made is None:
+                raise ValueError(f"{obj.name}: no smooth surface (run Generate Smooth Surface)")
+            pairs[obj.name] = (obj, made)
+    return [pairs[name] for name in sorted(pairs)]
+
+
+def describe_comparison(name, entries):
+    """'Torus: loop, distance rms 0.000312, max 0.00121, gaussian rms difference 0.52; per
+    point max 0.00125'."""
+    parts = []
+    for e in entries:
+        head = f"{e.scheme}, distance rms {e.distance_rms:.3g}, max {e.distance_max:.3g}, " \
+               f"gaussian rms difference {e.gaussian_rms_difference:.3g}" \
+            if e.has_opensubdiv else "no OpenSubdiv fields"
+        parts.append(f"{head}; per point max {e.point_distance_max:.3g}")
+    return f"{name}: " + "; ".join(parts)
+
+
+class MANIFOLD_UV_OT_compare_opensubdiv(bpy.types.Operator):
+    """Compare each selected smooth surface with the OpenSubdiv limit surface of its source
+    mesh: the embedding's distance and curvature figures in the panel, and each point's
+    distance to the limit (relative to the diagonal) as the attribute muv_limit_distance"""
+    bl_idname = "manifold_uv.compare_opensubdiv"
+    bl_label = "Compare with OpenSubdiv Limit"
+    bl_options = {'REGISTER', 'UNDO'}
+
+    @classmethod
+    def poll(cls, context):
+        return any(o.get(smooth.TAG) is not None or smooth.smooth_object_of(o.name) is not None
+                   for o in selected_meshes(context))
+
+    def execute(self, context):
+        if core_or_report(self) is None:
+            return {'CANCELLED'}
+        from . import native
+        module = native.load()
+        settings = context.scene.manifold_uv
+        try:
+            pairs = smooth_pairs(context)
+        except ValueError as error:
+            self.report({'ERROR'}, str(error))
+            return {'CANCELLED'}
+        if not pairs:
+            self.report({'ERROR'}, "no mesh selected")
+            return {'CANCELLED'}
+        progress = Progress(context, len(pairs), "manifold_uv.compare_opensubdiv")
+        measured = []
+        try:
+            for source, made in pairs:
+                if not any(e.object_name == source.name for e in settings.smooth):
+                    self.report({'ERROR'}, f"{source.name}: no stored smooth surface figures "
+                                "(run Generate Smooth Surface again)")
+                    return {'CANCELLED'}
+                try:
+                    V, loop_vertices, face_sizes = mesh_io.mesh_arrays(mesh_io.object_mesh(source))
+                    _, distances = compare.limit_distances(
+                        module, V, loop_vertices, face_sizes, compare.smooth_points(made.data),
+                        smooth.bounding_diagonal(V, loop_vertices))
+                except ValueError as error:
+                    self.report({'ERROR'}, f"{source.name}: {error}")
+                    return {'CANCELLED'}
+                measured.append((source, made, distances))
+                progress.advance(f"{made.name}: {len(distances)} points, distance max "
+                                 f"{distances.max():.3g}")
+        finally:
+            progress.end()
+        lines = []
+        for source, made, distances in measured:
+            compare.write_distances(made.data, distances)
+            component = compare.point_values(made.data, smooth.COMPONENT, np.int32)
+            entries = store_comparison(settings, source.name, component, distances)
+            lines.append(describe_comparison(source.name, entries))
+        self.report({'INFO'}, " | ".join(lines))
+        return {'FINISHED'}
+
+
 CLASSES = (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_parameterize, MANIFOLD_UV_OT_preview_charts,
+           MANIFOLD_UV_OT_smooth_surface, MANIFOLD_UV_OT_compare_opensubdiv,
            MANIFOLD_UV_OT_bake_atlas, MANIFOLD_UV_OT_export_game)
 
 

@@ -3,8 +3,9 @@ import bpy
 
 from . import export
 from .operators import (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_bake_atlas,
-                        MANIFOLD_UV_OT_export_game, MANIFOLD_UV_OT_parameterize,
-                        MANIFOLD_UV_OT_preview_charts)
+                        MANIFOLD_UV_OT_compare_opensubdiv, MANIFOLD_UV_OT_export_game,
+                        MANIFOLD_UV_OT_parameterize, MANIFOLD_UV_OT_preview_charts,
+                        MANIFOLD_UV_OT_smooth_surface)
 
 
 def component_lines(entry):
@@ -55,6 +56,48 @@ def draw_maps(layout, settings):
                 continue
             column = box.column(align=True)
             for text in map_lines(entry):
+                column.label(text=text)
+
+
+def smooth_lines(entry):
+    """The label texts of one stored smooth surface, as the panel shows them."""
+    lines = [f"{entry.component}: {entry.manifold}, {entry.method}, {entry.points} points, "
+             f"{entry.triangles} triangles",
+             f"vertex error max {entry.vertex_error_max:.3g}, rms {entry.vertex_error_rms:.3g}",
+             f"area {entry.area:.4g}"]
+    if not entry.compared:
+        lines.append("OpenSubdiv: not compared yet")
+    elif entry.has_opensubdiv:
+        lines += [f"OpenSubdiv {entry.scheme}: distance rms {entry.distance_rms:.3g}, "
+                  f"max {entry.distance_max:.3g}",
+                  f"gaussian rms difference {entry.gaussian_rms_difference:.3g}",
+                  f"per point distance rms {entry.point_distance_rms:.3g}, "
+                  f"max {entry.point_distance_max:.3g}"]
+    else:
+        lines.append(f"per point distance rms {entry.point_distance_rms:.3g}, "
+                     f"max {entry.point_distance_max:.3g}")
+    return tuple(lines)
+
+
+def draw_smooth(layout, settings):
+    """Draws the smooth-surface options, the Generate and Compare buttons and the stored
+    surfaces."""
+    column = layout.column(align=True)
+    column.prop(settings, "smooth_method")
+    column.prop(settings, "smooth_density")
+    layout.operator(MANIFOLD_UV_OT_smooth_surface.bl_idname, icon='MOD_SUBSURF')
+    layout.operator(MANIFOLD_UV_OT_compare_opensubdiv.bl_idname, icon='DRIVER_DISTANCE')
+    if not len(settings.smooth):
+        layout.label(text="No smooth surface yet")
+        return
+    for name in settings.objects_in_smooth():
+        box = layout.box()
+        box.label(text=name, icon='MOD_SMOOTH')
+        for entry in settings.smooth:
+            if entry.object_name != name:
+                continue
+            column = box.column(align=True)
+            for text in smooth_lines(entry):
                 column.label(text=text)
 
 
@@ -114,8 +157,19 @@ class MANIFOLD_UV_PT_image_editor_map(ManifoldUVMapPanel, bpy.types.Panel):
     bl_space_type = 'IMAGE_EDITOR'
 
 
+class MANIFOLD_UV_PT_view3d_smooth(bpy.types.Panel):
+    bl_idname = "MANIFOLD_UV_PT_view3d_smooth"
+    bl_label = "Manifold UV Smooth Surface"
+    bl_space_type = 'VIEW_3D'
+    bl_region_type = 'UI'
+    bl_category = "Manifold UV"
+
+    def draw(self, context):
+        draw_smooth(self.layout, context.scene.manifold_uv)
+
+
 CLASSES = (MANIFOLD_UV_PT_view3d, MANIFOLD_UV_PT_image_editor, MANIFOLD_UV_PT_view3d_map,
-           MANIFOLD_UV_PT_image_editor_map)
+           MANIFOLD_UV_PT_image_editor_map, MANIFOLD_UV_PT_view3d_smooth)
 
 
 def register():

@@ -4,6 +4,7 @@ It holds the options of the operators, the last analysis and the last map, one e
 component of each analysed or mapped object, which the panels draw.
 """
 import bpy
+import numpy as np
 from bpy.props import (BoolProperty, CollectionProperty, EnumProperty, FloatProperty,
                        IntProperty, PointerProperty, StringProperty)
 
@@ -17,6 +18,14 @@ PREVIEW_MODES = (
     ('CHECKER', "Checker", "A checker per chart, weighted by the chart's blend weight and "
      "summed: seamless across chart overlaps"),
     ('PARTITION', "Partition", "One colour per partition chart"),
+)
+
+SMOOTH_METHODS = (
+    ('SPLINE', "Spline", "Approximating spline chart embeddings (the paper's default)"),
+    ('RBF', "RBF", "Interpolating radial basis functions on a reduced set of centres "
+     "(scales to large charts)"),
+    ('RBF_EXACT', "RBF Exact", "The dense RBF solve of eq. 54 through every vertex (refuses "
+     "large charts)"),
 )
 
 DISTORTION_FIELDS = ("area_rms", "area_max", "conformal_mean", "conformal_max", "stretch_l2",
@@ -63,6 +72,37 @@ class MANIFOLD_UV_PG_map(bpy.types.PropertyGroup):
     uv_charts: IntProperty(name="Charts as UV Maps", min=0)
 
 
+class MANIFOLD_UV_PG_smooth(bpy.types.PropertyGroup):
+    """The smooth surface of one component of one object (the CLI `embed` fields), and what
+    Compare with OpenSubdiv Limit measured on its tessellation."""
+    object_name: StringProperty(name="Object")
+    component: IntProperty(name="Component", min=0)
+    manifold: StringProperty(name="Manifold")
+    method: StringProperty(name="Method", description="spline, rbf or rbf-exact")
+    vertex_error_max: FloatProperty(name="Vertex Error Max", description="Largest distance "
+                                    "of a mesh vertex from the surface, relative to the diagonal")
+    vertex_error_rms: FloatProperty(name="Vertex Error RMS")
+    area: FloatProperty(name="Area")
+    points: IntProperty(name="Points", min=0, description="Points of the tessellation")
+    triangles: IntProperty(name="Triangles", min=0, description="Triangles of the tessellation")
+    has_opensubdiv: BoolProperty(name="Has OpenSubdiv Fields")
+    scheme: StringProperty(name="Scheme", description="loop or catmark")
+    distance_rms: FloatProperty(name="Distance RMS", description="Distance of the surface's "
+                                "samples to the limit surface, relative to the diagonal")
+    distance_max: FloatProperty(name="Distance Max")
+    gaussian_rms_difference: FloatProperty(name="Gaussian RMS Difference",
+                                           description="RMS of the Gaussian curvature's "
+                                           "difference, times the diagonal squared")
+    compared: BoolProperty(name="Compared", description="Compare with OpenSubdiv Limit ran")
+    point_distance_rms: FloatProperty(name="Point Distance RMS", description="RMS of "
+                                      "muv_limit_distance over the component's points")
+    point_distance_max: FloatProperty(name="Point Distance Max")
+
+
+SMOOTH_FIELDS = ("vertex_error_max", "vertex_error_rms", "area")
+OPENSUBDIV_FIELDS = ("distance_rms", "distance_max", "gaussian_rms_difference")
+
+
 class MANIFOLD_UV_PG_settings(bpy.types.PropertyGroup):
     cap_holes: EnumProperty(name="Cap Holes", items=CAP_HOLES_ITEMS, default='AUTO',
                             description="Which boundary loops are capped before a manifold "
@@ -75,10 +115,20 @@ class MANIFOLD_UV_PG_settings(bpy.types.PropertyGroup):
     preview_mode: EnumProperty(name="Preview", items=PREVIEW_MODES, default='CHECKER',
                                description="What Preview Charts shows")
     maps: CollectionProperty(type=MANIFOLD_UV_PG_map, name="Maps")
+    smooth_method: EnumProperty(name="Method", items=SMOOTH_METHODS, default='SPLINE',
+                                description="The chart embeddings of the smooth surface")
+    smooth_density: IntProperty(name="Density", default=3, min=1, soft_max=8, max=32,
+                                description="Segments per mesh edge of the smooth surface's "
+                                "tessellation (each mesh triangle becomes density² triangles)")
+    smooth: CollectionProperty(type=MANIFOLD_UV_PG_smooth, name="Smooth Surfaces")
 
     def objects_in_results(self):
         """Names of the analysed objects, in the order they were stored."""
         return _object_names(self.results)
+
+    def objects_in_smooth(self):
+        """Names of the objects with a smooth surface, in the order they were stored."""
+        return _object_names(self.smooth)
 
     def objects_in_maps(self):
         """Names of the parameterized objects, in the order they were stored."""
@@ -93,7 +143,50 @@ def _object_names(entries):
     return names
 
 
-CLASSES = (MANIFOLD_UV_PG_component, MANIFOLD_UV_PG_map, MANIFOLD_UV_PG_settings)
+CLASSES = (MANIFOLD_UV_PG_component, MANIFOLD_UV_PG_map, MANIFOLD_UV_PG_smooth,
+           MANIFOLD_UV_PG_settings)
+
+
+def _finite(value):
+    return float(value) if value is not None else float("nan")
+
+
+def store_smooth(settings, object_name, result, surface):
+    """Replaces the smooth entries of `object_name` by one per component of `result` (a
+    core.embed result) and `surface` (its smooth.SmoothMesh)."""
+    for index in reversed(range(len(settings.smooth))):
+        if settings.smooth[index].object_name == object_name:
+            settings.smooth.remove(index)
+    for index, component in enumerate(result.components):
+        entry = settings.smooth.add()
+        entry.object_name = object_name
+        entry.component = index
+        entry.manifold = component.manifold
+        entry.method = component.method
+        for field in SMOOTH_FIELDS:
+            setattr(entry, field, _finite(getattr(component, field)))
+        entry.points = int((surface.component == index).sum())
+        entry.triangles = int((surface.component[surface.triangles[:, 0]] == index).sum())
+        fields = component.opensubdiv
+        entry.has_opensubdiv = fields is not None
+        if fields is not None:
+            entry.scheme = fields.scheme
+            for field in OPENSUBDIV_FIELDS:
+                setattr(entry, field, _finite(getattr(fields, field)))
+
+
+def store_comparison(settings, object_name, component, distances):
+    """Marks the smooth entries of `object_name` compared, with the RMS and max of the
+    per-point distances (P,) of each component (component (P,) per point). Returns the
+    entries, in component order."""
+    entries = sorted((e for e in settings.smooth if e.object_name == object_name),
+                     key=lambda e: e.component)
+    for entry in entries:
+        d = distances[component == entry.component]
+        entry.compared = True
+        entry.point_distance_rms = float(np.sqrt(np.mean(d ** 2))) if d.size else float("nan")
+        entry.point_distance_max = float(d.max()) if d.size else float("nan")
+    return entries
 
 
 def store_map(settings, object_name, result, uv_charts):

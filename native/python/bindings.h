@@ -9,5 +9,6 @@ void bind_io(pybind11::module_& m);
 void bind_atlas(pybind11::module_& m);
 void bind_map(pybind11::module_& m);
 void bind_embed(pybind11::module_& m);
+void bind_limit(pybind11::module_& m);
 
 }  // namespace manifold_uv::python

@@ -10,4 +10,5 @@ PYBIND11_MODULE(_native, m) {
   manifold_uv::python::bind_atlas(m);
   manifold_uv::python::bind_map(m);
   manifold_uv::python::bind_embed(m);
+  manifold_uv::python::bind_limit(m);
 }
