@@ -2,13 +2,11 @@
 subdivision limit surface of its source mesh (OpenSubdiv's Bfr, Loop for all-triangle meshes,
 Catmull-Clark otherwise), relative to the source's bounding diagonal, as the point attribute
 muv_limit_distance. The summary fields (`opensubdiv` of `manifold-uv embed`) come from the
-embedding Generate Smooth Surface made.
+embedding Generate Smooth Surface made. Only the functions that touch Blender data need bpy.
 """
 import numpy as np
 
-from . import mesh_io
-
-LIMIT_DISTANCE = mesh_io.PREFIX + "limit_distance"
+LIMIT_DISTANCE = "muv_limit_distance"  # mesh_io.PREFIX, which needs bpy to import
 
 
 def limit_distances(native, V, loop_vertices, face_sizes, P, diagonal):
@@ -48,6 +46,7 @@ def point_values(mesh, name, dtype=np.float32):
 
 def write_distances(mesh, distances):
     """Replaces the point attribute muv_limit_distance of `mesh` by distances (P,)."""
+    from . import mesh_io
     if LIMIT_DISTANCE in mesh.attributes:
         mesh.attributes.remove(mesh.attributes[LIMIT_DISTANCE])
     mesh_io.write_attribute(mesh, LIMIT_DISTANCE, 'FLOAT', 'POINT', distances)

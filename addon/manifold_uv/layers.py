@@ -55,6 +55,33 @@ def _face_mean(values, weights, faces, face_count):
     return out
 
 
+def _corner_blend(component, atlas):
+    """(3T, C) blend weights at the component's triangle corners (corner_canonical). A corner
+    whose canonical point is its vertex's vertex_canonical takes the weights computed once per
+    vertex; the others (the n-holed torus's copies past the central polygon) are evaluated
+    themselves. The same numbers as blend() at every corner, for about a sixth of the cost."""
+    corner_points = np.asarray(component.corner_canonical, dtype=np.float64).reshape(-1, 3)
+    vertex_ids = np.asarray(component.vertex_ids, dtype=np.int64)
+    vertex_points = np.asarray(component.vertex_canonical, dtype=np.float64).reshape(-1, 3)
+    corner_vertices = np.asarray(component.triangles, dtype=np.int64).reshape(-1)
+    if vertex_ids.size == 0 or corner_vertices.size == 0:
+        return atlas.blend(corner_points)
+    slot = np.full(max(int(vertex_ids.max()), int(corner_vertices.max())) + 1, -1, np.int64)
+    slot[vertex_ids] = np.arange(vertex_ids.size)
+    corner_slot = slot[corner_vertices]
+    same = (corner_slot >= 0) & \
+        (vertex_points[np.maximum(corner_slot, 0)] == corner_points).all(axis=1)
+    used = np.unique(corner_slot[same])
+    weights = np.empty((corner_points.shape[0], atlas.chart_count))
+    if used.size:
+        per_vertex = np.zeros((vertex_ids.size, atlas.chart_count))
+        per_vertex[used] = atlas.blend(vertex_points[used])
+        weights[same] = per_vertex[corner_slot[same]]
+    if not same.all():
+        weights[~same] = atlas.blend(corner_points[~same])
+    return weights
+
+
 def corner_layers(result, V, face_sizes, atlas_of):
     """The arrays of a core.parameterize `result` for a mesh with positions V (N,3) and
     polygons of face_sizes (F,). atlas_of(kind, genus) returns the core.Atlas of a component
@@ -93,8 +120,7 @@ def corner_layers(result, V, face_sizes, atlas_of):
         np.add.at(held_count, faces, triangle_held.astype(np.int64))
         triangle_count = np.bincount(faces, minlength=F)
         face_held = (held_count == triangle_count[:, None]) & (triangle_count[:, None] > 0)
-        weights = atlas_of(component.manifold, component.genus).blend(
-            np.asarray(component.corner_canonical, dtype=np.float64).reshape(-1, 3))
+        weights = _corner_blend(component, atlas_of(component.manifold, component.genus))
         loop_st = np.zeros((L, cc, 2))
         loop_weight = np.zeros((L, cc))
         loop_triangle_held = np.zeros((L, cc), dtype=bool)

@@ -141,10 +141,10 @@ def bounding_diagonal(V, loop_vertices):
 
 
 def curvature_unit(diagonal):
-    """The Gaussian curvature that Fig. 7's colours call g = 1: that of the sphere whose
-    bounding box has the input's diagonal (radius diagonal / (2√3)), so the colours do not
-    depend on the mesh's size."""
-    return 12.0 / diagonal ** 2
+    """The Gaussian curvature that Fig. 7's colours call g = 1, so that they do not depend on
+    the mesh's size: twice that of the sphere whose bounding box has the input's diagonal
+    (radius diagonal / (2√3)), which so reads g = 1/2, full red."""
+    return 24.0 / diagonal ** 2
 
 
 class SmoothPlan:
