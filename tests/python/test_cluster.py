@@ -3,13 +3,19 @@ fault test with real dask-scheduler / dask-worker processes running Blender over
 import io
 import json
 import os
+import shutil
+import signal
 import socket
+import subprocess
+import sys
 import time
 
 import pytest
 
 from dask.utils import key_split
 
+import batch_outputs
+import cgal_data
 import cluster_tasks
 from manifold_uv.batch import cluster
 
@@ -223,3 +229,184 @@ def test_an_unroutable_scheduler_fails_within_the_connect_timeout(tmp_path):
     with pytest.raises(ConnectionError, match="cannot reach the Dask scheduler at tcp://192.0.2"):
         cluster.run_on_cluster(["a.off"], str(tmp_path), "blender", scheduler=address)
     assert time.perf_counter() - start < cluster.CONNECT_SECONDS + 1.0
+
+
+# -- the fault test: dask-scheduler and two dask-worker processes, Blender, CGAL meshes -------
+
+REPO = os.path.dirname(os.path.dirname(os.path.dirname(os.path.abspath(__file__))))
+ADDON = os.path.join(REPO, "addon")
+# A dozen small CGAL meshes of the shapes the map handles: spheres, disks, a torus.
+FAULT_MESHES = ["beam.off", "cheese-box.off", "corner.off", "corner_poly.off", "cross.off",
+                "corner_with_hole.off", "corner_tris_with_hole.off", "P.off", "blob.off",
+                "blob-closed.off", "cactus.off"]
+SIZES = ["--texture-size", "64", "--render-size", "48"]
+BATCH_TIMEOUT = 600
+
+
+def blender_path():
+    path = os.environ.get("MANIFOLD_UV_BLENDER") or shutil.which("blender")
+    if path is None:
+        pytest.fail("blender is missing (Debian's blender runs each batch file)")
+    native = [n for n in os.listdir(os.path.join(ADDON, "manifold_uv")) if n.startswith("_native")]
+    if not native:
+        pytest.fail("addon/manifold_uv/_native*.so is missing: build first (see README)")
+    return path
+
+
+def batch_command(out, *args):
+    return [sys.executable, "-m", "manifold_uv.batch", "--out", str(out), *SIZES, *args]
+
+
+def addon_env():
+    return dict(os.environ, PYTHONPATH=ADDON + os.pathsep + os.environ.get("PYTHONPATH", ""))
+
+
+class Processes:
+    """Processes started in their own sessions, SIGKILLed with their children at the end."""
+
+    def __init__(self):
+        self.started = []
+
+    def start(self, command, log):
+        with open(log, "w") as f:
+            process = subprocess.Popen(command, stdout=f, stderr=subprocess.STDOUT,
+                                       env=addon_env(), start_new_session=True)
+        self.started.append(process)
+        return process
+
+    def kill(self, process):
+        try:
+            os.killpg(process.pid, signal.SIGKILL)
+        except ProcessLookupError:
+            pass
+        process.wait(timeout=30)
+
+    def stop_all(self):
+        for process in reversed(self.started):
+            self.kill(process)
+
+
+@pytest.fixture
+def processes():
+    started = Processes()
+    yield started
+    started.stop_all()
+
+
+@pytest.fixture(scope="module")
+def fault_inputs(tmp_path_factory):
+    """The meshes (copied, so their paths are the test's) and one bad: a truncated OFF."""
+    folder = tmp_path_factory.mktemp("inputs")
+    files = []
+    for name in FAULT_MESHES:
+        files.append(str(folder / name))
+        shutil.copyfile(cgal_data.mesh_path(name), files[-1])
+    bad = folder / "truncated.off"
+    with open(cgal_data.mesh_path("cow.off")) as f:
+        bad.write_text("".join(f.readlines()[:40]))
+    files.insert(5, str(bad))
+    return files
+
+
+@pytest.fixture(scope="module")
+def serial_outputs(fault_inputs, tmp_path_factory):
+    """The serial batch's outputs of the fault test's inputs."""
+    blender_path()
+    out = tmp_path_factory.mktemp("serial")
+    done = subprocess.run(batch_command(out, *fault_inputs), capture_output=True, text=True,
+                          env=addon_env(), timeout=BATCH_TIMEOUT)
+    assert done.returncode == 1, done.stderr  # the truncated file fails, the others succeed
+    report = json.load(open(out / "batch.json"))
+    assert report["succeeded"] == len(fault_inputs) - 1, report["failed"]
+    return out
+
+
+def wait_for(condition, seconds, what):
+    deadline = time.monotonic() + seconds
+    while True:
+        value = condition()
+        if value:
+            return value
+        if time.monotonic() > deadline:
+            pytest.fail(f"timed out after {seconds} s waiting for {what}")
+        time.sleep(0.2)
+
+
+def test_a_worker_killed_mid_batch_changes_no_output(fault_inputs, serial_outputs, tmp_path,
+                                                     processes):
+    from distributed import Client
+
+    blender = blender_path()
+    port = free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    processes.start(["dask-scheduler", "--host", "127.0.0.1", "--port", str(port),
+                     "--no-dashboard"], tmp_path / "scheduler.log")
+    wait_for(lambda: _accepts(port), 60, "the scheduler to listen")
+    workers = {}
+    for name in ("victim", "survivor"):
+        workers[name] = processes.start(
+            ["dask-worker", address, "--name", name, "--nworkers", "1", "--nthreads", "1",
+             "--host", "127.0.0.1", "--no-dashboard", "--death-timeout", "60"],
+            tmp_path / f"{name}.log")
+    out = tmp_path / "distributed"
+    with Client(address, timeout="30s", set_as_default=False) as observer:
+        observer.wait_for_workers(2, timeout=60)
+        victim = {w["name"]: a for a, w in observer.scheduler_info()["workers"].items()}["victim"]
+        batch = processes.start(batch_command(out, "--scheduler", address, "--blender", blender,
+                                              *fault_inputs), tmp_path / "batch.log")
+
+        def victim_busy_after_a_finished_file():
+            done = os.path.isdir(out) and any(n.endswith(".json") for n in os.listdir(out))
+            busy = list(observer.processing(workers=[victim]).get(victim, ()))
+            return busy if done and busy else None
+
+        lost = wait_for(victim_busy_after_a_finished_file, BATCH_TIMEOUT, "a busy victim")
+        processes.kill(workers["victim"])  # SIGKILL: the worker, its nanny and its Blender
+        status = batch.wait(timeout=BATCH_TIMEOUT)
+        log = open(tmp_path / "batch.log").read()
+        assert status == 1, log  # only the truncated file failed
+        started = observer.run_on_scheduler(_processing_counts)
+
+    keys = {cluster.task_key(p, str(out)): p for p in fault_inputs}
+    # The file the victim was running was started again elsewhere; the failed file ran once.
+    assert [started.get(k, 0) >= 2 for k in lost] == [True] * len(lost)
+    assert started[cluster.task_key(fault_inputs[5], str(out))] == 1
+    assert sorted(k for k in started if k in keys) == sorted(keys)
+    report = json.load(open(out / "batch.json"))
+    expected = json.load(open(serial_outputs / "batch.json"))
+    assert batch_outputs.without_seconds(report) == batch_outputs.without_seconds(expected)
+    assert [f["file"] for f in report["failed"]] == [fault_inputs[5]]
+    assert not [n for n in os.listdir(out) if n.startswith(".")]  # no scratch folder left
+    assert batch_outputs.differences(str(serial_outputs), str(out), blender, str(tmp_path)) == []
+    progress = [line for line in log.splitlines() if " done, " in line]
+    assert progress[-1].split("] ")[1].startswith(
+        f"{len(fault_inputs)}/{len(fault_inputs)} done, 1 failed, 0 remaining")
+
+
+def _accepts(port):
+    try:
+        with socket.create_connection(("127.0.0.1", port), timeout=1):
+            return True
+    except OSError:
+        return False
+
+
+def _processing_counts(dask_scheduler):
+    """On the scheduler: {key: times it was sent to a worker} from the transition log."""
+    counts = {}
+    for entry in dask_scheduler.transition_log:
+        key, finish = entry[0], entry[2]
+        if finish == "processing":
+            counts[key] = counts.get(key, 0) + 1
+    return counts
+
+
+def test_the_batch_command_refuses_an_unreachable_scheduler_at_once(tmp_path, fault_inputs):
+    address = f"tcp://127.0.0.1:{free_port()}"
+    start = time.perf_counter()
+    done = subprocess.run(batch_command(tmp_path / "out", "--scheduler", address,
+                                        fault_inputs[0]), capture_output=True, text=True,
+                          env=addon_env(), timeout=60)
+    assert done.returncode == 2
+    assert f"cannot reach the Dask scheduler at {address}" in done.stderr
+    assert time.perf_counter() - start < 15  # the interpreter and dask imports included
