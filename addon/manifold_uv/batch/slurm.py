@@ -18,7 +18,7 @@ import subprocess
 import sys
 import time
 
-from . import job
+from . import job, summary
 
 JOB_FOLDER = ".slurm"
 FILE_LIST = "files.txt"
@@ -150,13 +150,6 @@ def run_task(out_dir, blender, index):
     return record
 
 
-def summary(records, seconds):
-    """batch.json's content for the records of a batch (INTERFACES.md "Batch")."""
-    return {"files": len(records), "succeeded": sum(1 for r in records if r["ok"]),
-            "failed": [{"file": r["file"], "error": r["error"]} for r in records if not r["ok"]],
-            "seconds": round(seconds, 3)}
-
-
 def merge(out_dir):
     """After the array: writes DIR/batch.json from the records; returns its content.
 
@@ -176,10 +169,7 @@ def merge(out_dir):
         records.append(stored["record"])
         spans.append((stored["started"], stored["finished"]))
     seconds = max(f for _, f in spans) - min(s for s, _ in spans) if spans else 0.0
-    report = summary(records, seconds)
-    _write_atomically(os.path.join(os.path.abspath(out_dir), "batch.json"),
-                      json.dumps(report, indent=2, sort_keys=True) + "\n")
-    return report
+    return summary.write_summary(records, os.path.abspath(out_dir), seconds)
 
 
 def job_id(sbatch_output):
