@@ -267,10 +267,10 @@ class Processes:
     def __init__(self):
         self.started = []
 
-    def start(self, command, log):
+    def start(self, command, log, **env):
         with open(log, "w") as f:
             process = subprocess.Popen(command, stdout=f, stderr=subprocess.STDOUT,
-                                       env=addon_env(), start_new_session=True)
+                                       env=dict(addon_env(), **env), start_new_session=True)
         self.started.append(process)
         return process
 
@@ -336,11 +336,25 @@ def test_a_worker_killed_mid_batch_changes_no_output(fault_inputs, serial_output
                                                      processes):
     from distributed import Client
 
+    def processing_counts(dask_scheduler):
+        """On the scheduler (a local function, so it is pickled by value): {key: times it was
+        sent to a worker} from the transition log."""
+        counts = {}
+        for entry in dask_scheduler.transition_log:
+            key, finish = entry[0], entry[2]
+            if finish == "processing":
+                counts[key] = counts.get(key, 0) + 1
+        return counts
+
     blender = blender_path()
     port = free_port()
     address = f"tcp://127.0.0.1:{port}"
+    # One file per worker at a time and no stealing (README's advice for a batch scheduler):
+    # then a task is sent to a worker only to run there, and the transition log counts runs.
     processes.start(["dask-scheduler", "--host", "127.0.0.1", "--port", str(port),
-                     "--no-dashboard"], tmp_path / "scheduler.log")
+                     "--no-dashboard"], tmp_path / "scheduler.log",
+                    DASK_DISTRIBUTED__SCHEDULER__WORKER_SATURATION="1.0",
+                    DASK_DISTRIBUTED__SCHEDULER__WORK_STEALING="False")
     wait_for(lambda: _accepts(port), 60, "the scheduler to listen")
     workers = {}
     for name in ("victim", "survivor"):
@@ -355,23 +369,29 @@ def test_a_worker_killed_mid_batch_changes_no_output(fault_inputs, serial_output
         batch = processes.start(batch_command(out, "--scheduler", address, "--blender", blender,
                                               *fault_inputs), tmp_path / "batch.log")
 
+        bad_key = cluster.task_key(fault_inputs[5], str(out))
+
         def victim_busy_after_a_finished_file():
+            # Mid-run: a file is done, the victim runs a good file (the bad one must run once).
             done = os.path.isdir(out) and any(n.endswith(".json") for n in os.listdir(out))
-            busy = list(observer.processing(workers=[victim]).get(victim, ()))
+            busy = [k for k in observer.processing(workers=[victim]).get(victim, ())
+                    if k != bad_key]
             return busy if done and busy else None
 
-        lost = wait_for(victim_busy_after_a_finished_file, BATCH_TIMEOUT, "a busy victim")
+        wait_for(victim_busy_after_a_finished_file, BATCH_TIMEOUT, "a busy victim")
         processes.kill(workers["victim"])  # SIGKILL: the worker, its nanny and its Blender
         status = batch.wait(timeout=BATCH_TIMEOUT)
         log = open(tmp_path / "batch.log").read()
         assert status == 1, log  # only the truncated file failed
-        started = observer.run_on_scheduler(_processing_counts)
+        started = observer.run_on_scheduler(processing_counts)
 
     keys = {cluster.task_key(p, str(out)): p for p in fault_inputs}
-    # The file the victim was running was started again elsewhere; the failed file ran once.
-    assert [started.get(k, 0) >= 2 for k in lost] == [True] * len(lost)
-    assert started[cluster.task_key(fault_inputs[5], str(out))] == 1
+    # The file the victim was running ran again on the survivor; every other file, the failed
+    # one too, ran once.
     assert sorted(k for k in started if k in keys) == sorted(keys)
+    runs = sorted(started[k] for k in keys)
+    assert runs == [1] * (len(keys) - 1) + [2], runs
+    assert started[bad_key] == 1
     report = json.load(open(out / "batch.json"))
     expected = json.load(open(serial_outputs / "batch.json"))
     assert batch_outputs.without_seconds(report) == batch_outputs.without_seconds(expected)
@@ -389,16 +409,6 @@ def _accepts(port):
             return True
     except OSError:
         return False
-
-
-def _processing_counts(dask_scheduler):
-    """On the scheduler: {key: times it was sent to a worker} from the transition log."""
-    counts = {}
-    for entry in dask_scheduler.transition_log:
-        key, finish = entry[0], entry[2]
-        if finish == "processing":
-            counts[key] = counts.get(key, 0) + 1
-    return counts
 
 
 def test_the_batch_command_refuses_an_unreachable_scheduler_at_once(tmp_path, fault_inputs):

@@ -1,7 +1,6 @@
 """The Flamenco 3 job type, compiled by Node.js against tests/python/flamenco_mock/ (Flamenco
 is not in Debian): its tasks and commands, its refusals, and the command lines a Worker would
-run. Whether those command lines give a serial batch's outputs is checked with the real
-Blender in test_cluster.py's output comparison helpers (see test_a_flamenco_command_...)."""
+run, and those command lines run with the real Blender, whose outputs must be a serial run's."""
 import json
 import os
 import shutil
@@ -9,6 +8,8 @@ import subprocess
 
 import pytest
 
+import batch_outputs
+import cgal_data
 from manifold_uv.batch import job
 
 HERE = os.path.dirname(os.path.abspath(__file__))
@@ -122,3 +123,41 @@ def test_the_mock_refuses_a_broken_job_type(tmp_path):
     done = subprocess.run([node(), MOCK, str(broken), str(job_file)], capture_output=True,
                           text=True, timeout=60)
     assert done.returncode == 1 and "has unknown type integer" in done.stderr
+
+
+def test_the_workers_command_lines_give_a_serial_runs_outputs(tmp_path):
+    """What a Worker would run, run here with the real Blender: the outputs are job.run_file's."""
+    blender = shutil.which("blender")
+    if blender is None or not any(n.startswith("_native") for n in os.listdir(
+            os.path.join(REPO, "addon", "manifold_uv"))):
+        pytest.fail("blender and addon/manifold_uv/_native*.so are needed: build first")
+    folder = tmp_path / "in"
+    folder.mkdir()
+    files = []
+    for name in ("beam.off", "P.off"):
+        files.append(str(folder / name))
+        shutil.copyfile(cgal_data.mesh_path(name), files[-1])
+    files.append(str(folder / "truncated.off"))
+    with open(cgal_data.mesh_path("cow.off")) as f:
+        open(files[-1], "w").write("".join(f.readlines()[:40]))
+    serial, out = tmp_path / "serial", tmp_path / "flamenco"
+    serial.mkdir()
+    out.mkdir()
+    records = [job.run_file(p, str(serial), blender, texture_size=64, render_size=48)
+               for p in files]
+    assert [r["ok"] for r in records] == [True, True, False], records
+
+    settings = settings_for(files, out_dir=str(out), texture_size=64, render_size=48)
+    settings["batch_script"] = job.BLENDER_JOB
+    status, compiled, err = compile_job(tmp_path, settings,
+                                        {"blender": blender, "blenderArgs": "-b -y"})
+    assert status == 0, err
+    for task, record in zip(compiled["tasks"], records):
+        done = subprocess.run(task["commands"][0]["argv"], capture_output=True, text=True,
+                              timeout=300)
+        assert done.returncode == (0 if record["ok"] else 1), done.stderr[-2000:]
+    assert batch_outputs.differences(str(serial), str(out), blender, str(tmp_path)) == []
+    # A failed file moved nothing; its scratch folder keeps the reason for Flamenco's retry.
+    error = (out / ".truncated.muv-flamenco" / job.ERROR_FILE).read_text()
+    assert error.strip() in records[2]["error"]
+    assert sorted(n for n in os.listdir(out) if n.startswith(".")) == [".truncated.muv-flamenco"]

@@ -252,6 +252,9 @@ def run_on_cluster(files, out_dir, blender, scheduler=None, workers=None, *, tas
                 else:
                     record = _lost_record(path, future.exception())
                 records[future.key] = record
+                # A result still held when its worker dies is recomputed: drop it at once, so a
+                # lost worker re-runs only the file it was running.
+                future.release()
                 bar.update(record)
         finally:
             bar.close()
