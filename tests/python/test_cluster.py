@@ -8,6 +8,7 @@ import signal
 import socket
 import subprocess
 import sys
+import threading
 import time
 
 import pytest
@@ -420,3 +421,55 @@ def test_the_batch_command_refuses_an_unreachable_scheduler_at_once(tmp_path, fa
     assert done.returncode == 2
     assert f"cannot reach the Dask scheduler at {address}" in done.stderr
     assert time.perf_counter() - start < 15  # the interpreter and dask imports included
+
+
+def test_a_scheduler_lost_mid_batch_is_a_connection_error(tmp_path, processes):
+    port = free_port()
+    address = f"tcp://127.0.0.1:{port}"
+    here = os.path.dirname(os.path.abspath(__file__))
+    scheduler = processes.start(["dask-scheduler", "--host", "127.0.0.1", "--port", str(port),
+                                 "--no-dashboard"], tmp_path / "scheduler.log")
+    wait_for(lambda: _accepts(port), 60, "the scheduler to listen")
+    processes.start(["dask-worker", address, "--nthreads", "1", "--host", "127.0.0.1",
+                     "--no-dashboard", "--death-timeout", "30"], tmp_path / "worker.log",
+                    PYTHONPATH=ADDON + os.pathsep + here)  # cluster_tasks for the workers
+    files = write_inputs(tmp_path / "in", {f"m{n}.off": f"OFF {n}\n" for n in range(4)})
+    out = tmp_path / "out"
+    out.mkdir()
+    stream = io.StringIO()
+
+    def kill_after_the_first_file():
+        wait_for(lambda: "1/4 done" in stream.getvalue(), 120, "the first file")
+        processes.kill(scheduler)
+
+    killer = threading.Thread(target=kill_after_the_first_file, daemon=True)
+    killer.start()
+    start = time.perf_counter()
+    with pytest.raises(ConnectionError, match=f"lost the Dask scheduler at {address} mid-batch"):
+        cluster.run_on_cluster(files, str(out), "blender", scheduler=address,
+                               task=cluster_tasks.fingerprint, options={"delay": 2.0},
+                               progress=stream)
+    killer.join(timeout=5)
+    assert time.perf_counter() - start < 60
+
+
+def test_a_task_the_workers_cannot_import_is_a_failed_file_each(tmp_path, monkeypatch):
+    """A worker without the task's module (manifold_uv off its PYTHONPATH, say) reports it."""
+    hidden = tmp_path / "client_only"
+    hidden.mkdir()
+    (hidden / "client_only_task.py").write_text(
+        "def run(path, out_dir, blender):\n"
+        "    return {'file': path, 'ok': True, 'error': None, 'seconds': 0.0}\n")
+    monkeypatch.syspath_prepend(str(hidden))
+    import client_only_task
+    monkeypatch.setattr(sys, "path", [p for p in sys.path if p != str(hidden)])
+    files = write_inputs(tmp_path / "in", {"a.off": "OFF a\n", "b.off": "OFF b\n"})
+    out = tmp_path / "out"
+    out.mkdir()
+    records = cluster.run_on_cluster(files, str(out), "blender", workers=1,
+                                     task=client_only_task.run, progress=io.StringIO())
+    assert [r["ok"] for r in records] == [False, False]
+    for record, path in zip(records, files):
+        assert record["file"] == path
+        assert record["error"].startswith(f"{path}: the task failed on the worker: ")
+        assert "No module named 'client_only_task'" in record["error"]
