@@ -69,6 +69,10 @@ def test_the_array_has_one_task_per_file_and_the_documented_options(tmp_path):
         assert subprocess.run(["bash", "-n", script]).returncode == 0
     no_limit = directives(slurm.array_script(7, str(out), FAKE_BLENDER))
     assert no_limit["array"] == "0-6" and "partition" not in no_limit and "time" not in no_limit
+    assert "--texture-size" not in text
+    sized = slurm.array_script(2, str(out), FAKE_BLENDER,
+                               options={"texture_size": 64, "render_size": 32})
+    assert "--render-size 32 --texture-size 64 --index" in sized
 
 
 def test_the_scripts_run_as_slurm_runs_them_give_a_serial_runs_outputs(tmp_path):
@@ -129,6 +133,12 @@ def test_bad_jobs_are_refused(tmp_path):
     for bad in (0, -2, 1.5, True):
         with pytest.raises(ValueError, match="max_parallel should be a whole number"):
             slurm.write_job([str(tmp_path / "a.off")], out, "blender", max_parallel=bad)
+    for bad in (0, 16385, 2.5, "64"):
+        with pytest.raises(ValueError, match="texture_size should be a whole number from 1"):
+            slurm.write_job([str(tmp_path / "a.off")], out, "blender",
+                            options={"texture_size": bad})
+    with pytest.raises(ValueError, match="unknown job option 'samples'"):
+        slurm.write_job([str(tmp_path / "a.off")], out, "blender", options={"samples": 4})
 
 
 def test_an_index_outside_the_list_is_refused(tmp_path):

@@ -84,11 +84,12 @@ def _command(python, args, shell_tail=""):
 
 
 def array_script(count, out_dir, blender, python=sys.executable, partition=None,
-                 time_limit=None, max_parallel=None):
+                 time_limit=None, max_parallel=None, options=None):
     """Text of the `sbatch --array` script over `count` files listed in DIR/.slurm/files.txt.
 
     Task i (SLURM_ARRAY_TASK_ID) runs job.run_file on line i+1 and stores its record in
-    DIR/.slurm/records/i.json; it exits 1 when its file failed.
+    DIR/.slurm/records/i.json; it exits 1 when its file failed. `options` are job.run_file's
+    texture_size and render_size.
     """
     folder = job_folder(out_dir)
     array = f"0-{count - 1}" + (f"%{max_parallel}" if max_parallel else "")
@@ -96,9 +97,21 @@ def array_script(count, out_dir, blender, python=sys.executable, partition=None,
                     time_limit, [f"#SBATCH --array={array}", "#SBATCH --requeue"])
     lines += ["# One input file per array task: line SLURM_ARRAY_TASK_ID + 1 of files.txt.",
               "set -euo pipefail",
-              _command(python, ["task", "--out", os.path.abspath(out_dir), "--blender", blender],
+              _command(python, ["task", "--out", os.path.abspath(out_dir), "--blender", blender,
+                                *_size_arguments(options)],
                        ' --index "$SLURM_ARRAY_TASK_ID"')]
     return "\n".join(lines) + "\n"
+
+
+def _size_arguments(options):
+    arguments = []
+    for name, value in sorted((options or {}).items()):
+        if name not in ("texture_size", "render_size"):
+            raise ValueError(f"unknown job option {name!r} (expected texture_size, render_size)")
+        if isinstance(value, bool) or not isinstance(value, int) or not 1 <= value <= 16384:
+            raise ValueError(f"{name} should be a whole number from 1 to 16384, got {value!r}")
+        arguments += ["--" + name.replace("_", "-"), str(value)]
+    return arguments
 
 
 def merge_script(out_dir, python=sys.executable, partition=None):
@@ -111,13 +124,14 @@ def merge_script(out_dir, python=sys.executable, partition=None):
 
 
 def write_job(files, out_dir, blender, python=sys.executable, partition=None, time_limit=None,
-              max_parallel=None):
+              max_parallel=None, options=None):
     """Writes DIR/.slurm/{files.txt, array.sbatch, merge.sbatch}; returns the two script paths.
 
     Input paths are made absolute (array tasks start in the submit folder, maybe elsewhere).
     """
     files = [os.path.abspath(p) for p in files]
     _check(files, out_dir, max_parallel)
+    _size_arguments(options)  # refused before anything is written
     folder = job_folder(out_dir)
     for sub in ("logs", "records"):
         os.makedirs(os.path.join(folder, sub), exist_ok=True)
@@ -127,7 +141,7 @@ def write_job(files, out_dir, blender, python=sys.executable, partition=None, ti
     array = os.path.join(folder, ARRAY_SCRIPT)
     merge = os.path.join(folder, MERGE_SCRIPT)
     _write_atomically(array, array_script(len(files), out_dir, blender, python, partition,
-                                          time_limit, max_parallel))
+                                          time_limit, max_parallel, options))
     _write_atomically(merge, merge_script(out_dir, python, partition))
     return array, merge
 
@@ -138,13 +152,13 @@ def listed_files(out_dir):
         return [line.rstrip("\n") for line in f if line.strip()]
 
 
-def run_task(out_dir, blender, index):
+def run_task(out_dir, blender, index, options=None):
     """Inside array task `index`: runs its file and stores the record; returns the record."""
     files = listed_files(out_dir)
     if not 0 <= index < len(files):
         raise ValueError(f"array index {index} is outside the file list of {len(files)} files")
     started = time.time()
-    record = job.run_file(files[index], os.path.abspath(out_dir), blender)
+    record = job.run_file(files[index], os.path.abspath(out_dir), blender, **(options or {}))
     stored = {"record": record, "started": started, "finished": time.time()}
     _write_atomically(record_path(out_dir, index), json.dumps(stored, sort_keys=True))
     return record
@@ -203,27 +217,31 @@ def main(argv=None):
     parser = argparse.ArgumentParser(prog="python3 -m manifold_uv.batch.slurm",
                                      description=__doc__.split("\n\n")[0])
     commands = parser.add_subparsers(dest="command", required=True)
-    for name in ("submit", "script"):
+    for name in ("submit", "script", "task"):
         p = commands.add_parser(name)
         p.add_argument("--out", required=True)
         p.add_argument("--blender", default="blender")
+        p.add_argument("--texture-size", type=int)
+        p.add_argument("--render-size", type=int)
+        if name == "task":
+            p.add_argument("--index", type=int, required=True)
+            continue
         p.add_argument("--partition")
         p.add_argument("--time", dest="time_limit")
         p.add_argument("--max-parallel", type=int)
         p.add_argument("files", nargs="+")
-    task = commands.add_parser("task")
-    task.add_argument("--out", required=True)
-    task.add_argument("--blender", default="blender")
-    task.add_argument("--index", type=int, required=True)
     commands.add_parser("merge").add_argument("--out", required=True)
     args = parser.parse_args(argv)
     try:
+        options = {name: getattr(args, name) for name in ("texture_size", "render_size")
+                   if getattr(args, name, None) is not None}
         if args.command == "task":
-            return 0 if run_task(args.out, args.blender, args.index)["ok"] else 1
+            return 0 if run_task(args.out, args.blender, args.index, options)["ok"] else 1
         if args.command == "merge":
             return 0 if not merge(args.out)["failed"] else 1
         array, merge_path = write_job(args.files, args.out, args.blender, sys.executable,
-                                      args.partition, args.time_limit, args.max_parallel)
+                                      args.partition, args.time_limit, args.max_parallel,
+                                      options)
         if args.command == "script":
             print("\n".join(submit_commands(array, merge_path)))
             return 0

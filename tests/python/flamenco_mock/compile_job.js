@@ -69,7 +69,9 @@ function blenderArgv(parameters, variables) {
 
 function main() {
     const [scriptPath, jobPath, variablesPath] = process.argv.slice(2);
-    if (!scriptPath || !jobPath) fail("usage: node compile_job.js JOB_TYPE.js JOB.json [VARS.json]");
+    if (!scriptPath || !jobPath) {
+        fail("usage: node compile_job.js JOB_TYPE.js JOB.json [VARIABLES.json]");
+    }
     const variables = variablesPath ? JSON.parse(fs.readFileSync(variablesPath, "utf8")) : {};
     const tasks = [];
     const author = {
