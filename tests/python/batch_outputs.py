@@ -1,12 +1,12 @@
 """Compares two batch output folders by the reproducibility rule: .glb and .png bit for bit,
 the JSON reports and batch.json with their "seconds" fields aside, .blend files by their mesh
-data (blend_mesh_data.py in Blender)."""
+data (blend_digest.py in Blender: meshes, attributes, UV maps, packed images)."""
 import json
 import os
 import subprocess
 
 HERE = os.path.dirname(os.path.abspath(__file__))
-MESH_DATA = os.path.join(HERE, "blend_mesh_data.py")
+DIGEST = os.path.join(HERE, "blend_digest.py")
 
 
 def without_seconds(value):
@@ -23,18 +23,18 @@ def visible_files(folder):
     return sorted(name for name in os.listdir(folder) if not name.startswith("."))
 
 
-def blend_data(blender, paths, scratch):
-    out = os.path.join(scratch, "blend_mesh_data.json")
+def blend_digests(blender, paths):
+    """{path: digest} of .blend files by blend_digest.py, one Blender run for all of them."""
     done = subprocess.run([blender, "-b", "--factory-startup", "--python-exit-code", "1",
-                           "--python", MESH_DATA, "--", out, *paths],
+                           "--python", DIGEST, "--", *paths],
                           capture_output=True, text=True, timeout=300)
-    if done.returncode != 0:
-        raise RuntimeError(f"blend_mesh_data.py failed: {done.stderr[-2000:]}")
-    with open(out) as f:
-        return json.load(f)
+    lines = [line for line in done.stdout.splitlines() if line.startswith("DIGEST ")]
+    if done.returncode != 0 or len(lines) != 1:
+        raise RuntimeError(f"blend_digest.py failed: {done.stderr[-2000:]}")
+    return json.loads(lines[0][len("DIGEST "):])
 
 
-def differences(expected, actual, blender, scratch):
+def differences(expected, actual, blender):
     """Sentences naming each output that differs between the folders; empty when none does."""
     problems = []
     names = visible_files(expected)
@@ -54,13 +54,13 @@ def differences(expected, actual, blender, scratch):
         elif open(a, "rb").read() != open(b, "rb").read():
             problems.append(f"{name}: bytes differ")
     if blends:
-        data = blend_data(blender, [os.path.join(d, n) for n in blends for d in (expected, actual)],
-                          scratch)
+        data = blend_digests(blender, [os.path.join(d, n) for n in blends
+                                       for d in (expected, actual)])
         for name in blends:
-            mesh_a = data[os.path.join(expected, name)]
-            mesh_b = data[os.path.join(actual, name)]
-            if not mesh_a:
-                problems.append(f"{name}: no mesh object in the expected .blend")
-            if mesh_a != mesh_b:
+            digest_a = data[os.path.join(expected, name)]
+            digest_b = data[os.path.join(actual, name)]
+            if not digest_a["meshes"]:
+                problems.append(f"{name}: no mesh in the expected .blend")
+            if digest_a != digest_b:
                 problems.append(f"{name}: mesh data differs")
     return problems

@@ -398,7 +398,7 @@ def test_a_worker_killed_mid_batch_changes_no_output(fault_inputs, serial_output
     assert batch_outputs.without_seconds(report) == batch_outputs.without_seconds(expected)
     assert [f["file"] for f in report["failed"]] == [fault_inputs[5]]
     assert not [n for n in os.listdir(out) if n.startswith(".")]  # no scratch folder left
-    assert batch_outputs.differences(str(serial_outputs), str(out), blender, str(tmp_path)) == []
+    assert batch_outputs.differences(str(serial_outputs), str(out), blender) == []
     progress = [line for line in log.splitlines() if " done, " in line]
     assert progress[-1].split("] ")[1].startswith(
         f"{len(fault_inputs)}/{len(fault_inputs)} done, 1 failed, 0 remaining")

@@ -156,7 +156,7 @@ def test_the_workers_command_lines_give_a_serial_runs_outputs(tmp_path):
         done = subprocess.run(task["commands"][0]["argv"], capture_output=True, text=True,
                               timeout=300)
         assert done.returncode == (0 if record["ok"] else 1), done.stderr[-2000:]
-    assert batch_outputs.differences(str(serial), str(out), blender, str(tmp_path)) == []
+    assert batch_outputs.differences(str(serial), str(out), blender) == []
     # A failed file moved nothing; its scratch folder keeps the reason for Flamenco's retry.
     error = (out / ".truncated.muv-flamenco" / job.ERROR_FILE).read_text()
     assert error.strip() in records[2]["error"]

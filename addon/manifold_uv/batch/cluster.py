@@ -14,10 +14,8 @@ another worker, up to the scheduler's `distributed.scheduler.allowed-failures` l
 the file is reported failed. A file that fails (a bad mesh) is a record with ok false, never an
 exception, so Dask does not retry it and the batch goes on.
 """
-import glob
 import hashlib
 import os
-import shutil
 import socket
 import sys
 import time
@@ -155,15 +153,10 @@ def _lost_record(path, error):
 
 
 def _remove_scratch(files, out_dir):
-    """Removes scratch folders that workers lost mid-file left in the output folder.
-
-    job.run_file removes its own scratch folder, unless its process was killed; once every
-    task of the batch has finished no scratch folder of these stems is in use.
-    """
+    """Removes scratch folders that workers lost mid-file left in the output folder: once every
+    task of the batch has finished, none of these stems' is in use."""
     for path in files:
-        pattern = os.path.join(glob.escape(out_dir), glob.escape("." + job.stem(path)) + ".muv-*")
-        for folder in glob.glob(pattern):
-            shutil.rmtree(folder, ignore_errors=True)
+        job.remove_stale_scratch(path, out_dir)
 
 
 def _connect(scheduler, workers):
