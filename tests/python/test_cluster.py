@@ -473,3 +473,22 @@ def test_a_task_the_workers_cannot_import_is_a_failed_file_each(tmp_path, monkey
         assert record["file"] == path
         assert record["error"].startswith(f"{path}: the task failed on the worker: ")
         assert "No module named 'client_only_task'" in record["error"]
+
+
+def test_the_output_comparison_sees_what_differs(tmp_path):
+    """batch_outputs.differences, which the fault test relies on, can fail: seconds aside,
+    every changed byte or field and every missing file is named."""
+    a, b = tmp_path / "a", tmp_path / "b"
+    for folder, seconds in ((a, 1.5), (b, 7.25)):
+        folder.mkdir()
+        (folder / "m.json").write_text(json.dumps({"seconds": seconds, "map": {"charts": 6,
+                                                                              "seconds": seconds}}))
+        (folder / "m.png").write_bytes(b"\x89PNG same")
+        (folder / ".m.muv-scratch").mkdir()  # hidden scratch folders are not outputs
+    assert batch_outputs.differences(str(a), str(b), "blender") == []
+    (b / "m.json").write_text(json.dumps({"seconds": 1.5, "map": {"charts": 9, "seconds": 1.5}}))
+    (b / "m.png").write_bytes(b"\x89PNG diff")
+    (a / "n.glb").write_bytes(b"glTF")
+    assert batch_outputs.differences(str(a), str(b), "blender") == [
+        "files differ: ['m.json', 'm.png', 'n.glb'] vs ['m.json', 'm.png']",
+        "m.json: JSON differs beyond its seconds fields", "m.png: bytes differ"]
