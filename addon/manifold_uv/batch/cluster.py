@@ -12,7 +12,9 @@ Faults: a worker that dies (SIGKILL, lost machine) has its tasks re-run by the s
 another worker, up to the scheduler's `distributed.scheduler.allowed-failures` losses per task
 (ALLOWED_FAILURES for a local cluster; an existing scheduler keeps its own setting), after which
 the file is reported failed. A file that fails (a bad mesh) is a record with ok false, never an
-exception, so Dask does not retry it and the batch goes on.
+exception, so Dask does not retry it and the batch goes on. Results are released as they
+arrive, so a lost worker re-runs only the file it was running (with one file per worker at a
+time: worker-saturation 1.0, set here for local clusters, advised for a batch scheduler).
 """
 import hashlib
 import os
@@ -161,11 +163,12 @@ def _remove_scratch(files, out_dir):
 
 def _connect(scheduler, workers):
     """(client, local cluster or None) for an existing scheduler or N local worker processes."""
+    if scheduler is not None:
+        _probe(scheduler)  # before importing distributed, which takes seconds
     import dask
     from distributed import Client, LocalCluster
 
     if scheduler is not None:
-        _probe(scheduler)
         try:
             return Client(scheduler, timeout=f"{CONNECT_SECONDS}s", set_as_default=False), None
         except (OSError, TimeoutError) as error:
