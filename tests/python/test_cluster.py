@@ -337,15 +337,10 @@ def test_a_worker_killed_mid_batch_changes_no_output(fault_inputs, serial_output
                                                      processes):
     from distributed import Client
 
-    def processing_counts(dask_scheduler):
-        """On the scheduler (a local function, so it is pickled by value): {key: times it was
-        sent to a worker} from the transition log."""
-        counts = {}
-        for entry in dask_scheduler.transition_log:
-            key, finish = entry[0], entry[2]
-            if finish == "processing":
-                counts[key] = counts.get(key, 0) + 1
-        return counts
+    def transitions(dask_scheduler):
+        """On the scheduler (a local function, so it is pickled by value): the transition log
+        as (key, from, to, stimulus)."""
+        return [(e[0], e[1], e[2], e[4]) for e in dask_scheduler.transition_log]
 
     blender = blender_path()
     port = free_port()
@@ -372,26 +367,39 @@ def test_a_worker_killed_mid_batch_changes_no_output(fault_inputs, serial_output
 
         bad_key = cluster.task_key(fault_inputs[5], str(out))
 
+        def held_on_victim(dask_scheduler):
+            return [ts.key for ts in dask_scheduler.workers[victim].has_what]
+
         def victim_busy_after_a_finished_file():
-            # Mid-run: a file is done, the victim runs a good file (the bad one must run once).
+            # Mid-run: a file is done, the victim runs a good file (the bad one must run once)
+            # and holds no result the client has not collected yet (such a result would be
+            # lost with it and its file run again, as Dask does for lost data).
             done = os.path.isdir(out) and any(n.endswith(".json") for n in os.listdir(out))
             busy = [k for k in observer.processing(workers=[victim]).get(victim, ())
                     if k != bad_key]
-            return busy if done and busy else None
+            held = observer.run_on_scheduler(held_on_victim)
+            return busy if done and busy and not held else None
 
         wait_for(victim_busy_after_a_finished_file, BATCH_TIMEOUT, "a busy victim")
         processes.kill(workers["victim"])  # SIGKILL: the worker, its nanny and its Blender
         status = batch.wait(timeout=BATCH_TIMEOUT)
         log = open(tmp_path / "batch.log").read()
         assert status == 1, log  # only the truncated file failed
-        started = observer.run_on_scheduler(processing_counts)
+        log_entries = observer.run_on_scheduler(transitions)
 
     keys = {cluster.task_key(p, str(out)): p for p in fault_inputs}
-    # The file the victim was running ran again on the survivor; every other file, the failed
-    # one too, ran once.
+    started = {}  # key -> times sent to a worker
+    for key, _, finish, _ in log_entries:
+        if finish == "processing":
+            started[key] = started.get(key, 0) + 1
+    story = [e for e in log_entries if started.get(e[0], 0) > 1]
+    # The file the victim was running ran again on the survivor, and at most one more: the
+    # one it may have finished in the instant before the kill whose record never reached the
+    # scheduler (seen in 2 of 5 runs here at load 12: the same outputs, renamed over). Every
+    # other file, the failed one too, ran once.
     assert sorted(k for k in started if k in keys) == sorted(keys)
     runs = sorted(started[k] for k in keys)
-    assert runs == [1] * (len(keys) - 1) + [2], runs
+    assert runs[-1] == 2 and runs.count(2) <= 2 and set(runs) == {1, 2}, (runs, story)
     assert started[bad_key] == 1
     report = json.load(open(out / "batch.json"))
     expected = json.load(open(serial_outputs / "batch.json"))
