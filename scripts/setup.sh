@@ -9,7 +9,8 @@ cd "$(dirname "$0")/.."
 PACKAGES=(build-essential cmake git blender libosd-dev pybind11-dev python3-pybind11
   libeigen3-dev libcgal-dev libcgal-demo libsuitesparse-dev nlohmann-json3-dev libcli11-dev
   libtinyobjloader-dev libnanoflann-dev python3-numpy python3-pytest libgtest-dev
-  libgmock-dev clang libclang-rt-14-dev libopenblas0-serial python3-distributed)
+  libgmock-dev clang libclang-rt-14-dev libopenblas0-serial python3-distributed
+  slurmctld slurmd slurm-client nodejs)
 missing=()
 for p in "${PACKAGES[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || missing+=("$p")
