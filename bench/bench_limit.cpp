@@ -10,7 +10,6 @@
 #include <opensubdiv/bfr/tessellation.h>
 #include <opensubdiv/far/topologyDescriptor.h>
 #include <opensubdiv/far/topologyRefinerFactory.h>
-
 #include <time.h>
 
 #include <cmath>
@@ -110,11 +109,11 @@ void bench_bfr(const PolygonMesh& mesh, bool loop) {
     points += tess.GetNumCoords();
   }
   const double t_all = seconds_since(t0);
-  std::printf("  Bfr (default options): refiner + factory %.3f s; %lld points (rate %d), "
-              "position + Du + Dv: %.2fM points/s including surface set-up, %.2fM points/s "
-              "evaluation alone [checksum %.3g]\n",
-              t_setup, points, kTessellationRate, points / t_all * 1e-6, points / t_eval * 1e-6,
-              checksum);
+  std::printf(
+      "  Bfr (default options): refiner + factory %.3f s; %lld points (rate %d), "
+      "position + Du + Dv: %.2fM points/s including surface set-up, %.2fM points/s "
+      "evaluation alone [checksum %.3g]\n",
+      t_setup, points, kTessellationRate, points / t_all * 1e-6, points / t_eval * 1e-6, checksum);
 }
 
 void bench_limit_surface(const PolygonMesh& mesh) {
@@ -143,10 +142,11 @@ void bench_limit_surface(const PolygonMesh& mesh) {
   for (std::size_t i = 0; i < face.size(); ++i)
     checksum += limit.evaluate(face[i], uv[2 * i], uv[2 * i + 1]).mean;
   const double t_eval = seconds_since(t0);
-  std::printf("  LimitSurface (%s): construction %.3f s, first evaluation of every face (patch "
-              "build) %.3f s; position, 1st and 2nd derivatives, normal, K, H: %.2fM points/s "
-              "[checksum %.3g]\n",
-              limit.scheme().c_str(), t_build, t_patches, face.size() / t_eval * 1e-6, checksum);
+  std::printf(
+      "  LimitSurface (%s): construction %.3f s, first evaluation of every face (patch "
+      "build) %.3f s; position, 1st and 2nd derivatives, normal, K, H: %.2fM points/s "
+      "[checksum %.3g]\n",
+      limit.scheme().c_str(), t_build, t_patches, face.size() / t_eval * 1e-6, checksum);
 
   // Queries: limit points pushed off along the normal by up to 0.5% of the diagonal, at random
   // (u, v): blends of two tessellation points of one face (convex domains), or for n-gons'
@@ -165,7 +165,8 @@ void bench_limit_surface(const PolygonMesh& mesh) {
     while (end < face.size() && face[end] == face[k]) ++end;
     const std::size_t m = l + static_cast<std::size_t>(unit(rng) * (end - l - 1));
     const double t = mesh.face_size(face[k]) <= 4 ? unit(rng) : 0;
-    const double u = (1 - t) * uv[2 * k] + t * uv[2 * m], v = (1 - t) * uv[2 * k + 1] + t * uv[2 * m + 1];
+    const double u = (1 - t) * uv[2 * k] + t * uv[2 * m],
+                 v = (1 - t) * uv[2 * k + 1] + t * uv[2 * m + 1];
     const LimitPoint p = limit.evaluate(face[k], u, v);
     queries.push_back(p.position + offset(rng) * p.normal);
   }
@@ -180,9 +181,10 @@ void bench_limit_surface(const PolygonMesh& mesh) {
     const Eigen::Vector3d foot = limit.evaluate(feet[i].face, feet[i].u, feet[i].v).position;
     worst = std::max(worst, std::abs((queries[i] - foot).norm() - feet[i].distance));
   }
-  std::printf("  closest points: index %.3f s, %d queries at %.0f queries/s (distance "
-              "consistency %.1e)\n",
-              t_index, nq, nq / t_query, worst);
+  std::printf(
+      "  closest points: index %.3f s, %d queries at %.0f queries/s (distance "
+      "consistency %.1e)\n",
+      t_index, nq, nq / t_query, worst);
 }
 
 void bench(const std::string& name, const PolygonMesh& mesh) {

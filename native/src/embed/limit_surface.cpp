@@ -6,8 +6,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "limit_surface_impl.h"
 #include "limit_surface_closest_point.h"
+#include "limit_surface_impl.h"
 #include "manifold_uv/error.h"
 #include "manifold_uv/topology/topology.h"
 
@@ -31,8 +31,7 @@ const LimitSurface::Impl::Patch& LimitSurface::Impl::patch(int f) const {
     auto p = std::make_unique<Patch>();
     // Every face has a limit surface: boundaries are interpolated and the mesh is manifold.
     if (!factory->InitVertexSurface(f, &p->surface))
-      throw InputError("OpenSubdiv could not build the limit surface of face " +
-                       std::to_string(f));
+      throw InputError("OpenSubdiv could not build the limit surface of face " + std::to_string(f));
     p->points.resize(3 * static_cast<std::size_t>(p->surface.GetNumPatchPoints()));
     p->surface.PreparePatchPoints(control_points.data(), 3, p->points.data(), 3);
     patches[f] = std::move(p);
@@ -51,15 +50,15 @@ LimitDerivatives LimitSurface::Impl::derivatives(int f, double u, double v) cons
     // irregular Loop patch by -4^depth instead of 4^depth (Far's EvaluatePatchBasis applies the
     // rotation's sign to d2Scale as well), while positions and first derivatives are right.
     // One-sided differences of the first derivatives tell the sign; the values stay Bfr's.
-    const double h = 1e-5;
-    const double su = u + v + h <= 1 ? h : -h, sv = u + v + h <= 1 ? h : -h;
+    // Steps stay inside the triangle (backwards near the u + v = 1 edge).
+    const double h = u + v + 1e-5 <= 1 ? 1e-5 : -1e-5;
     Eigen::Vector3d p1, du_u, dv_u, du_v, dv_v;
-    const double at_u[2] = {u + su, v}, at_v[2] = {u, v + sv};
+    const double at_u[2] = {u + h, v}, at_v[2] = {u, v + h};
     p.surface.Evaluate(at_u, p.points.data(), 3, p1.data(), du_u.data(), dv_u.data());
     p.surface.Evaluate(at_v, p.points.data(), 3, p1.data(), du_v.data(), dv_v.data());
-    const double agreement = d.duu.dot((du_u - d.du) / su) + d.duv.dot((dv_u - d.dv) / su) +
-                             d.dvv.dot((dv_v - d.dv) / sv);
-    if (agreement < 0) d.duu = -d.duu, d.duv = -d.duv, d.dvv = -d.dvv;
+    const double agreement =
+        d.duu.dot(du_u - d.du) + d.duv.dot(dv_u - d.dv) + d.dvv.dot(dv_v - d.dv);
+    if (agreement * h < 0) d.duu = -d.duu, d.duv = -d.duv, d.dvv = -d.dvv;
   }
   return d;
 }
@@ -175,9 +174,8 @@ LimitPoint LimitSurface::evaluate(int face, double u, double v) const {
                      std::to_string(face_count()) + " base faces");
   if (!in_domain(face, u, v, 1e-9))
     throw InputError("(u, v) = (" + std::to_string(u) + ", " + std::to_string(v) +
-                     ") lies outside the parameter domain of face " + std::to_string(face) +
-                     " (" + std::to_string(impl_->face_size(face)) + " corners, scheme " +
-                     scheme() + ")");
+                     ") lies outside the parameter domain of face " + std::to_string(face) + " (" +
+                     std::to_string(impl_->face_size(face)) + " corners, scheme " + scheme() + ")");
   return limit_point(impl_->derivatives(face, u, v));
 }
 
@@ -185,8 +183,7 @@ std::vector<ClosestPoint> LimitSurface::closest_points(
     const std::vector<Eigen::Vector3d>& points) const {
   for (std::size_t i = 0; i < points.size(); ++i)
     if (!points[i].allFinite())
-      throw InputError("closest-point query " + std::to_string(i) +
-                       " has a non-finite coordinate");
+      throw InputError("closest-point query " + std::to_string(i) + " has a non-finite coordinate");
   if (!impl_->closest) impl_->closest = std::make_unique<ClosestPointIndex>(*impl_);
   std::vector<ClosestPoint> result(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) result[i] = impl_->closest->query(points[i]);

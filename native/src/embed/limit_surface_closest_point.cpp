@@ -1,12 +1,11 @@
 #include "limit_surface_closest_point.h"
 
-#include <nanoflann.hpp>
-
 #include <Eigen/LU>
 #include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
+#include <nanoflann.hpp>
 
 namespace manifold_uv {
 
@@ -18,7 +17,7 @@ namespace {
 // 3 x 3 on the (smaller) sub-faces of n-gons.
 constexpr int kQuadSamples = 4, kSubfaceSamples = 3, kTriangleSamples = 4;
 constexpr int kNewtonIterations = 30;
-constexpr int kSeeds = 4;           // nearest samples whose pieces are all descended
+constexpr int kSeeds = 4;            // nearest samples whose pieces are all descended
 constexpr int kNeighbourRounds = 4;  // how far the search may walk across piece edges
 constexpr double kEdgeTolerance = 1e-9;
 
@@ -53,8 +52,9 @@ Eigen::Vector2d clip_step(const Planes& planes, const Eigen::Vector2d& x, Eigen:
 }  // namespace
 
 struct ClosestPointIndex::Tree {
-  using Index = nanoflann::KDTreeSingleIndexAdaptor<
-      nanoflann::L2_Simple_Adaptor<double, SampleCloud>, SampleCloud, 3, std::size_t>;
+  using Index =
+      nanoflann::KDTreeSingleIndexAdaptor<nanoflann::L2_Simple_Adaptor<double, SampleCloud>,
+                                          SampleCloud, 3, std::size_t>;
   SampleCloud cloud;
   Index index;
   explicit Tree(const std::vector<Eigen::Vector3d>& points)
@@ -75,8 +75,7 @@ ClosestPointIndex::ClosestPointIndex(const LimitSurface::Impl& surface) : surfac
         pieces_.push_back({f, i, false, {origin[0], origin[1]}, corner[0] - origin[0]});
       }
     } else {
-      pieces_.push_back(
-          {f, -1, param.GetType() == osd::Bfr::Parameterization::TRI, {0, 0}, 1.0});
+      pieces_.push_back({f, -1, param.GetType() == osd::Bfr::Parameterization::TRI, {0, 0}, 1.0});
     }
     face_pieces_.push_back(static_cast<int>(pieces_.size()));
   }
@@ -188,8 +187,8 @@ ClosestPointIndex::Descent ClosestPointIndex::descend(int piece_id, Eigen::Vecto
       for (const Eigen::Vector2d& a : active) {
         const Eigen::Vector2d e(-a[1], a[0]);
         const double curvature = e.dot(h * e);
-        const Eigen::Vector2d step = clip_step(
-            planes, st, Eigen::Vector2d(-(e.dot(g) / std::max(curvature, 1e-300)) * e));
+        const Eigen::Vector2d step =
+            clip_step(planes, st, Eigen::Vector2d(-(e.dot(g) / std::max(curvature, 1e-300)) * e));
         const double m = g.dot(step) + 0.5 * step.dot(h * step);
         if (m < model) chosen = step, model = m;
       }

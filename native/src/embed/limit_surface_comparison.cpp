@@ -15,13 +15,12 @@ LimitComparison compare_with_limit(const LimitSurface& limit, double diagonal,
                      std::to_string(diagonal));
   if (samples.empty()) throw InputError("no samples of the manifold surface to compare");
   if (gaussian.size() != samples.size())
-    throw InputError("expected one Gaussian curvature per sample: " +
-                     std::to_string(samples.size()) + " samples but " +
-                     std::to_string(gaussian.size()) + " curvatures");
+    throw InputError(
+        "expected one Gaussian curvature per sample: " + std::to_string(samples.size()) +
+        " samples but " + std::to_string(gaussian.size()) + " curvatures");
   for (std::size_t i = 0; i < gaussian.size(); ++i)
     if (!std::isfinite(gaussian[i]))
-      throw InputError("the Gaussian curvature of sample " + std::to_string(i) +
-                       " is not finite");
+      throw InputError("the Gaussian curvature of sample " + std::to_string(i) + " is not finite");
 
   const std::vector<ClosestPoint> feet = limit.closest_points(samples);
   LimitComparison result{limit.scheme(), 0, 0, 0};

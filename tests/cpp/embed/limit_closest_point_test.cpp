@@ -68,9 +68,9 @@ void expect_offsets_recovered(const PolygonMesh& mesh, const std::vector<double>
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << name << " (" << limit.scheme() << ", " << mesh.face_count()
-            << " faces): max distance error " << distance_error << ", max foot error "
-            << foot_error << " (relative to the diagonal), " << queries << " queries in "
-            << seconds << " s including the index\n";
+            << " faces): max distance error " << distance_error << ", max foot error " << foot_error
+            << " (relative to the diagonal), " << queries << " queries in " << seconds
+            << " s including the index\n";
 }
 
 TEST(LimitClosestPoint, PointsOnTheSurfaceHaveDistanceZero) {
@@ -113,7 +113,8 @@ TEST(LimitClosestPoint, FarPointsFindTheGlobalMinimum) {
   const int n = 10;
   for (int f = 0; f < mesh.face_count(); ++f)
     for (int j = 0; j <= n; ++j)
-      for (int i = 0; i + j <= n; ++i) dense.push_back(limit.evaluate(f, double(i) / n, double(j) / n).position);
+      for (int i = 0; i + j <= n; ++i)
+        dense.push_back(limit.evaluate(f, double(i) / n, double(j) / n).position);
   std::mt19937 rng(5);
   std::normal_distribution<double> gauss;
   std::vector<Eigen::Vector3d> points;

@@ -65,8 +65,8 @@ TEST(LimitComparison, AnalyticSphereAgainstLoopLimitOfIcosphere) {
   EXPECT_NEAR(c.distance_rms, std::sqrt(sq / feet.size()) / diagonal, 1e-6);
   EXPECT_NEAR(c.distance_max, mx / diagonal, 1e-6);
   std::cout << "unit sphere vs Loop limit of the icosphere (5120 faces): distance_rms "
-            << c.distance_rms << ", distance_max " << c.distance_max
-            << ", gaussian_rms_difference " << c.gaussian_rms_difference << " (K x diagonal^2; "
+            << c.distance_rms << ", distance_max " << c.distance_max << ", gaussian_rms_difference "
+            << c.gaussian_rms_difference << " (K x diagonal^2; "
             << 100 * c.gaussian_rms_difference / (diagonal * diagonal) << "% of K = 1)\n";
   EXPECT_LT(c.distance_max, 1e-3);
   EXPECT_LT(c.gaussian_rms_difference / (diagonal * diagonal), 0.06);

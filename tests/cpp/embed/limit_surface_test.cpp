@@ -68,7 +68,8 @@ TEST(LimitSurface, CatmullClarkLimitOfTorusGridIsNearlyTheTorus) {
     const Eigen::Vector2d uv = random_face_point("catmark", 4, rng);
     const LimitPoint p = limit.evaluate(f, uv[0], uv[1]);
     double theta = 0;
-    distance_max = std::max(distance_max, std::abs(testing::torus_distance(p.position, R, r, &theta)));
+    distance_max =
+        std::max(distance_max, std::abs(testing::torus_distance(p.position, R, r, &theta)));
     const double k = std::cos(theta) / (r * (R + r * std::cos(theta)));
     const double h = (R + 2 * r * std::cos(theta)) / (2 * r * (R + r * std::cos(theta)));
     k_sq += std::pow(p.gaussian - k, 2), k_norm_sq += k * k;
@@ -122,13 +123,12 @@ void expect_derivatives_match_finite_differences(const PolygonMesh& mesh, std::u
     const LimitPoint pv0 = limit.evaluate(f, u, v - h), pv1 = limit.evaluate(f, u, v + h);
     const double scale = p.du.norm() + p.dv.norm();
     const double second = p.duu.norm() + p.duv.norm() + p.dvv.norm() + scale;
-    const double errors[] = {
-        (p.du - (pu1.position - pu0.position) / (2 * h)).norm() / scale,
-        (p.dv - (pv1.position - pv0.position) / (2 * h)).norm() / scale,
-        (p.duu - (pu1.du - pu0.du) / (2 * h)).norm() / second,
-        (p.duv - (pv1.du - pv0.du) / (2 * h)).norm() / second,
-        (p.duv - (pu1.dv - pu0.dv) / (2 * h)).norm() / second,
-        (p.dvv - (pv1.dv - pv0.dv) / (2 * h)).norm() / second};
+    const double errors[] = {(p.du - (pu1.position - pu0.position) / (2 * h)).norm() / scale,
+                             (p.dv - (pv1.position - pv0.position) / (2 * h)).norm() / scale,
+                             (p.duu - (pu1.du - pu0.du) / (2 * h)).norm() / second,
+                             (p.duv - (pv1.du - pv0.du) / (2 * h)).norm() / second,
+                             (p.duv - (pu1.dv - pu0.dv) / (2 * h)).norm() / second,
+                             (p.dvv - (pv1.dv - pv0.dv) / (2 * h)).norm() / second};
     for (int k = 0; k < 6; ++k) {
       const double e = errors[k];
       EXPECT_LT(e, 1e-6) << "face " << f << " derivative " << k << " at (" << u << ", " << v << ")";
@@ -139,6 +139,8 @@ void expect_derivatives_match_finite_differences(const PolygonMesh& mesh, std::u
             << " faces: worst relative finite-difference mismatch " << worst << "\n";
 }
 
+// On the icosphere this also guards the sign correction of OpenSubdiv's rotated Loop
+// sub-triangles (without it, second derivatives there are off by 200%).
 TEST(LimitSurface, DerivativesMatchFiniteDifferences) {
   expect_derivatives_match_finite_differences(icosphere(2), 4);
   expect_derivatives_match_finite_differences(prism(5), 5);  // quads, pentagons
@@ -180,9 +182,9 @@ TEST(LimitSurface, ReorientedFaceFollowsItsComponent) {
 TEST(LimitSurface, SubFaceTilesAreTheDocumentedDomain) {
   const LimitSurface limit(prism(5));  // faces 0, 1: pentagons, a 3-wide grid of tiles
   EXPECT_TRUE(limit.in_domain(0, 0.25, 0.25));
-  EXPECT_TRUE(limit.in_domain(0, 2.5, 0.5));   // tile 2's centre corner
-  EXPECT_TRUE(limit.in_domain(0, 1.1, 1.4));   // tile 4
-  EXPECT_FALSE(limit.in_domain(0, 2.2, 1.2));  // tile 5 does not exist
+  EXPECT_TRUE(limit.in_domain(0, 2.5, 0.5));    // tile 2's centre corner
+  EXPECT_TRUE(limit.in_domain(0, 1.1, 1.4));    // tile 4
+  EXPECT_FALSE(limit.in_domain(0, 2.2, 1.2));   // tile 5 does not exist
   EXPECT_FALSE(limit.in_domain(0, 0.75, 0.2));  // between tiles
   EXPECT_FALSE(limit.in_domain(0, -0.1, 0.2));
   EXPECT_TRUE(limit.in_domain(2, 1, 1));
