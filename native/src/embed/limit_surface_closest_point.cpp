@@ -194,7 +194,8 @@ ClosestPointIndex::Descent ClosestPointIndex::descend(int piece_id, Eigen::Vecto
       }
       return chosen;
     });
-    if (dx.norm() < 1e-14) break;
+    // A collapsed patch (zero derivatives) has no descent direction.
+    if (!dx.allFinite() || dx.norm() < 1e-14) break;
     double alpha = 1;
     bool improved = false;
     for (int halving = 0; halving < 30; ++halving, alpha *= 0.5) {

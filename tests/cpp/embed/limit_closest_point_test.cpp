@@ -132,6 +132,19 @@ TEST(LimitClosestPoint, FarPointsFindTheGlobalMinimum) {
   }
 }
 
+TEST(LimitClosestPoint, CollapsedPatchesGiveTheDistanceToTheirPoint) {
+  // Every vertex at one point: the limit is that point, its derivatives vanish.
+  PolygonMesh mesh = quad_grid(2, 2, false, false);
+  for (auto& p : mesh.positions) p = Eigen::Vector3d(1, 1, 1);
+  const LimitSurface limit(mesh);
+  const auto feet = limit.closest_points({{0, 0, 0}, {1, 1, 3}});
+  EXPECT_NEAR(feet[0].distance, std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(feet[1].distance, 2, 1e-12);
+  const LimitPoint p = limit.evaluate(feet[0].face, feet[0].u, feet[0].v);
+  EXPECT_EQ(p.normal, Eigen::Vector3d::Zero());
+  EXPECT_EQ(p.gaussian, 0);
+}
+
 TEST(LimitClosestPoint, IsDeterministic) {
   const PolygonMesh mesh = prism(5);
   const LimitSurface a(mesh), b(mesh);

@@ -216,6 +216,18 @@ TEST(LimitSurface, SubFaceTilesAreTheDocumentedDomain) {
   EXPECT_EQ(shared, valence - 1);
 }
 
+TEST(LimitSurface, UnreferencedVerticesDoNotChangeTheLimit) {
+  const PolygonMesh mesh = prism(5);
+  PolygonMesh extra = mesh;
+  extra.positions.push_back({7, 8, 9});
+  const LimitSurface a(mesh), b(extra);
+  for (int f = 0; f < mesh.face_count(); ++f) {
+    const LimitPoint p = a.evaluate(f, 0.3, 0.2), q = b.evaluate(f, 0.3, 0.2);
+    EXPECT_EQ(p.position, q.position) << "face " << f;
+    EXPECT_EQ(p.mean, q.mean) << "face " << f;
+  }
+}
+
 TEST(LimitSurface, EvaluationIsDeterministic) {
   const PolygonMesh mesh = prism(6);
   const LimitSurface a(mesh), b(mesh);
