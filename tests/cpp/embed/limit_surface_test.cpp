@@ -84,6 +84,39 @@ TEST(LimitSurface, CatmullClarkLimitOfTorusGridIsNearlyTheTorus) {
   EXPECT_LT(h_rel, 0.01);
 }
 
+TEST(LimitSurface, CatmullClarkLimitOfOpenCylinderGridIsNearlyTheCylinder) {
+  // quad_grid's cylinder: radius 1 around y, |y| <= 1/2, wound so that normals point inwards.
+  const PolygonMesh mesh = quad_grid(64, 16, true, false);
+  const LimitSurface limit(mesh);
+  std::mt19937 rng(7);
+  double distance_max = 0, k_sq = 0, h_sq = 0, rim_distance_max = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const int f = std::uniform_int_distribution<int>(0, mesh.face_count() - 1)(rng);
+    const Eigen::Vector2d uv = random_face_point("catmark", 4, rng);
+    const LimitPoint p = limit.evaluate(f, uv[0], uv[1]);
+    const double radial = std::hypot(p.position.x(), p.position.z());
+    distance_max = std::max(distance_max, std::abs(radial - 1));
+    EXPECT_LT(p.normal.dot(Eigen::Vector3d(p.position.x(), 0, p.position.z())) / radial, -0.999);
+    k_sq += p.gaussian * p.gaussian;
+    h_sq += std::pow(p.mean + 0.5, 2);
+  }
+  // The rim (v = 0 of the first row) is the cubic B-spline of the boundary polygon.
+  for (int f = 0; f < 64; ++f) {
+    const LimitPoint p = limit.evaluate(f, 0.5, 0);
+    EXPECT_NEAR(p.position.y(), -0.5, 1e-14);
+    rim_distance_max =
+        std::max(rim_distance_max, std::abs(std::hypot(p.position.x(), p.position.z()) - 1));
+  }
+  const double k_rms = std::sqrt(k_sq / n), h_rel = std::sqrt(h_sq / n) / 0.5;
+  std::cout << "Catmull-Clark limit of a 64 x 16 open cylinder grid: max distance to the cylinder "
+            << distance_max << " (rim " << rim_distance_max << "), K RMS " << k_rms
+            << " (truth 0; K r^2), H RMS error " << 100 * h_rel << "% of 1/2r\n";
+  EXPECT_LT(distance_max, 2e-3);
+  EXPECT_LT(k_rms, 1e-10);  // a B-spline circle swept along y: developable
+  EXPECT_LT(h_rel, 0.01);
+}
+
 TEST(LimitSurface, PlanarGridLimitIsPlanarWithZeroCurvature) {
   const PolygonMesh mesh = quad_grid(6, 5, false, false);
   const LimitSurface limit(mesh);
