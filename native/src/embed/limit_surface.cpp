@@ -5,6 +5,7 @@
 
 #include <Eigen/Geometry>
 #include <cmath>
+#include <stdexcept>
 
 #include "limit_surface_closest_point.h"
 #include "limit_surface_impl.h"
@@ -31,7 +32,8 @@ const LimitSurface::Impl::Patch& LimitSurface::Impl::patch(int f) const {
     auto p = std::make_unique<Patch>();
     // Every face has a limit surface: boundaries are interpolated and the mesh is manifold.
     if (!factory->InitVertexSurface(f, &p->surface))
-      throw InputError("OpenSubdiv could not build the limit surface of face " + std::to_string(f));
+      throw std::logic_error("OpenSubdiv could not build the limit surface of face " +
+                             std::to_string(f));
     p->points.resize(3 * static_cast<std::size_t>(p->surface.GetNumPatchPoints()));
     p->surface.PreparePatchPoints(control_points.data(), 3, p->points.data(), 3);
     patches[f] = std::move(p);
@@ -124,7 +126,8 @@ LimitSurface::LimitSurface(const PolygonMesh& mesh) : impl_(std::make_unique<Imp
   sdc.SetFVarLinearInterpolation(osd::Sdc::Options::FVAR_LINEAR_ALL);
   using Factory = osd::Far::TopologyRefinerFactory<osd::Far::TopologyDescriptor>;
   s.refiner.reset(Factory::Create(desc, Factory::Options(s.scheme_type, sdc)));
-  if (!s.refiner) throw InputError("OpenSubdiv rejected the mesh's topology");
+  // analyze() has accepted the mesh, so OpenSubdiv refusing it is a broken invariant.
+  if (!s.refiner) throw std::logic_error("OpenSubdiv rejected a validated manifold mesh");
 
   // Irregular faces are refined to depth 6 (Bfr's default is 2) because the Gregory patches
   // left around extraordinary vertices carry OpenSubdiv's approximate derivatives (the
