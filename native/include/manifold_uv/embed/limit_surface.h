@@ -55,8 +55,9 @@ struct ClosestPoint {
 /// kept; the class is deterministic but not thread-safe (not even its const methods).
 class LimitSurface {
  public:
-  /// mesh  a polygon mesh that passes validate() and is edge-manifold (every edge in one or two
-  ///       faces, consistently oriented); otherwise throws InputError.
+  /// mesh  a polygon mesh that passes validate(), with manifold edges and vertices and
+  ///       orientable components (faces wound against their component are re-oriented, see
+  ///       the file comment); otherwise throws InputError naming the offence.
   /// Cost: O(#F) to build the topology; closest-point structures are built on first use.
   explicit LimitSurface(const PolygonMesh& mesh);
   ~LimitSurface();
@@ -71,8 +72,9 @@ class LimitSurface {
   int face_count() const;
 
   /// Position, derivatives, normal and curvatures at (u, v) of base face `face` (coordinates as
-  /// in the file comment). Throws InputError for a face index out of range or a non-finite
-  /// (u, v). Cost: O(patch size) once the face's surface is cached.
+  /// in the file comment). Throws InputError for a face index out of range or a (u, v) that is
+  /// not finite or lies outside the face's domain by more than 1e-9. Cost: O(patch size) once
+  /// the face's surface is built (on its first evaluation).
   LimitPoint evaluate(int face, double u, double v) const;
 
   /// Whether (u, v) lies in the domain of base face `face` (within `tolerance`).
@@ -98,8 +100,8 @@ struct LimitComparison {
   /// RMS and max closest-point distance from the samples to the limit surface, divided by the
   /// bounding diagonal.
   double distance_rms, distance_max;
-  /// RMS over the samples of (K_sample - K_limit(foot point)), times diagonal^2 (so it is
-  /// scale-free: a sphere of any size whose diameter is the diagonal has K * diagonal^2 = 4).
+  /// RMS over the samples of (K_sample - K_limit(foot point)), times diagonal^2: absolute but
+  /// scale-free (a sphere, whose bounding diagonal is 2 sqrt(3) r, has K * diagonal^2 = 12).
   double gaussian_rms_difference;
 };
 
