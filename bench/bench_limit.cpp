@@ -176,15 +176,16 @@ void bench_limit_surface(const PolygonMesh& mesh) {
   t0 = CpuClock::now();
   const std::vector<ClosestPoint> feet = limit.closest_points(queries);
   const double t_query = seconds_since(t0);
-  double worst = 0;
+  double worst = 0, total = 0;
   for (int i = 0; i < nq; ++i) {
+    total += feet[i].distance;
     const Eigen::Vector3d foot = limit.evaluate(feet[i].face, feet[i].u, feet[i].v).position;
     worst = std::max(worst, std::abs((queries[i] - foot).norm() - feet[i].distance));
   }
   std::printf(
       "  closest points: index %.3f s, %d queries at %.0f queries/s (distance "
-      "consistency %.1e)\n",
-      t_index, nq, nq / t_query, worst);
+      "consistency %.1e, mean distance %.12g)\n",
+      t_index, nq, nq / t_query, worst, total / nq);
 }
 
 void bench(const std::string& name, const PolygonMesh& mesh) {

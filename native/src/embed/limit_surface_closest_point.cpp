@@ -14,7 +14,9 @@ namespace osd = OpenSubdiv;
 namespace {
 
 // Samples per piece: a 4 x 4 grid of cell centres on quads, 16 cell centroids on triangles,
-// 3 x 3 on the (smaller) sub-faces of n-gons.
+// 3 x 3 on the (smaller) sub-faces of n-gons. They only seed the descent; 9 per face halve the
+// index time, give the same answers on smooth meshes, but on a scanned mesh (bunny00, queries
+// 0.5% of the diagonal off) a few queries then settle in a farther local minimum.
 constexpr int kQuadSamples = 4, kSubfaceSamples = 3, kTriangleSamples = 4;
 constexpr int kNewtonIterations = 30;
 constexpr int kSeeds = 4;            // nearest samples whose pieces are all descended

@@ -84,7 +84,7 @@ class LimitSurface {
   /// A kd-tree over dense samples of every patch seeds a few projected Newton steps on the
   /// patch, continued on the neighbouring faces when the foot point reaches a patch edge.
   /// Cost: 16 evaluations per quad or triangle (9 per n-gon sub-face) and a kd-tree to build,
-  /// once (about 1 s for 100k faces); then 20k to 60k queries per second (bench_limit).
+  /// once (about 1.2 s for 100k faces); then 20k to 60k queries per second (bench_limit).
   std::vector<ClosestPoint> closest_points(const std::vector<Eigen::Vector3d>& points) const;
 
   /// The OpenSubdiv side, opaque here (defined in native/src/embed/limit_surface_impl.h).
