@@ -68,7 +68,8 @@ TEST(LimitSurface, CatmullClarkLimitOfTorusGridIsNearlyTheTorus) {
     const Eigen::Vector2d uv = random_face_point("catmark", 4, rng);
     const LimitPoint p = limit.evaluate(f, uv[0], uv[1]);
     double theta = 0;
-    distance_max = std::max(distance_max, std::abs(testing::torus_distance(p.position, R, r, &theta)));
+    distance_max =
+        std::max(distance_max, std::abs(testing::torus_distance(p.position, R, r, &theta)));
     const double k = std::cos(theta) / (r * (R + r * std::cos(theta)));
     const double h = (R + 2 * r * std::cos(theta)) / (2 * r * (R + r * std::cos(theta)));
     k_sq += std::pow(p.gaussian - k, 2), k_norm_sq += k * k;
@@ -80,6 +81,39 @@ TEST(LimitSurface, CatmullClarkLimitOfTorusGridIsNearlyTheTorus) {
             << 100 * h_rel << "% of RMS H\n";
   EXPECT_LT(distance_max, 5e-3);
   EXPECT_LT(k_rel, 0.005);
+  EXPECT_LT(h_rel, 0.01);
+}
+
+TEST(LimitSurface, CatmullClarkLimitOfOpenCylinderGridIsNearlyTheCylinder) {
+  // quad_grid's cylinder: radius 1 around y, |y| <= 1/2, wound so that normals point inwards.
+  const PolygonMesh mesh = quad_grid(64, 16, true, false);
+  const LimitSurface limit(mesh);
+  std::mt19937 rng(7);
+  double distance_max = 0, k_sq = 0, h_sq = 0, rim_distance_max = 0;
+  const int n = 20000;
+  for (int i = 0; i < n; ++i) {
+    const int f = std::uniform_int_distribution<int>(0, mesh.face_count() - 1)(rng);
+    const Eigen::Vector2d uv = random_face_point("catmark", 4, rng);
+    const LimitPoint p = limit.evaluate(f, uv[0], uv[1]);
+    const double radial = std::hypot(p.position.x(), p.position.z());
+    distance_max = std::max(distance_max, std::abs(radial - 1));
+    EXPECT_LT(p.normal.dot(Eigen::Vector3d(p.position.x(), 0, p.position.z())) / radial, -0.999);
+    k_sq += p.gaussian * p.gaussian;
+    h_sq += std::pow(p.mean + 0.5, 2);
+  }
+  // The rim (v = 0 of the first row) is the cubic B-spline of the boundary polygon.
+  for (int f = 0; f < 64; ++f) {
+    const LimitPoint p = limit.evaluate(f, 0.5, 0);
+    EXPECT_NEAR(p.position.y(), -0.5, 1e-14);
+    rim_distance_max =
+        std::max(rim_distance_max, std::abs(std::hypot(p.position.x(), p.position.z()) - 1));
+  }
+  const double k_rms = std::sqrt(k_sq / n), h_rel = std::sqrt(h_sq / n) / 0.5;
+  std::cout << "Catmull-Clark limit of a 64 x 16 open cylinder grid: max distance to the cylinder "
+            << distance_max << " (rim " << rim_distance_max << "), K RMS " << k_rms
+            << " (truth 0; K r^2), H RMS error " << 100 * h_rel << "% of 1/2r\n";
+  EXPECT_LT(distance_max, 2e-3);
+  EXPECT_LT(k_rms, 1e-10);  // a B-spline circle swept along y: developable
   EXPECT_LT(h_rel, 0.01);
 }
 
@@ -122,13 +156,12 @@ void expect_derivatives_match_finite_differences(const PolygonMesh& mesh, std::u
     const LimitPoint pv0 = limit.evaluate(f, u, v - h), pv1 = limit.evaluate(f, u, v + h);
     const double scale = p.du.norm() + p.dv.norm();
     const double second = p.duu.norm() + p.duv.norm() + p.dvv.norm() + scale;
-    const double errors[] = {
-        (p.du - (pu1.position - pu0.position) / (2 * h)).norm() / scale,
-        (p.dv - (pv1.position - pv0.position) / (2 * h)).norm() / scale,
-        (p.duu - (pu1.du - pu0.du) / (2 * h)).norm() / second,
-        (p.duv - (pv1.du - pv0.du) / (2 * h)).norm() / second,
-        (p.duv - (pu1.dv - pu0.dv) / (2 * h)).norm() / second,
-        (p.dvv - (pv1.dv - pv0.dv) / (2 * h)).norm() / second};
+    const double errors[] = {(p.du - (pu1.position - pu0.position) / (2 * h)).norm() / scale,
+                             (p.dv - (pv1.position - pv0.position) / (2 * h)).norm() / scale,
+                             (p.duu - (pu1.du - pu0.du) / (2 * h)).norm() / second,
+                             (p.duv - (pv1.du - pv0.du) / (2 * h)).norm() / second,
+                             (p.duv - (pu1.dv - pu0.dv) / (2 * h)).norm() / second,
+                             (p.dvv - (pv1.dv - pv0.dv) / (2 * h)).norm() / second};
     for (int k = 0; k < 6; ++k) {
       const double e = errors[k];
       EXPECT_LT(e, 1e-6) << "face " << f << " derivative " << k << " at (" << u << ", " << v << ")";
@@ -139,6 +172,8 @@ void expect_derivatives_match_finite_differences(const PolygonMesh& mesh, std::u
             << " faces: worst relative finite-difference mismatch " << worst << "\n";
 }
 
+// On the icosphere this also guards the sign correction of OpenSubdiv's rotated Loop
+// sub-triangles (without it, second derivatives there are off by 200%).
 TEST(LimitSurface, DerivativesMatchFiniteDifferences) {
   expect_derivatives_match_finite_differences(icosphere(2), 4);
   expect_derivatives_match_finite_differences(prism(5), 5);  // quads, pentagons
@@ -180,9 +215,9 @@ TEST(LimitSurface, ReorientedFaceFollowsItsComponent) {
 TEST(LimitSurface, SubFaceTilesAreTheDocumentedDomain) {
   const LimitSurface limit(prism(5));  // faces 0, 1: pentagons, a 3-wide grid of tiles
   EXPECT_TRUE(limit.in_domain(0, 0.25, 0.25));
-  EXPECT_TRUE(limit.in_domain(0, 2.5, 0.5));   // tile 2's centre corner
-  EXPECT_TRUE(limit.in_domain(0, 1.1, 1.4));   // tile 4
-  EXPECT_FALSE(limit.in_domain(0, 2.2, 1.2));  // tile 5 does not exist
+  EXPECT_TRUE(limit.in_domain(0, 2.5, 0.5));    // tile 2's centre corner
+  EXPECT_TRUE(limit.in_domain(0, 1.1, 1.4));    // tile 4
+  EXPECT_FALSE(limit.in_domain(0, 2.2, 1.2));   // tile 5 does not exist
   EXPECT_FALSE(limit.in_domain(0, 0.75, 0.2));  // between tiles
   EXPECT_FALSE(limit.in_domain(0, -0.1, 0.2));
   EXPECT_TRUE(limit.in_domain(2, 1, 1));
@@ -212,6 +247,18 @@ TEST(LimitSurface, SubFaceTilesAreTheDocumentedDomain) {
   int valence = 0;
   for (int v : ico.corner_vertex) valence += v == ico.corner_vertex[1];
   EXPECT_EQ(shared, valence - 1);
+}
+
+TEST(LimitSurface, UnreferencedVerticesDoNotChangeTheLimit) {
+  const PolygonMesh mesh = prism(5);
+  PolygonMesh extra = mesh;
+  extra.positions.push_back({7, 8, 9});
+  const LimitSurface a(mesh), b(extra);
+  for (int f = 0; f < mesh.face_count(); ++f) {
+    const LimitPoint p = a.evaluate(f, 0.3, 0.2), q = b.evaluate(f, 0.3, 0.2);
+    EXPECT_EQ(p.position, q.position) << "face " << f;
+    EXPECT_EQ(p.mean, q.mean) << "face " << f;
+  }
 }
 
 TEST(LimitSurface, EvaluationIsDeterministic) {
