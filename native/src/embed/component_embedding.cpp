@@ -2,7 +2,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <thread>
 
 #include "manifold_uv/embed/mesh_point.h"
 #include "manifold_uv/embed/rbf_embedding.h"
@@ -101,24 +100,10 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
         samples[c].spacing[a] = std::min(samples[c].spacing[a], d);
         samples[c].spacing[b] = std::min(samples[c].spacing[b], d);
       }
-  // Charts are fitted independently: two workers take every other chart (the result does not
-  // depend on which worker fits which chart).
+  // One chart after another: CHOLMOD's BLAS threads inside each fit, and no two fits sharing
+  // the BLAS at once, whose thread split would then depend on timing and change the rounding.
   std::vector<std::unique_ptr<ChartEmbedding>> fitted(charts);
-  std::vector<std::exception_ptr> errors(charts);
-  auto work = [&](int first) {
-    for (int c = first; c < charts; c += 2) {
-      try {
-        fitted[c] = fit_chart(samples[c], method, spline, rbf_centres);
-      } catch (...) {
-        errors[c] = std::current_exception();
-      }
-    }
-  };
-  std::thread second(work, 1);
-  work(0);
-  second.join();
-  for (const auto& e : errors)
-    if (e) std::rethrow_exception(e);
+  for (int c = 0; c < charts; ++c) fitted[c] = fit_chart(samples[c], method, spline, rbf_centres);
   return std::make_shared<Embedding>(atlas, std::move(fitted), chart_orientation(map));
 }
 

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
+#include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <array>
@@ -165,10 +166,21 @@ std::unique_ptr<SplineEmbedding> fit_once(const ChartSamples& samples, int inter
   }
   Eigen::SparseMatrix<double> M(N, N);
   M.setFromTriplets(triplets.begin(), triplets.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> solver(M);
-  if (solver.info() != Eigen::Success)
-    throw InputError("the spline fit of " + std::to_string(count) + " samples has a singular system");
-  const Eigen::MatrixXd x = solver.solve(rhs);
+  // CHOLMOD's supernodal Cholesky: the 49-point stencil's fill makes a simplicial LDLᵀ
+  // several times slower on charts of tens of thousands of vertices; the LDLᵀ remains for a
+  // system that is numerically semi-definite (a chart of a few samples).
+  Eigen::MatrixXd x;
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> cholmod;
+  cholmod.cholmod().print = 0;  // its warnings would go to stdout, into --json
+  cholmod.compute(M);
+  if (cholmod.info() == Eigen::Success) {
+    x = cholmod.solve(rhs);
+  } else {
+    Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M);
+    if (ldlt.info() != Eigen::Success)
+      throw InputError("the spline fit of " + std::to_string(count) + " samples has a singular system");
+    x = ldlt.solve(rhs);
+  }
   std::vector<Eigen::Vector3d> control(N);
   for (int I = 0; I < N; ++I) control[I] = x.row(I).transpose();
   return std::make_unique<SplineEmbedding>(origin, side, n, std::move(control));
@@ -179,9 +191,10 @@ int intervals_for(std::size_t count, double samples_per_cell) {
 }
 
 // Parameter correction: each sample's (s, t) moves to its foot point on the current fit
-// (Gauss–Newton on |E(st) − v|², three steps), at most one cell from the map's st.
-void correct_parameters(const SplineEmbedding& fit, const ChartSamples& original, ChartSamples& samples) {
-  const double cell = fit.side() / fit.intervals();
+// (Gauss–Newton on |E(st) − v|², three steps), at most one cell of the fine fit from the
+// map's st.
+void correct_parameters(const SplineEmbedding& fit, const ChartSamples& original, ChartSamples& samples,
+                        double cell) {
   for (std::size_t i = 0; i < samples.st.size(); ++i) {
     Eigen::Vector2d st = samples.st[i];
     for (int step = 0; step < 3; ++step) {
@@ -223,7 +236,7 @@ std::unique_ptr<SplineEmbedding> fit_spline(const ChartSamples& samples, const S
   std::unique_ptr<SplineEmbedding> fit = fit_once(samples, coarse, options.smoothness);
   ChartSamples corrected = samples;
   for (int pass = 0; pass < options.corrections; ++pass) {
-    correct_parameters(*fit, samples, corrected);
+    correct_parameters(*fit, samples, corrected, plain->side() / n);
     fit = fit_once(corrected, n, options.smoothness);
   }
   return bending(*fit) <= bending(*plain) ? std::move(fit) : std::move(plain);

@@ -1,7 +1,7 @@
 #pragma once
 /// \file The approximating chart embedding (§6, default): a tensor-product uniform cubic
 /// B-spline over the samples' bounding square, fitted by least squares with a thin-plate
-/// smoothness term, solved from sparse normal equations.
+/// smoothness term, solved from sparse normal equations (CHOLMOD).
 #include <memory>
 
 #include "manifold_uv/embed/chart_embedding.h"
@@ -21,7 +21,7 @@ struct SplineOptions {
   /// it, and the fine fit is repeated `corrections` times. 0 fits the map's coordinates as
   /// they are (then E(α(v)) = v as closely as the resolution allows). The corrected fit is kept
   /// only when it bends less (thin-plate energy) than the plain one.
-  int corrections = 2;
+  int corrections = 1;
   double coarse_samples_per_cell = 80;
 };
 
