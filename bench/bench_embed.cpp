@@ -1,8 +1,8 @@
 // The spline embedding on a ~100k-vertex mesh (issue #6, item 6): map and fit seconds, and the
 // evaluation rate of position + normal + curvature at mesh points, beside OpenSubdiv Bfr's
 // limit evaluation (LimitSurface::evaluate, with second derivatives and curvature) on the
-// same mesh in the same run. Rates are per CPU second of one thread; fit seconds are wall
-// clock (the fit uses two threads). Prints figures; not a test.
+// same mesh in the same run. Rates are per CPU second of one thread; the fit is timed in wall
+// clock and in CPU seconds (CHOLMOD's BLAS may use both cores). Prints figures; not a test.
 //   bench_embed            a 448 x 224 quad torus (100,352 vertices), generated
 //   bench_embed MESH       the given OBJ / OFF / PLY file instead
 #include <time.h>
@@ -59,10 +59,11 @@ int main(int argc, char** argv) {
     return 1;
   }
   t0 = wall_now();
+  const double f0 = cpu_now();
   ComponentEmbedding e;
   e.map = map;
   e.surface = fit_embedding(map, mesh.positions, EmbedMethod::spline);
-  std::printf("spline fit: %.2f s (%d charts)\n", wall_now() - t0, map.charts);
+  std::printf("spline fit: %.2f s wall, %.2f s CPU (all threads; %d charts)\n", wall_now() - t0, cpu_now() - f0, map.charts);
 
   const int count = 1000000;
   std::mt19937 random(1);

@@ -168,6 +168,18 @@ def test_components_without_a_map_exit_3_or_embed(cli, tmp_path):
         assert p.returncode == 3 and c["failure"] and c["area"] is None
 
 
+def test_a_component_without_surface_refuses_evaluation(cli):
+    # CGAL's 12-triangle cube: its triangles are too large for the sphere's charts.
+    V, loops, sizes = _native.read_mesh(cgal_data.mesh_path("cube.off"))
+    (c,) = core.embed(V, (loops, sizes)).components
+    assert c.failure and c.area is None and c.opensubdiv is None
+    with pytest.raises(ValueError, match="no smooth surface"):
+        c.evaluate([0], [[1, 0, 0]])
+    with pytest.raises(ValueError, match="no smooth surface"):
+        c.tessellate(2)
+    assert run(cli, "embed", cgal_data.mesh_path("cube.off"), "--json").returncode == 3
+
+
 def test_rbf_exact_refuses_large_charts(cli, tmp_path):
     V, F = meshgen.icosphere(5)
     with pytest.raises(ValueError, match="at most 3000"):
@@ -209,6 +221,8 @@ def test_bad_arguments(torus_embedding, cli, tmp_path):
     path = str(tmp_path / "t.obj")
     write_obj(path, V, F)
     p = run(cli, "embed", path, "--method", "nurbs")
+    assert p.returncode == 2 and p.stderr.startswith("error:")
+    p = run(cli, "embed", path, "--density", "0")
     assert p.returncode == 2 and p.stderr.startswith("error:")
     p = run(cli, "embed", str(tmp_path / "missing.obj"), "--json")
     assert p.returncode == 2 and p.stderr.startswith("error:")

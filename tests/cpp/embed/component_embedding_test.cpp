@@ -1,6 +1,7 @@
 // embed() on whole meshes: outward normals, the vertex errors of each method, rbf-exact's
 // interpolation and refusal, flat input staying flat, and the input checks.
 #include "embed_test_support.h"
+#include "manifold_uv/embed/tessellation.h"
 #include "manifold_uv/error.h"
 
 namespace manifold_uv::testing {
@@ -92,6 +93,22 @@ TEST(Embed, InputChecks) {
   EXPECT_THROW(e.surface->point(17, {0.5, 0.5}), InputError);
   std::vector<std::unique_ptr<ChartEmbedding>> two(2);
   EXPECT_THROW(Embedding(make_atlas(ManifoldKind::sphere), std::move(two), 1), InputError);
+  EXPECT_THROW(Embedding(make_atlas(ManifoldKind::plane), std::vector<std::unique_ptr<ChartEmbedding>>(1), 0), InputError);
+  // No chart fitted: no point is covered.
+  const Embedding empty(make_atlas(ManifoldKind::plane), std::vector<std::unique_ptr<ChartEmbedding>>(1), 1);
+  EXPECT_THROW(empty.point(0, {0.5, 0.5}), InputError);
+  // Maps that do not fit the mesh.
+  ComponentMap broken = e.map;
+  broken.vertex_canonical.pop_back();
+  EXPECT_THROW(fit_embedding(broken, icosphere(2).positions, EmbedMethod::spline), InputError);
+  broken = e.map;
+  broken.vertex_ids[0] = 1 << 20;
+  EXPECT_THROW(fit_embedding(broken, icosphere(2).positions, EmbedMethod::spline), InputError);
+  // A triangle without a chart cannot be evaluated, integrated or tessellated.
+  ComponentEmbedding orphan = e;
+  orphan.map.triangle_chart[3] = -1;
+  EXPECT_THROW(orphan.evaluate(3, {1, 0, 0}), InputError);
+  EXPECT_THROW(tessellate(*orphan.surface, orphan.map, 2), InputError);
   ComponentEmbedding none;
   none.map = e.map;
   none.failure = "the map is not bijective";

@@ -75,6 +75,10 @@ TEST(Rbf, Refusals) {
   }
   EXPECT_THROW(fit_rbf_exact(line), InputError);
   EXPECT_THROW(fit_rbf_reduced(scattered(100, 7), 2), InputError);
+  ChartSamples uneven = scattered(10, 8);
+  uneven.position.pop_back();
+  EXPECT_THROW(fit_rbf_exact(uneven), InputError);
+  EXPECT_THROW(RbfEmbedding({{0, 0}}, {}, {}), InputError);
   ChartSamples bad = scattered(10, 8);
   bad.position[2].z() = INFINITY;
   EXPECT_THROW(fit_rbf_exact(bad), InputError);
