@@ -55,5 +55,8 @@ ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int co
 ComponentImage build_cylinder(const LocalSurface& s, const Atlas& atlas);
 ComponentImage build_torus(const LocalSurface& s, const Atlas& atlas, double diagonal);
 ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas);
+// The n-holed torus through a canonical loop system and Tutte in the Klein model; corners are
+// Poincaré points (x, y, 0) of one connected copy per triangle.
+ComponentImage build_n_torus(const LocalSurface& s, const Atlas& atlas, double diagonal);
 
 }  // namespace manifold_uv::detail

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "manifold_uv/error.h"
+#include "manifold_uv/map/n_torus_map.h"
 #include "manifold_uv/topology/topology.h"
 
 namespace manifold_uv {
@@ -97,6 +98,31 @@ Distortion distortion(const std::vector<std::array<Eigen::Vector3d, 3>>& mesh,
   out.stretch_l2 = image_total > 0 ? inv_s * std::sqrt(stretch2_sum / mesh_total) : INFINITY;
   out.stretch_linf = sigma2_min > 0 ? inv_s / sigma2_min : INFINITY;
   return out;
+}
+
+Distortion hyperbolic_distortion(const std::vector<std::array<Eigen::Vector3d, 3>>& mesh,
+                                 const std::vector<std::array<Eigen::Vector3d, 3>>& image,
+                                 double zero_area) {
+  std::vector<std::array<Eigen::Vector3d, 3>> flat(image.size());
+  for (std::size_t t = 0; t < image.size(); ++t) {
+    Complex z[3];
+    for (int k = 0; k < 3; ++k) {
+      z[k] = Complex(image[t][k].x(), image[t][k].y());
+      if (!(std::abs(z[k]) < 1))
+        throw InputError("hyperbolic_distortion: image corner " + std::to_string(k) + " of triangle " +
+                         std::to_string(t) + " lies outside the open unit disk");
+    }
+    // Side lengths a (opposite corner 0), b, c; the flat triangle with corner 0 at the origin.
+    const double a = hyperbolic_distance(z[1], z[2]), b = hyperbolic_distance(z[0], z[2]),
+                 c = hyperbolic_distance(z[0], z[1]);
+    const double x = c > 0 ? (b * b + c * c - a * a) / (2 * c) : 0;
+    const double y = std::sqrt(std::max(0.0, b * b - x * x));
+    const double flat_area = 0.5 * c * y;
+    const double area = std::abs(hyperbolic_triangle_area(z[0], z[1], z[2]));
+    const double scale = flat_area > 0 ? std::sqrt(area / flat_area) : 0;
+    flat[t] = {Eigen::Vector3d::Zero(), Eigen::Vector3d(scale * c, 0, 0), Eigen::Vector3d(scale * x, scale * y, 0)};
+  }
+  return distortion(mesh, flat, zero_area);
 }
 
 Distortion plane_distortion(const DiskMesh& disk, const Eigen::MatrixX2d& uv) {

@@ -4,6 +4,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "manifold_uv/atlas/fundamental_polygon.h"
+
 namespace manifold_uv {
 namespace {
 
@@ -152,7 +154,52 @@ class SphereInverse : public InverseMap {
   TriangleGrid grids_[6];
 };
 
+class HyperbolicInverse : public InverseMap {
+ public:
+  HyperbolicInverse(int genus, const std::vector<std::array<Eigen::Vector3d, 3>>& corners)
+      : polygon_(genus) {
+    std::vector<std::array<Eigen::Vector2d, 3>> tris;
+    std::vector<int> ids;
+    for (std::size_t t = 0; t < corners.size(); ++t) {
+      Complex z[3], k[3];
+      for (int i = 0; i < 3; ++i) z[i] = Complex(corners[t][i].x(), corners[t][i].y()), k[i] = poincare_to_klein(z[i]);
+      const Complex centre = klein_to_poincare((k[0] + k[1] + k[2]) / 3.0);
+      std::vector<Complex> placed;  // moved centroids, to bin each copy once
+      for (int i = -1; i < 3; ++i) {
+        const Complex p = i < 0 ? centre : z[i];
+        const Lft g = polygon_.reduction(p);
+        const Complex c = g(centre);
+        bool seen = false;
+        for (const Complex& q : placed) seen = seen || std::abs(q - c) < 1e-12;
+        if (seen) continue;
+        placed.push_back(c);
+        std::array<Eigen::Vector2d, 3> tri;
+        for (int j = 0; j < 3; ++j) tri[j] = to_vector(poincare_to_klein(g(z[j])));
+        tris.push_back(tri);
+        ids.push_back(static_cast<int>(t));
+      }
+    }
+    grid_.build(tris, ids);
+  }
+  std::pair<int, Eigen::Vector3d> locate(const Eigen::Vector3d& P) const override {
+    const Complex z(P.x(), P.y());
+    if (!std::isfinite(P.x()) || !std::isfinite(P.y()) || !(std::abs(z) < 1))
+      return {-1, Eigen::Vector3d::Constant(std::nan(""))};
+    const Complex r = polygon_.reduction(z)(z);
+    return grid_.find(to_vector(poincare_to_klein(r)));
+  }
+
+ private:
+  FundamentalPolygon polygon_;
+  TriangleGrid grid_;
+};
+
 }  // namespace
+
+std::shared_ptr<const InverseMap> make_hyperbolic_inverse_map(
+    int genus, const std::vector<std::array<Eigen::Vector3d, 3>>& corners) {
+  return std::make_shared<HyperbolicInverse>(genus, corners);
+}
 
 std::shared_ptr<const InverseMap> make_inverse_map(ManifoldKind kind,
                                                    std::vector<std::array<Eigen::Vector3d, 3>> corners) {

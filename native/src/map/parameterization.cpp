@@ -56,7 +56,7 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
     } else if (cm.manifold == ManifoldKind::cylinder) {
       b = build_cylinder(s, *atlas);
     } else {
-      b.failure = std::string("no map builder for the ") + to_string(cm.manifold) + " in this version";
+      b = build_n_torus(s, *atlas, diagonal);
     }
 
     // Outputs for the input triangles (virtual caps left out).
@@ -72,6 +72,8 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       connected.push_back(b.corners[t]);
       std::array<Eigen::Vector3d, 3> canonical;
       for (int k = 0; k < 3; ++k) canonical[k] = b.vertex[s.mesh.corner_vertex[3 * t + k]];
+      // The n-holed torus gives one connected copy, which may reach past the polygon.
+      if (cm.manifold == ManifoldKind::n_torus) canonical = b.corners[t];
       cm.corner_canonical.push_back(canonical);
       for (int k = 0; k < 3; ++k)
         for (int c = 0; c < C; ++c) {
@@ -117,8 +119,11 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
         mesh_tris.push_back({mesh.positions[cm.triangles[t][0]], mesh.positions[cm.triangles[t][1]], mesh.positions[cm.triangles[t][2]]});
         image_tris.push_back(cm.corner_canonical[t]);
       }
-      cm.distortion = distortion(mesh_tris, image_tris, zero_area);
-      cm.inverse = make_inverse_map(cm.manifold, connected);
+      const bool hyperbolic = cm.manifold == ManifoldKind::n_torus;
+      cm.distortion = hyperbolic ? hyperbolic_distortion(mesh_tris, image_tris, zero_area)
+                                 : distortion(mesh_tris, image_tris, zero_area);
+      cm.inverse = hyperbolic ? make_hyperbolic_inverse_map(cm.genus, connected)
+                              : make_inverse_map(cm.manifold, connected);
 
       // The partition chart of each polygon: that of its first triangle's centroid; the
       // polygon's corners go into the atlas in that chart's coordinates.

@@ -42,6 +42,14 @@ struct Distortion {
 Distortion distortion(const std::vector<std::array<Eigen::Vector3d, 3>>& mesh,
                       const std::vector<std::array<Eigen::Vector3d, 3>>& image, double zero_area);
 
+/// The same against hyperbolic image triangles: image holds Poincaré-disk points (x, y, 0) of
+/// one connected copy per triangle. Each image is measured as the flat triangle with the
+/// geodesic triangle's hyperbolic side lengths, scaled to its hyperbolic area (π − angle
+/// sum), so area ratios use hyperbolic areas and σ1, σ2 the hyperbolic metric. Cost O(#T).
+Distortion hyperbolic_distortion(const std::vector<std::array<Eigen::Vector3d, 3>>& mesh,
+                                 const std::vector<std::array<Eigen::Vector3d, 3>>& image,
+                                 double zero_area);
+
 /// Distortion of a disk's map into a planar chart, uv  #V by 2; zero-area faces are those
 /// below kZeroAreaTolerance (topology.h) times the squared bounding diagonal of the disk.
 Distortion plane_distortion(const DiskMesh& disk, const Eigen::MatrixX2d& uv);

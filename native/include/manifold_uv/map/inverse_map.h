@@ -14,4 +14,13 @@ namespace manifold_uv {
 std::shared_ptr<const InverseMap> make_inverse_map(ManifoldKind kind,
                                                    std::vector<std::array<Eigen::Vector3d, 3>> corners);
 
+/// The n-holed torus (genus >= 2): corners #T per triangle one connected copy in the Poincaré
+/// disk (x, y, 0). A query point is taken to the central polygon and looked up in the Klein
+/// model, where the triangles are straight; each triangle is binned as given and as moved by
+/// the deck transformations that bring its corners and its centroid into the central polygon,
+/// so triangles across the seams are found. The barycentric coordinates are those of the Klein
+/// image. O(#T) to build.
+std::shared_ptr<const InverseMap> make_hyperbolic_inverse_map(
+    int genus, const std::vector<std::array<Eigen::Vector3d, 3>>& corners);
+
 }  // namespace manifold_uv

@@ -1,0 +1,60 @@
+#pragma once
+/// \file The map of a closed genus-n surface (n >= 2) onto the regular hyperbolic 4n-gon
+/// (§4.5, §5.4.5) with a guarantee: the surface is cut along a canonical loop system
+/// (canonical_schema.h), the disk's boundary goes onto the polygon in the Klein–Beltrami model,
+/// where the polygon is convex (the base's copies on the corners, the sides by arc length,
+/// each twin side the image of its partner under the side pairing), dividing edges are split,
+/// and the interior is Floater's convex combination (Tutte's theorem: no fold). The result
+/// goes to the Poincaré disk. Checks in the universal cover: every triangle positive there, the
+/// hyperbolic areas summing to 4π(n − 1), twin seam points agreeing under the pairings.
+#include <Eigen/Core>
+#include <array>
+#include <vector>
+
+#include "manifold_uv/atlas/hyperbolic.h"
+#include "manifold_uv/topology/canonical_schema.h"
+
+namespace manifold_uv {
+
+struct NTorusMap {
+  /// The refined surface, its loops and the cut disk (after the dividing-edge splits).
+  CanonicalSchema schema;
+  CutDisk disk;
+  /// #D Poincaré-disk position of every disk vertex (in the closed central polygon).
+  std::vector<Complex> disk_position;
+  /// #D the deck transformation taking a disk vertex's position to its vertex's canonical
+  /// point (the position of the vertex's own copy): identity inside, a product of side
+  /// pairings on the seams.
+  std::vector<Lft> deck;
+  /// #V' canonical point of every refined vertex, inside the central polygon.
+  std::vector<Complex> vertex;
+  /// #T per input triangle one connected copy of its corners in the Poincaré disk, corner 0
+  /// at its canonical point.
+  std::vector<std::array<Complex, 3>> corners;
+  /// Refined disk triangles not positive in the Klein model (0 is Tutte's guarantee) ...
+  int refined_flipped = 0;
+  /// ... and input triangles not positive (Klein signed area of their connected copy).
+  int flipped = 0;
+  /// Sum of the input triangles' hyperbolic areas (4π(n − 1) for a bijection).
+  double area = 0;
+  /// Largest |deck(position) − canonical point| over the seam copies (0 up to rounding).
+  double seam_error = 0;
+  /// Interior edges joining two vertices of one polygon side, split before the solve.
+  int dividing_edges = 0;
+};
+
+/// Maps a closed, consistently oriented triangle surface of genus >= 2 (positions #V by 3,
+/// triangles #T). Throws InputError for genus below 2 (and as canonical_schema()). Cost: the
+/// canonical schema, one sparse LU of the disk's interior, O(#T' log #T') besides.
+NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
+                      const std::vector<std::array<int, 3>>& triangles);
+
+/// Hyperbolic area π − (α + β + γ) of the geodesic triangle through three Poincaré points,
+/// the angles read in the (conformal) Poincaré model; negative for a clockwise triangle. O(1).
+double hyperbolic_triangle_area(Complex a, Complex b, Complex c);
+
+/// Twice the signed Euclidean area of the triangle's Klein-model image (its geodesic
+/// triangle is straight there), positive counter-clockwise. O(1).
+double klein_signed_area2(Complex a, Complex b, Complex c);
+
+}  // namespace manifold_uv

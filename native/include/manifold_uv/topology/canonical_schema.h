@@ -1,0 +1,76 @@
+#pragma once
+/// \file A canonical system of loops on a closed orientable triangle surface of genus n >= 1:
+/// 2n simple loops through one base vertex, meeting only there, that cut the surface into one
+/// disk whose boundary reads a1 b1 a1⁻¹ b1⁻¹ … an bn an⁻¹ bn⁻¹ (the side pairing 4k <-> 4k+2,
+/// 4k+1 <-> 4k+3 of fundamental_polygon.h). The cut graph starts as the tree–cotree loops of
+/// homology_basis.h and is brought into canonical form by the cut-and-paste moves of the
+/// classification proof (Lazarus, Pocchiola, Vegter & Verroust 2001): each move cuts the disk
+/// along a path between two of its corners and glues it back along a paired side. A move's
+/// path runs through triangle centroids and edge midpoints, so the surface is refined where
+/// paths run; every refined triangle remembers the input triangle it lies in.
+#include <Eigen/Core>
+#include <array>
+#include <map>
+#include <utility>
+#include <vector>
+
+namespace manifold_uv {
+
+struct CanonicalSchema {
+  int genus = 0;
+  /// #V' refined vertices: the input vertices first, unchanged, then the added ones (edge
+  /// midpoints and triangle centroids) at their places on the input surface.
+  std::vector<Eigen::Vector3d> positions;
+  /// #T' refined triangles, wound like the input.
+  std::vector<std::array<int, 3>> triangles;
+  /// #T' the input triangle each refined triangle lies in.
+  std::vector<int> triangle_origin;
+  /// Every split edge {a < b} and the vertex at its midpoint.
+  std::map<std::pair<int, int>, int> midpoints;
+  int base_vertex = -1;
+  /// 4n sides of the cut disk in boundary order (the disk on their left): side i is the
+  /// vertex path of one loop, base to base; side 4k+2 is side 4k reversed, 4k+3 is 4k+1
+  /// reversed.
+  std::vector<std::vector<int>> sides;
+  /// Total length of the 2n loops.
+  double loops_length = 0;
+  /// Cut-and-paste moves made: merging the corners into one vertex, then making the word
+  /// canonical.
+  int vertex_moves = 0, word_moves = 0;
+};
+
+/// The canonical system of a closed, consistently oriented triangle surface (positions #V by
+/// 3, triangles #T, every vertex used). Throws InputError for a surface with a boundary, of
+/// genus 0, or not a manifold. Cost O(moves · #T log #T); moves grow with the genus and the
+/// branching of the tree–cotree cut graph (tens on CGAL's genus 2–11 meshes).
+CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
+                                 const std::vector<std::array<int, 3>>& triangles);
+
+/// Splits refined edges (vertex pairs, either order; none may lie on a loop) at their
+/// midpoints, keeping the sides and the record of splits. InputError for a pair that is not an
+/// edge or lies on a loop. Cost O(#T' log #T').
+void split_edges(CanonicalSchema& schema, const std::vector<std::array<int, 2>>& edges);
+
+/// The vertices along edge {a, b} of the surface before refinement (or of any earlier state),
+/// from a to b, through the midpoints it was split at. O(length).
+std::vector<int> edge_chain(const CanonicalSchema& schema, int a, int b);
+
+/// The surface cut open along the loops: a disk over disk vertices, the refined vertices
+/// first (their own copies) and then one more copy of a loop vertex per extra side of the
+/// disk it lies on.
+struct CutDisk {
+  /// #D refined vertex of every disk vertex.
+  std::vector<int> vertex_of;
+  /// #T' the refined triangles over disk vertices.
+  std::vector<std::array<int, 3>> triangles;
+  /// The boundary loop, counter-clockwise, starting at the base copy where side 0 starts.
+  std::vector<int> boundary;
+  /// #4n+1 side i runs from boundary[side_start[i]] to boundary[side_start[i+1]] (the
+  /// last index is boundary.size(), meaning boundary[0]).
+  std::vector<int> side_start;
+};
+
+/// O(#T').
+CutDisk cut_disk(const CanonicalSchema& schema);
+
+}  // namespace manifold_uv

@@ -1,0 +1,219 @@
+#include "manifold_uv/map/n_torus_map.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "manifold_uv/atlas/fundamental_polygon.h"
+#include "manifold_uv/error.h"
+#include "manifold_uv/map/disk_mesh.h"
+#include "manifold_uv/map/floater_weights.h"
+#include "manifold_uv/map/project.h"
+
+namespace manifold_uv {
+namespace {
+
+// The Möbius map taking a to 0 (an isometry of the disk).
+Lft to_origin(Complex a) { return {1.0, -a, -std::conj(a), 1.0}; }
+
+// The point at fraction t of the hyperbolic distance along the geodesic from a to b.
+Complex geodesic_point(Complex a, Complex b, double t) {
+  const Lft m = to_origin(a);
+  const Complex e = m(b);
+  const double d = 2 * std::atanh(std::abs(e));
+  if (d == 0) return a;
+  const Complex q = std::tanh(t * d / 2) * e / std::abs(e);
+  return m.inverse()(q);
+}
+
+// Boundary indices of the sides holding boundary index k (one, or two at a corner).
+std::vector<int> sides_at(const CutDisk& d, int k) {
+  std::vector<int> out;
+  const int S = static_cast<int>(d.side_start.size()) - 1;
+  for (int i = 0; i < S; ++i) {
+    if (k >= d.side_start[i] && k < d.side_start[i + 1]) out.push_back(i);
+    if (k == d.side_start[i]) out.push_back((i + S - 1) % S);
+  }
+  return out;
+}
+
+// Interior edges of the cut disk joining two vertices of one side, as refined vertex pairs.
+std::vector<std::array<int, 2>> dividing_edges(const CanonicalSchema& s, const CutDisk& d) {
+  std::set<std::pair<int, int>> loop;
+  for (const auto& side : s.sides)
+    for (std::size_t i = 0; i + 1 < side.size(); ++i) loop.insert(std::minmax(side[i], side[i + 1]));
+  std::vector<int> at(d.vertex_of.size(), -1);
+  for (std::size_t k = 0; k < d.boundary.size(); ++k) at[d.boundary[k]] = static_cast<int>(k);
+  std::set<std::pair<int, int>> found;
+  for (const auto& t : d.triangles)
+    for (int k = 0; k < 3; ++k) {
+      const int x = t[k], y = t[(k + 1) % 3];
+      if (at[x] < 0 || at[y] < 0) continue;
+      const auto e = std::minmax(d.vertex_of[x], d.vertex_of[y]);
+      if (loop.count(e)) continue;
+      const auto a = sides_at(d, at[x]), b = sides_at(d, at[y]);
+      bool shared = false;
+      for (int i : a) shared = shared || std::find(b.begin(), b.end(), i) != b.end();
+      if (shared) found.insert(e);
+    }
+  std::vector<std::array<int, 2>> out;
+  for (const auto& [a, b] : found) out.push_back({a, b});
+  return out;
+}
+
+}  // namespace
+
+double hyperbolic_triangle_area(Complex a, Complex b, Complex c) {
+  // Each angle with its vertex moved to the origin, where geodesics are straight rays.
+  auto angle = [](Complex p, Complex q, Complex r) {
+    const Lft m = to_origin(p);
+    return std::abs(std::arg(m(r) / m(q)));
+  };
+  const double sum = angle(a, b, c) + angle(b, c, a) + angle(c, a, b);
+  const double area = M_PI - sum;
+  return klein_signed_area2(a, b, c) >= 0 ? area : -area;
+}
+
+double klein_signed_area2(Complex a, Complex b, Complex c) {
+  const Complex p = poincare_to_klein(a), q = poincare_to_klein(b), r = poincare_to_klein(c);
+  return (q.real() - p.real()) * (r.imag() - p.imag()) - (q.imag() - p.imag()) * (r.real() - p.real());
+}
+
+NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
+                      const std::vector<std::array<int, 3>>& triangles) {
+  NTorusMap out;
+  out.schema = canonical_schema(positions, triangles);
+  CanonicalSchema& s = out.schema;
+  if (s.genus < 2)
+    throw InputError("the n-holed torus map needs genus >= 2, this surface has genus " + std::to_string(s.genus));
+  const FundamentalPolygon polygon(s.genus);
+  const int E = polygon.edge_count();
+
+  // Split dividing edges (their midpoints become interior vertices), so that Tutte's theorem
+  // applies: no interior edge, and so no triangle, on one straight side.
+  out.disk = cut_disk(s);
+  for (int round = 0; round < 3; ++round) {
+    const auto dividing = dividing_edges(s, out.disk);
+    if (dividing.empty()) break;
+    if (round == 2) throw std::logic_error("n_torus_map: dividing edges left after splitting");
+    out.dividing_edges += static_cast<int>(dividing.size());
+    split_edges(s, dividing);
+    out.disk = cut_disk(s);
+  }
+  const CutDisk& d = out.disk;
+  const int D = static_cast<int>(d.vertex_of.size()), B = static_cast<int>(d.boundary.size());
+
+  // Boundary: side i runs from corner i-1 to corner i; sides 4k and 4k+1 by arc length along
+  // the geodesic, their partners through the pairing, so the seams agree.
+  std::vector<Complex> z(D, Complex(0.0));
+  std::vector<char> fixed(D, 0);
+  auto side_index = [&](int i, int t) { return (d.side_start[i] + t) % B; };
+  auto side_length = [&](int i) { return d.side_start[i + 1] - d.side_start[i]; };
+  for (int i = 0; i < E; ++i) {
+    if (i % 4 >= 2) continue;
+    const int n = side_length(i);
+    std::vector<double> arc(n + 1, 0.0);
+    for (int t = 0; t < n; ++t)
+      arc[t + 1] = arc[t] + (s.positions[d.vertex_of[d.boundary[side_index(i, t + 1)]]] -
+                             s.positions[d.vertex_of[d.boundary[side_index(i, t)]]]).norm();
+    const Complex a = polygon.corner((i + E - 1) % E), b = polygon.corner(i);
+    const int j = polygon.partner(i);
+    const Lft to_partner = polygon.pairing(i).inverse();
+    for (int t = 0; t <= n; ++t) {
+      const int x = d.boundary[side_index(i, t)];
+      const Complex p = t == 0 ? a : t == n ? b : geodesic_point(a, b, arc[t] / arc[n]);
+      z[x] = p;
+      fixed[x] = 1;
+      const int y = d.boundary[side_index(j, n - t)];
+      z[y] = to_partner(p);
+      fixed[y] = 1;
+    }
+  }
+  for (int k = 0; k < B; ++k)
+    if (!fixed[d.boundary[k]]) throw std::logic_error("n_torus_map: a boundary vertex was not placed");
+
+  // Interior: Floater's weights, the boundary fixed in the Klein model where it is convex.
+  std::vector<Eigen::Vector3d> disk_positions(D);
+  for (int x = 0; x < D; ++x) disk_positions[x] = s.positions[d.vertex_of[x]];
+  const DiskMesh disk = make_disk(disk_positions, d.triangles);
+  for (int x = 0; x < D; ++x)
+    if (disk.vertex_input[x] != x) throw std::logic_error("n_torus_map: the cut disk renumbered its vertices");
+  const FloaterWeights weights = floater_weights(disk);
+  Eigen::MatrixX2d uv = Eigen::MatrixX2d::Zero(D, 2);
+  std::vector<char> free(D, 0);
+  for (int x = 0; x < D; ++x) {
+    free[x] = !fixed[x];
+    if (fixed[x]) {
+      const Complex k = poincare_to_klein(z[x]);
+      uv.row(x) << k.real(), k.imag();
+    }
+  }
+  solve_free(disk, weights, free, uv);
+  for (int x = 0; x < D; ++x)
+    if (free[x]) z[x] = klein_to_poincare({uv(x, 0), uv(x, 1)});
+  out.disk_position = z;
+  for (const auto& t : d.triangles) out.refined_flipped += !(klein_signed_area2(z[t[0]], z[t[1]], z[t[2]]) > 0);
+
+  // Deck transformations: the twin of a point on side i is a point on side partner(i), and
+  // deck(twin) = deck(point) ∘ g_i. Spread from each vertex's own copy (identity).
+  out.deck.assign(D, Lft{});
+  std::vector<std::vector<std::pair<int, int>>> twins(D);  // (twin, side of this copy)
+  for (int i = 0; i < E; ++i) {
+    const int n = side_length(i), j = polygon.partner(i);
+    for (int t = 0; t <= n; ++t) twins[d.boundary[side_index(i, t)]].push_back({d.boundary[side_index(j, n - t)], i});
+  }
+  std::vector<char> known(D, 0);
+  for (int v = 0; v < static_cast<int>(s.positions.size()); ++v) {
+    known[v] = 1;
+    std::vector<int> queue{v};
+    for (std::size_t q = 0; q < queue.size(); ++q) {
+      const int x = queue[q];
+      for (const auto& [y, i] : twins[x])
+        if (!known[y]) {
+          known[y] = 1;
+          out.deck[y] = (out.deck[x] * polygon.pairing(i)).normalized();
+          queue.push_back(y);
+        }
+    }
+  }
+  out.vertex.assign(s.positions.size(), Complex(0.0));
+  for (int v = 0; v < static_cast<int>(s.positions.size()); ++v) out.vertex[v] = z[v];
+  for (int x = 0; x < D; ++x) {
+    if (!known[x]) throw std::logic_error("n_torus_map: a seam copy without a deck transformation");
+    out.seam_error = std::max(out.seam_error, std::abs(out.deck[x](z[x]) - out.vertex[d.vertex_of[x]]));
+    for (const auto& [y, i] : twins[x])  // the twins' positions agree under the pairing
+      out.seam_error = std::max(out.seam_error, std::abs(polygon.pairing(i)(z[y]) - z[x]));
+  }
+
+  // Input triangles: corner 0 at its canonical point, the others carried along the refined
+  // edges of the triangle's sides by the lift of each edge, deck(tail) ∘ deck(head)⁻¹ in
+  // the face holding it.
+  std::map<std::pair<int, int>, std::pair<int, int>> directed;  // (tail, head) -> (face, corner of tail)
+  for (std::size_t f = 0; f < s.triangles.size(); ++f)
+    for (int k = 0; k < 3; ++k) directed[{s.triangles[f][k], s.triangles[f][(k + 1) % 3]}] = {static_cast<int>(f), k};
+  auto lift = [&](int a, int b) {
+    Lft g;
+    const std::vector<int> chain = edge_chain(s, a, b);
+    for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
+      const auto [f, k] = directed.at({chain[i], chain[i + 1]});
+      const int x = d.triangles[f][k], y = d.triangles[f][(k + 1) % 3];
+      if (x != chain[i] || y != chain[i + 1]) g = (g * out.deck[x] * out.deck[y].inverse()).normalized();
+    }
+    return g(out.vertex[b]);
+  };
+  out.corners.resize(triangles.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t) {
+    const auto& v = triangles[t];
+    out.corners[t] = {out.vertex[v[0]], lift(v[0], v[1]), lift(v[0], v[2])};
+    const auto& c = out.corners[t];
+    const double a2 = klein_signed_area2(c[0], c[1], c[2]);
+    out.flipped += !(a2 > 0);
+    out.area += hyperbolic_triangle_area(c[0], c[1], c[2]);
+  }
+  return out;
+}
+
+}  // namespace manifold_uv

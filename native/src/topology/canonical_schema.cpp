@@ -1,0 +1,484 @@
+#include "manifold_uv/topology/canonical_schema.h"
+
+#include <algorithm>
+#include <limits>
+#include <memory>
+#include <queue>
+#include <set>
+#include <stdexcept>
+#include <string>
+
+#include "manifold_uv/error.h"
+#include "manifold_uv/mesh/halfedge_mesh.h"
+#include "manifold_uv/topology/homology_basis.h"
+
+namespace manifold_uv {
+namespace {
+
+using Edge = std::pair<int, int>;
+Edge key(int a, int b) { return std::minmax(a, b); }
+
+// The refined surface with its cut graph K (a set of edges whose complement is one disk),
+// and the disk's boundary read off K.
+class CutSurface {
+ public:
+  CutSurface(CanonicalSchema& s, std::set<Edge> cut) : s_(s), cut_(std::move(cut)) { rebuild(); }
+
+  const HalfedgeMesh& he() const { return *he_; }
+  bool in_cut(int h) const { return in_cut_[h]; }
+  const std::set<Edge>& cut() const { return cut_; }
+  // The boundary walk: the cut's halfedges in order round the disk, the disk on their left.
+  const std::vector<int>& walk() const { return walk_; }
+  int degree(int v) const { return degree_[v]; }
+  bool corner_vertex(int v) const { return degree_[v] != 2 && degree_[v] > 0; }
+
+  // The disk continues from h's head to the next cut halfedge leaving it.
+  int next_boundary(int h) const {
+    int g = he_->next(h);
+    while (!in_cut_[g]) g = he_->rotate(g);
+    return g;
+  }
+  // Faces of the corner after walk halfedge h (the disk's angle at head(h)).
+  std::vector<int> corner_faces(int h) const {
+    std::vector<int> faces;
+    int g = he_->next(h);
+    faces.push_back(he_->face(g));
+    while (!in_cut_[g]) {
+      g = he_->rotate(g);
+      faces.push_back(he_->face(g));
+    }
+    return faces;
+  }
+
+  // Removes cut vertices of degree 1 (a side folded back on itself) until none is left.
+  void prune() {
+    bool changed = true, any = false;
+    while (changed) {
+      changed = false;
+      std::vector<int> deg(s_.positions.size(), 0);
+      for (const auto& [a, b] : cut_) ++deg[a], ++deg[b];
+      for (auto it = cut_.begin(); it != cut_.end();) {
+        if (deg[it->first] == 1 || deg[it->second] == 1) {
+          --deg[it->first], --deg[it->second];
+          it = cut_.erase(it);
+          changed = any = true;
+        } else {
+          ++it;
+        }
+      }
+    }
+    if (any) rebuild();
+  }
+
+  // Cuts the disk along a path from the corner after walk halfedge p to the corner after
+  // walk halfedge q (through the interior, via triangle centroids and edge midpoints), then
+  // glues it back along the side made of halfedges `side`.
+  void cut_and_paste(int p, int q, const std::vector<int>& side) {
+    const HalfedgeMesh& m = *he_;
+    const int from = m.head(p), to = m.head(q);
+    std::vector<double> dist(m.face_count(), std::numeric_limits<double>::infinity());
+    std::vector<int> parent(m.face_count(), -1);  // halfedge crossed into the face
+    std::vector<char> target(m.face_count(), 0);
+    for (int f : corner_faces(q)) target[f] = 1;
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    for (int f : corner_faces(p)) {
+      const double d = (centroid(f) - s_.positions[from]).norm();
+      if (d < dist[f]) dist[f] = d, queue.push({d, f});
+    }
+    int end = -1;
+    while (!queue.empty()) {
+      const auto [d, f] = queue.top();
+      queue.pop();
+      if (d > dist[f]) continue;
+      if (target[f]) {
+        end = f;
+        break;
+      }
+      const int h0 = m.face_halfedge(f);
+      int h = h0;
+      do {
+        if (!in_cut_[h]) {
+          const int g = m.face(m.twin(h));
+          const double nd = d + (centroid(g) - centroid(f)).norm();
+          if (nd < dist[g]) dist[g] = nd, parent[g] = h, queue.push({nd, g});
+        }
+        h = m.next(h);
+      } while (h != h0);
+    }
+    if (end < 0) throw std::logic_error("canonical_schema: no path inside the disk between two corners");
+    std::vector<int> faces{end}, crossed;  // crossed[i]: halfedge from faces[i] into faces[i+1]
+    while (parent[faces.back()] >= 0) {
+      crossed.push_back(parent[faces.back()]);
+      faces.push_back(m.face(parent[faces.back()]));
+    }
+    std::reverse(faces.begin(), faces.end());
+    std::reverse(crossed.begin(), crossed.end());
+
+    // New vertices and the path's edges.
+    std::vector<int> centre(faces.size());
+    std::map<int, int> mid;  // halfedge (both sides) -> midpoint vertex
+    for (std::size_t i = 0; i < faces.size(); ++i) centre[i] = add_vertex(centroid(faces[i]));
+    for (int h : crossed) {
+      const int v = add_vertex(0.5 * (s_.positions[m.tail(h)] + s_.positions[m.head(h)]));
+      mid[h] = mid[m.twin(h)] = v;
+      s_.midpoints[key(m.tail(h), m.head(h))] = v;
+    }
+    for (int h : side) cut_.erase(key(m.tail(h), m.head(h)));
+    cut_.insert(key(from, centre.front()));
+    for (std::size_t i = 0; i < crossed.size(); ++i) {
+      cut_.insert(key(centre[i], mid[crossed[i]]));
+      cut_.insert(key(mid[crossed[i]], centre[i + 1]));
+    }
+    cut_.insert(key(centre.back(), to));
+
+    // Each path face becomes a fan round its centroid, its crossed edges halved.
+    std::vector<std::array<int, 3>> tris;
+    std::vector<int> origin;
+    std::vector<int> path_face(m.face_count(), -1);
+    for (std::size_t i = 0; i < faces.size(); ++i) path_face[faces[i]] = static_cast<int>(i);
+    for (int f = 0; f < m.face_count(); ++f) {
+      if (path_face[f] < 0) {
+        tris.push_back(s_.triangles[f]);
+        origin.push_back(s_.triangle_origin[f]);
+        continue;
+      }
+      const int c = centre[path_face[f]];
+      const int h0 = m.face_halfedge(f);
+      int h = h0;
+      do {
+        const auto it = mid.find(h);
+        if (it == mid.end()) {
+          tris.push_back({c, m.tail(h), m.head(h)});
+          origin.push_back(s_.triangle_origin[f]);
+        } else {
+          tris.push_back({c, m.tail(h), it->second});
+          tris.push_back({c, it->second, m.head(h)});
+          origin.push_back(s_.triangle_origin[f]);
+          origin.push_back(s_.triangle_origin[f]);
+        }
+        h = m.next(h);
+      } while (h != h0);
+    }
+    s_.triangles = std::move(tris);
+    s_.triangle_origin = std::move(origin);
+    rebuild();
+  }
+
+  void rebuild() {
+    PolygonMesh pm;
+    pm.positions = s_.positions;
+    for (const auto& t : s_.triangles) pm.add_face({t[0], t[1], t[2]});
+    he_ = std::make_unique<HalfedgeMesh>(pm, std::vector<char>(pm.face_count(), 0));
+    const int nh = he_->halfedge_count();
+    in_cut_.assign(nh, 0);
+    degree_.assign(s_.positions.size(), 0);
+    int first = -1;
+    for (int h = 0; h < nh; ++h) {
+      if (he_->is_boundary(h)) throw std::logic_error("canonical_schema: refined surface has a boundary");
+      in_cut_[h] = cut_.count(key(he_->tail(h), he_->head(h))) > 0;
+      if (in_cut_[h]) {
+        ++degree_[he_->tail(h)];
+        if (first < 0) first = h;
+      }
+    }
+    walk_.clear();
+    if (first < 0) return;
+    int h = first;
+    do {
+      walk_.push_back(h);
+      h = next_boundary(h);
+    } while (h != first && walk_.size() <= 2 * cut_.size());
+    if (walk_.size() != 2 * cut_.size())
+      throw std::logic_error("canonical_schema: the cut does not leave one disk");
+  }
+
+ private:
+  Eigen::Vector3d centroid(int f) const {
+    const auto& t = s_.triangles[f];
+    return (s_.positions[t[0]] + s_.positions[t[1]] + s_.positions[t[2]]) / 3;
+  }
+  int add_vertex(const Eigen::Vector3d& p) {
+    s_.positions.push_back(p);
+    return static_cast<int>(s_.positions.size()) - 1;
+  }
+
+  CanonicalSchema& s_;
+  std::set<Edge> cut_;
+  std::unique_ptr<HalfedgeMesh> he_;
+  std::vector<char> in_cut_;
+  std::vector<int> degree_;
+  std::vector<int> walk_;
+};
+
+// The disk's sides: runs of the walk between corners (visits of corner vertices), starting
+// at a corner; each side's halfedges, and per side its paired side.
+struct Word {
+  std::vector<std::vector<int>> sides;
+  std::vector<int> pair;
+};
+
+Word read_word(const CutSurface& cs) {
+  const auto& walk = cs.walk();
+  const HalfedgeMesh& m = cs.he();
+  const int L = static_cast<int>(walk.size());
+  int start = 0;
+  while (start < L && !cs.corner_vertex(m.tail(walk[start]))) ++start;
+  if (start == L) throw std::logic_error("canonical_schema: the cut has no corner vertex");
+  Word w;
+  std::map<int, int> side_of;  // halfedge -> side
+  for (int i = 0; i < L; ++i) {
+    const int h = walk[(start + i) % L];
+    if (cs.corner_vertex(m.tail(h))) w.sides.emplace_back();
+    w.sides.back().push_back(h);
+    side_of[h] = static_cast<int>(w.sides.size()) - 1;
+  }
+  for (const auto& side : w.sides) w.pair.push_back(side_of.at(m.twin(side.front())));
+  return w;
+}
+
+// Blocks x y x̄ ȳ of the cyclic word (they never overlap): mark their positions.
+std::vector<char> commutator_blocks(const Word& w, int& count, int& first) {
+  const int L = static_cast<int>(w.sides.size());
+  std::vector<char> in_block(L, 0);
+  count = 0;
+  first = -1;
+  for (int i = 0; i < L; ++i)
+    if (!in_block[i] && w.pair[i] == (i + 2) % L && w.pair[(i + 1) % L] == (i + 3) % L) {
+      for (int k = 0; k < 4; ++k) in_block[(i + k) % L] = 1;
+      ++count;
+      if (first < 0) first = i;
+    }
+  return in_block;
+}
+
+}  // namespace
+
+CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
+                                 const std::vector<std::array<int, 3>>& triangles) {
+  CanonicalSchema s;
+  s.positions = positions;
+  s.triangles = triangles;
+  for (std::size_t t = 0; t < triangles.size(); ++t) s.triangle_origin.push_back(static_cast<int>(t));
+  PolygonMesh pm;
+  pm.positions = positions;
+  for (const auto& t : triangles) pm.add_face({t[0], t[1], t[2]});
+  if (pm.face_count() == 0) throw InputError("canonical_schema needs triangles, got none");
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int v : triangles[t])
+      if (v < 0 || v >= pm.vertex_count())
+        throw InputError("triangle " + std::to_string(t) + " names vertex " + std::to_string(v) +
+                         ", outside 0.." + std::to_string(pm.vertex_count() - 1));
+  const HalfedgeMesh he(pm, std::vector<char>(pm.face_count(), 0));
+  const HomologyBasis basis = homology_basis(he, positions);
+  s.genus = static_cast<int>(basis.loops.size()) / 2;
+  if (s.genus < 1) throw InputError("canonical_schema needs a surface of genus >= 1, this one has genus 0");
+  std::set<Edge> cut;
+  for (const auto& loop : basis.loops)
+    for (int h : loop) cut.insert(key(he.tail(h), he.head(h)));
+
+  CutSurface cs(s, std::move(cut));
+  cs.prune();
+  const int limit = 64 * static_cast<int>(cs.walk().size()) + 64;
+  for (int guard = 0;; ++guard) {
+    if (guard > limit) throw std::logic_error("canonical_schema: the moves do not converge");
+    const HalfedgeMesh& m = cs.he();
+    // Corner vertices other than the one to keep are merged into it one by one.
+    std::vector<int> corners;
+    for (int v = 0; v < static_cast<int>(s.positions.size()); ++v)
+      if (cs.corner_vertex(v)) corners.push_back(v);
+    const Word w = read_word(cs);
+    const int L = static_cast<int>(w.sides.size());
+    if (corners.size() > 1) {
+      int keep = corners.front(), drop = -1;
+      for (int v : corners)
+        if (cs.degree(v) > cs.degree(keep)) keep = v;
+      if (cs.corner_vertex(basis.base_vertex)) keep = basis.base_vertex;
+      for (int v : corners)
+        if (v != keep && (drop < 0 || cs.degree(v) < cs.degree(drop))) drop = v;
+      // A side a from Q != P into P = drop and the side b after it: cut from the corner
+      // before a to the corner after b, glue along b. P loses one corner.
+      for (int i = 0; i < L; ++i) {
+        const auto& a = w.sides[i];
+        const auto& b = w.sides[(i + 1) % L];
+        if (m.head(a.back()) != drop || m.tail(a.front()) == drop) continue;
+        cs.cut_and_paste(w.sides[(i + L - 1) % L].back(), b.back(), b);
+        ++s.vertex_moves;
+        break;
+      }
+      cs.prune();
+      continue;
+    }
+    int blocks, first;
+    const std::vector<char> in_block = commutator_blocks(w, blocks, first);
+    if (4 * blocks == L) {
+      s.base_vertex = corners.front();
+      for (int i = 0; i < L; ++i) {
+        const auto& side = w.sides[(first + i) % L];
+        std::vector<int> path{m.tail(side.front())};
+        for (int h : side) path.push_back(m.head(h));
+        s.sides.push_back(std::move(path));
+      }
+      for (const auto& [a, b] : cs.cut()) s.loops_length += (s.positions[a] - s.positions[b]).norm();
+      return s;
+    }
+    auto at = [&](int i) { return ((i % L) + L) % L; };
+    // Three consecutive free sides a c ā: cut from the corner before ā to the corner before
+    // c̄, glue along ā; c and the new side make a block.
+    bool moved = false;
+    for (int i = 0; i < L && !moved; ++i) {
+      const int c = at(i + 1), abar = at(i + 2);
+      if (in_block[i] || in_block[c] || w.pair[i] != abar) continue;
+      const int cbar = w.pair[c];
+      cs.cut_and_paste(w.sides[c].back(), w.sides[at(cbar - 1)].back(), w.sides[abar]);
+      moved = true;
+    }
+    // Else a linked pair a … b … ā … b̄: cut from the corner after a to the corner before
+    // ā, glue along b; that makes a c ā.
+    for (int i = 0; i < L && !moved; ++i) {
+      if (in_block[i]) continue;
+      const int abar = w.pair[i];
+      for (int j = at(i + 1); j != abar && !moved; j = at(j + 1)) {
+        // b̄ between ā and a (going on from ā).
+        bool linked = false;
+        for (int k = at(abar + 1); k != i; k = at(k + 1)) linked = linked || w.pair[j] == k;
+        if (!linked) continue;
+        cs.cut_and_paste(w.sides[i].back(), w.sides[at(abar - 1)].back(), w.sides[j]);
+        moved = true;
+      }
+    }
+    if (!moved) throw std::logic_error("canonical_schema: a one-vertex word without a linked pair");
+    ++s.word_moves;
+    cs.prune();
+  }
+}
+
+void split_edges(CanonicalSchema& s, const std::vector<std::array<int, 2>>& edges) {
+  std::set<Edge> loop_edges;
+  for (const auto& side : s.sides)
+    for (std::size_t i = 0; i + 1 < side.size(); ++i) loop_edges.insert(key(side[i], side[i + 1]));
+  std::set<Edge> existing;
+  for (const auto& t : s.triangles)
+    for (int k = 0; k < 3; ++k) existing.insert(key(t[k], t[(k + 1) % 3]));
+  std::map<Edge, int> mid;
+  for (const auto& e : edges) {
+    const Edge k = key(e[0], e[1]);
+    if (!existing.count(k))
+      throw InputError("split_edges: vertices " + std::to_string(e[0]) + " and " + std::to_string(e[1]) +
+                       " are not joined by an edge");
+    if (loop_edges.count(k))
+      throw InputError("split_edges: edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) +
+                       " lies on a loop");
+    mid.emplace(k, -1);
+  }
+  for (auto& [e, v] : mid) {
+    v = static_cast<int>(s.positions.size());
+    s.positions.push_back(0.5 * (s.positions[e.first] + s.positions[e.second]));
+    s.midpoints[e] = v;
+  }
+  std::vector<std::array<int, 3>> tris;
+  std::vector<int> origin;
+  for (std::size_t t = 0; t < s.triangles.size(); ++t) {
+    const auto& v = s.triangles[t];
+    std::array<int, 3> m;
+    int count = 0;
+    for (int k = 0; k < 3; ++k) {
+      const auto it = mid.find(key(v[k], v[(k + 1) % 3]));
+      m[k] = it == mid.end() ? -1 : it->second;
+      count += m[k] >= 0;
+    }
+    auto add = [&](int a, int b, int c) {
+      tris.push_back({a, b, c});
+      origin.push_back(s.triangle_origin[t]);
+    };
+    if (count == 0) {
+      add(v[0], v[1], v[2]);
+    } else if (count == 3) {
+      add(v[0], m[0], m[2]), add(v[1], m[1], m[0]), add(v[2], m[2], m[1]), add(m[0], m[1], m[2]);
+    } else if (count == 1) {
+      const int k = m[0] >= 0 ? 0 : m[1] >= 0 ? 1 : 2;  // edge v[k] v[k+1] is split
+      const int c = v[(k + 2) % 3];
+      add(c, v[k], m[k]), add(c, m[k], v[(k + 1) % 3]);
+    } else {
+      const int k = m[0] < 0 ? 0 : m[1] < 0 ? 1 : 2;  // edge v[k] v[k+1] is whole
+      const int a = v[k], b = v[(k + 1) % 3], c = v[(k + 2) % 3];
+      const int mbc = m[(k + 1) % 3], mca = m[(k + 2) % 3];
+      add(mbc, c, mca), add(a, b, mbc), add(a, mbc, mca);
+    }
+  }
+  s.triangles = std::move(tris);
+  s.triangle_origin = std::move(origin);
+}
+
+std::vector<int> edge_chain(const CanonicalSchema& s, int a, int b) {
+  std::vector<int> out{a};
+  // Depth-first along the split record, keeping the order a -> b.
+  std::vector<std::pair<int, int>> stack{{a, b}};
+  while (!stack.empty()) {
+    const auto [x, y] = stack.back();
+    stack.pop_back();
+    const auto it = s.midpoints.find(key(x, y));
+    if (it == s.midpoints.end()) {
+      out.push_back(y);
+    } else {
+      stack.push_back({it->second, y});
+      stack.push_back({x, it->second});
+    }
+  }
+  return out;
+}
+
+CutDisk cut_disk(const CanonicalSchema& s) {
+  CutDisk d;
+  const int nv = static_cast<int>(s.positions.size());
+  for (int v = 0; v < nv; ++v) d.vertex_of.push_back(v);
+  d.triangles = s.triangles;
+  PolygonMesh pm;
+  pm.positions = s.positions;
+  for (const auto& t : s.triangles) pm.add_face({t[0], t[1], t[2]});
+  const HalfedgeMesh m(pm, std::vector<char>(pm.face_count(), 0));
+  std::set<Edge> cut;
+  for (const auto& side : s.sides)
+    for (std::size_t i = 0; i + 1 < side.size(); ++i) cut.insert(key(side[i], side[i + 1]));
+  std::vector<char> in_cut(m.halfedge_count(), 0);
+  std::map<Edge, int> directed;  // (tail, head) -> halfedge
+  for (int h = 0; h < m.halfedge_count(); ++h) {
+    in_cut[h] = cut.count(key(m.tail(h), m.head(h))) > 0;
+    if (in_cut[h]) directed[{m.tail(h), m.head(h)}] = h;
+  }
+  // The walk is the sides' halfedges in order; each corner after a walk halfedge gets its own
+  // copy of the head vertex, except the first corner at a vertex, which keeps the vertex.
+  std::vector<char> used(nv, 0);
+  for (std::size_t i = 0; i < s.sides.size(); ++i) {
+    d.side_start.push_back(static_cast<int>(d.boundary.size()));
+    const auto& side = s.sides[i];
+    for (std::size_t k = 0; k + 1 < side.size(); ++k) {
+      const auto it = directed.find({side[k], side[k + 1]});
+      if (it == directed.end()) throw std::logic_error("cut_disk: a side runs off the surface");
+      const int h = it->second, v = m.head(h);
+      int copy = v;
+      if (used[v]) {
+        copy = static_cast<int>(d.vertex_of.size());
+        d.vertex_of.push_back(v);
+      }
+      used[v] = 1;
+      // The corner's faces: from next(h) round head(h) to the next cut halfedge.
+      int g = m.next(h);
+      for (;;) {
+        const int f = m.face(g);
+        for (int c = 0; c < 3; ++c)
+          if (s.triangles[f][c] == v) d.triangles[f][c] = copy;
+        if (in_cut[g]) break;
+        g = m.rotate(g);
+      }
+      d.boundary.push_back(copy);
+    }
+  }
+  d.side_start.push_back(static_cast<int>(d.boundary.size()));
+  // boundary[i] is the head of the i-th walk halfedge; rotate so boundary[0] is the base copy
+  // where side 0 starts (the head of the last halfedge of the last side).
+  std::rotate(d.boundary.begin(), d.boundary.end() - 1, d.boundary.end());
+  return d;
+}
+
+}  // namespace manifold_uv
