@@ -22,7 +22,7 @@ Edge key(int a, int b) { return std::minmax(a, b); }
 // and the disk's boundary read off K.
 class CutSurface {
  public:
-  CutSurface(CanonicalSchema& s, std::set<Edge> cut) : s_(s), cut_(std::move(cut)) { rebuild(); }
+  CutSurface(CanonicalSchema& s, std::set<Edge> cut, int base) : s_(s), cut_(std::move(cut)), base_(base) { rebuild(); }
 
   const HalfedgeMesh& he() const { return *he_; }
   bool in_cut(int h) const { return in_cut_[h]; }
@@ -30,7 +30,8 @@ class CutSurface {
   // The boundary walk: the cut's halfedges in order round the disk, the disk on their left.
   const std::vector<int>& walk() const { return walk_; }
   int degree(int v) const { return degree_[v]; }
-  bool corner_vertex(int v) const { return degree_[v] != 2 && degree_[v] > 0; }
+  // The base stays a corner throughout, so that the loops end up there.
+  bool corner_vertex(int v) const { return v == base_ || (degree_[v] != 2 && degree_[v] > 0); }
 
   // The disk continues from h's head to the next cut halfedge leaving it.
   int next_boundary(int h) const {
@@ -58,7 +59,7 @@ class CutSurface {
       std::vector<int> deg(s_.positions.size(), 0);
       for (const auto& [a, b] : cut_) ++deg[a], ++deg[b];
       for (auto it = cut_.begin(); it != cut_.end();) {
-        if (deg[it->first] == 1 || deg[it->second] == 1) {
+        if ((deg[it->first] == 1 && it->first != base_) || (deg[it->second] == 1 && it->second != base_)) {
           --deg[it->first], --deg[it->second];
           it = cut_.erase(it);
           changed = any = true;
@@ -71,79 +72,52 @@ class CutSurface {
   }
 
   // Cuts the disk along a path from the corner after walk halfedge p to the corner after
-  // walk halfedge q (through the interior, via triangle centroids and edge midpoints), then
-  // glues it back along the side made of halfedges `side`.
+  // walk halfedge q through the disk's interior, then glues it back along the side made of
+  // halfedges `side`. The path follows edges between interior vertices where it can; where
+  // it cannot (a corner with no interior vertex, a gap between cut edges) it passes through
+  // triangle centroids and edge midpoints, which refines those triangles.
   void cut_and_paste(int p, int q, const std::vector<int>& side) {
+    std::vector<Step> path = find_path(p, q, true);
+    std::set<Edge> along, crossed;
+    for (std::size_t i = 0; i + 1 < path.size(); ++i)
+      if (path[i].vertex >= 0 && path[i + 1].vertex >= 0) along.insert(key(path[i].vertex, path[i + 1].vertex));
     const HalfedgeMesh& m = *he_;
-    const int from = m.head(p), to = m.head(q);
-    std::vector<double> dist(m.face_count(), std::numeric_limits<double>::infinity());
-    std::vector<int> parent(m.face_count(), -1);  // halfedge crossed into the face
-    std::vector<char> target(m.face_count(), 0);
-    for (int f : corner_faces(q)) target[f] = 1;
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    for (int f : corner_faces(p)) {
-      const double d = (centroid(f) - s_.positions[from]).norm();
-      if (d < dist[f]) dist[f] = d, queue.push({d, f});
-    }
-    int end = -1;
-    while (!queue.empty()) {
-      const auto [d, f] = queue.top();
-      queue.pop();
-      if (d > dist[f]) continue;
-      if (target[f]) {
-        end = f;
-        break;
-      }
-      const int h0 = m.face_halfedge(f);
-      int h = h0;
-      do {
-        if (!in_cut_[h]) {
-          const int g = m.face(m.twin(h));
-          const double nd = d + (centroid(g) - centroid(f)).norm();
-          if (nd < dist[g]) dist[g] = nd, parent[g] = h, queue.push({nd, g});
-        }
-        h = m.next(h);
-      } while (h != h0);
-    }
-    if (end < 0) throw std::logic_error("canonical_schema: no path inside the disk between two corners");
-    std::vector<int> faces{end}, crossed;  // crossed[i]: halfedge from faces[i] into faces[i+1]
-    while (parent[faces.back()] >= 0) {
-      crossed.push_back(parent[faces.back()]);
-      faces.push_back(m.face(parent[faces.back()]));
-    }
-    std::reverse(faces.begin(), faces.end());
-    std::reverse(crossed.begin(), crossed.end());
+    bool conflict = false;
+    for (const Step& st : path)
+      if (st.via >= 0) conflict = conflict || along.count(key(m.tail(st.via), m.head(st.via)));
+    if (conflict) path = find_path(p, q, false);
 
-    // New vertices and the path's edges.
-    std::vector<int> centre(faces.size());
-    std::map<int, int> mid;  // halfedge (both sides) -> midpoint vertex
-    for (std::size_t i = 0; i < faces.size(); ++i) centre[i] = add_vertex(centroid(faces[i]));
-    for (int h : crossed) {
-      const int v = add_vertex(0.5 * (s_.positions[m.tail(h)] + s_.positions[m.head(h)]));
-      mid[h] = mid[m.twin(h)] = v;
-      s_.midpoints[key(m.tail(h), m.head(h))] = v;
+    std::map<int, int> centre;  // face -> centroid vertex
+    std::map<int, int> mid;     // halfedge (both sides) -> midpoint vertex
+    std::vector<int> curve;     // the path's vertices
+    for (const Step& st : path) {
+      if (st.vertex >= 0) {
+        curve.push_back(st.vertex);
+        continue;
+      }
+      if (st.via >= 0) {
+        const int v = add_vertex(0.5 * (s_.positions[m.tail(st.via)] + s_.positions[m.head(st.via)]));
+        mid[st.via] = mid[m.twin(st.via)] = v;
+        s_.midpoints[key(m.tail(st.via), m.head(st.via))] = v;
+        curve.push_back(v);
+      }
+      centre[st.face] = add_vertex(centroid(st.face));
+      curve.push_back(centre[st.face]);
     }
     for (int h : side) cut_.erase(key(m.tail(h), m.head(h)));
-    cut_.insert(key(from, centre.front()));
-    for (std::size_t i = 0; i < crossed.size(); ++i) {
-      cut_.insert(key(centre[i], mid[crossed[i]]));
-      cut_.insert(key(mid[crossed[i]], centre[i + 1]));
-    }
-    cut_.insert(key(centre.back(), to));
+    for (std::size_t i = 0; i + 1 < curve.size(); ++i) cut_.insert(key(curve[i], curve[i + 1]));
 
-    // Each path face becomes a fan round its centroid, its crossed edges halved.
+    // Each face on the path becomes a fan round its centroid, its crossed edges halved.
     std::vector<std::array<int, 3>> tris;
     std::vector<int> origin;
-    std::vector<int> path_face(m.face_count(), -1);
-    for (std::size_t i = 0; i < faces.size(); ++i) path_face[faces[i]] = static_cast<int>(i);
     for (int f = 0; f < m.face_count(); ++f) {
-      if (path_face[f] < 0) {
+      const auto cf = centre.find(f);
+      if (cf == centre.end()) {
         tris.push_back(s_.triangles[f]);
         origin.push_back(s_.triangle_origin[f]);
         continue;
       }
-      const int c = centre[path_face[f]];
+      const int c = cf->second;
       const int h0 = m.face_halfedge(f);
       int h = h0;
       do {
@@ -194,6 +168,91 @@ class CutSurface {
   }
 
  private:
+  // One node of a cutting path: a vertex, or a face's centroid (reached across halfedge via
+  // from the previous face's centroid, or -1).
+  struct Step {
+    int vertex = -1, face = -1, via = -1;
+  };
+
+  // Non-cut halfedges leaving head(h) inside the corner after walk halfedge h.
+  std::vector<int> corner_halfedges(int h) const {
+    std::vector<int> out;
+    for (int g = he_->next(h); !in_cut_[g]; g = he_->rotate(g)) out.push_back(g);
+    return out;
+  }
+
+  // Shortest path from corner p to corner q inside the disk over interior vertices (edges,
+  // when `vertices`) and face centroids (weighted 1000x, so they are used only where no edge path is left).
+  std::vector<Step> find_path(int p, int q, bool vertices) const {
+    const HalfedgeMesh& m = *he_;
+    const int V = m.vertex_count(), F = m.face_count(), END = V + F, START = V + F + 1;
+    const int from = m.head(p), to = m.head(q);
+    constexpr double kFace = 1e3;
+    std::vector<char> end_face(F, 0), end_halfedge(m.halfedge_count(), 0);
+    for (int f : corner_faces(q)) end_face[f] = 1;
+    for (int g : corner_halfedges(q)) end_halfedge[g] = 1;
+    std::vector<double> dist(V + F + 2, std::numeric_limits<double>::infinity());
+    std::vector<int> parent(V + F + 2, -1), via(V + F + 2, -1);
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    auto pos = [&](int node) { return node < V ? s_.positions[node] : node == START ? s_.positions[from] : centroid(node - V); };
+    auto relax = [&](int x, int y, double w, int h) {
+      const double d = dist[x] + w * (pos(y == END ? to : y) - pos(x)).norm();
+      if (d < dist[y]) dist[y] = d, parent[y] = x, via[y] = h, queue.push({d, y});
+    };
+    auto interior = [&](int v) { return degree_[v] == 0; };
+    dist[START] = 0;
+    queue.push({0, START});
+    while (!queue.empty()) {
+      const auto [d, x] = queue.top();
+      queue.pop();
+      if (d > dist[x]) continue;
+      if (x == END) break;
+      if (x == START || x < V) {
+        const std::vector<int> out = x == START ? corner_halfedges(p) : [&] {
+          std::vector<int> all;
+          const int h0 = m.vertex_halfedge(x);
+          int h = h0;
+          do all.push_back(h), h = m.rotate(h);
+          while (h != h0);
+          return all;
+        }();
+        for (int h : out) {
+          const int w = m.head(h);
+          if (vertices && interior(w)) relax(x, w, 1.0, -1);
+          if (vertices && w == to && end_halfedge[m.twin(h)]) relax(x, END, 1.0, -1);
+        }
+        if (x == START)
+          for (int f : corner_faces(p)) relax(x, V + f, kFace, -1);
+        else
+          for (int h : out) relax(x, V + m.face(h), kFace, -1);
+        continue;
+      }
+      const int f = x - V;
+      const int h0 = m.face_halfedge(f);
+      int h = h0;
+      do {
+        if (!in_cut_[h]) relax(x, V + m.face(m.twin(h)), kFace, h);
+        const int w = m.tail(h);
+        if (vertices && interior(w)) relax(x, w, kFace, -1);
+        if (w == to && end_face[f]) relax(x, END, kFace, -1);
+        h = m.next(h);
+      } while (h != h0);
+    }
+    if (parent[END] < 0) throw std::logic_error("canonical_schema: no path inside the disk between two corners");
+    std::vector<Step> path;
+    path.push_back({to, -1, -1});
+    for (int x = parent[END]; x != START; x = parent[x]) {
+      Step st;
+      if (x < V) st.vertex = x;
+      else st.face = x - V, st.via = via[x];
+      path.push_back(st);
+    }
+    path.push_back({from, -1, -1});
+    std::reverse(path.begin(), path.end());
+    return path;
+  }
+
   Eigen::Vector3d centroid(int f) const {
     const auto& t = s_.triangles[f];
     return (s_.positions[t[0]] + s_.positions[t[1]] + s_.positions[t[2]]) / 3;
@@ -205,6 +264,7 @@ class CutSurface {
 
   CanonicalSchema& s_;
   std::set<Edge> cut_;
+  int base_;
   std::unique_ptr<HalfedgeMesh> he_;
   std::vector<char> in_cut_;
   std::vector<int> degree_;
@@ -260,24 +320,46 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
   s.positions = positions;
   s.triangles = triangles;
   for (std::size_t t = 0; t < triangles.size(); ++t) s.triangle_origin.push_back(static_cast<int>(t));
-  PolygonMesh pm;
-  pm.positions = positions;
-  for (const auto& t : triangles) pm.add_face({t[0], t[1], t[2]});
-  if (pm.face_count() == 0) throw InputError("canonical_schema needs triangles, got none");
+  if (triangles.empty()) throw InputError("canonical_schema needs triangles, got none");
   for (std::size_t t = 0; t < triangles.size(); ++t)
     for (int v : triangles[t])
-      if (v < 0 || v >= pm.vertex_count())
+      if (v < 0 || v >= static_cast<int>(positions.size()))
         throw InputError("triangle " + std::to_string(t) + " names vertex " + std::to_string(v) +
-                         ", outside 0.." + std::to_string(pm.vertex_count() - 1));
-  const HalfedgeMesh he(pm, std::vector<char>(pm.face_count(), 0));
-  const HomologyBasis basis = homology_basis(he, positions);
-  s.genus = static_cast<int>(basis.loops.size()) / 2;
-  if (s.genus < 1) throw InputError("canonical_schema needs a surface of genus >= 1, this one has genus 0");
+                         ", outside 0.." + std::to_string(positions.size() - 1));
+  auto halfedges = [&] {
+    PolygonMesh pm;
+    pm.positions = s.positions;
+    for (const auto& t : s.triangles) pm.add_face({t[0], t[1], t[2]});
+    return HalfedgeMesh(pm, std::vector<char>(pm.face_count(), 0));
+  };
+  {
+    // Validates the surface (closed) and picks the base; the base's star is then split until
+    // every one of its 4n corners in the final disk can hold an interior vertex, so loops can
+    // leave the base along edges instead of through triangles.
+    const HalfedgeMesh he = halfedges();
+    const HomologyBasis probe = homology_basis(he, s.positions);
+    s.genus = static_cast<int>(probe.loops.size()) / 2;
+    if (s.genus < 1) throw InputError("canonical_schema needs a surface of genus >= 1, this one has genus 0");
+    s.base_vertex = probe.base_vertex;
+  }
+  for (;;) {
+    const HalfedgeMesh he = halfedges();
+    std::vector<std::array<int, 2>> star;
+    const int h0 = he.vertex_halfedge(s.base_vertex);
+    int h = h0;
+    // The edges of the base's link: splitting them adds neighbours to the base.
+    do star.push_back({he.head(h), he.head(he.next(h))}), h = he.rotate(h);
+    while (h != h0);
+    if (static_cast<int>(star.size()) >= 12 * s.genus + 8) break;
+    split_edges(s, star);
+  }
+  const HalfedgeMesh he = halfedges();
+  const HomologyBasis basis = homology_basis(he, s.positions, s.base_vertex);
   std::set<Edge> cut;
   for (const auto& loop : basis.loops)
     for (int h : loop) cut.insert(key(he.tail(h), he.head(h)));
 
-  CutSurface cs(s, std::move(cut));
+  CutSurface cs(s, std::move(cut), s.base_vertex);
   cs.prune();
   const int limit = 64 * static_cast<int>(cs.walk().size()) + 64;
   for (int guard = 0;; ++guard) {
@@ -290,10 +372,8 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     const Word w = read_word(cs);
     const int L = static_cast<int>(w.sides.size());
     if (corners.size() > 1) {
-      int keep = corners.front(), drop = -1;
-      for (int v : corners)
-        if (cs.degree(v) > cs.degree(keep)) keep = v;
-      if (cs.corner_vertex(basis.base_vertex)) keep = basis.base_vertex;
+      const int keep = s.base_vertex;
+      int drop = -1;
       for (int v : corners)
         if (v != keep && (drop < 0 || cs.degree(v) < cs.degree(drop))) drop = v;
       // A side a from Q != P into P = drop and the side b after it: cut from the corner
@@ -312,7 +392,6 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     int blocks, first;
     const std::vector<char> in_block = commutator_blocks(w, blocks, first);
     if (4 * blocks == L) {
-      s.base_vertex = corners.front();
       for (int i = 0; i < L; ++i) {
         const auto& side = w.sides[(first + i) % L];
         std::vector<int> path{m.tail(side.front())};

@@ -1,0 +1,158 @@
+#include "manifold_uv/map/n_torus_map.h"
+
+#include <gtest/gtest.h>
+
+#include <chrono>
+#include <cmath>
+#include <map>
+
+#include "generated_meshes.h"
+#include "manifold_uv/atlas/fundamental_polygon.h"
+#include "manifold_uv/atlas/n_torus.h"
+#include "manifold_uv/error.h"
+#include "manifold_uv/map/inverse_map.h"
+#include "manifold_uv/map/parameterization.h"
+#include "manifold_uv/topology/topology.h"
+
+namespace manifold_uv {
+namespace {
+
+// holed_slab(genus) subdivided `levels` times (midpoints, 1 -> 4), as oriented triangles.
+PolygonMesh slab(int genus, int levels) {
+  const PolygonMesh quads = testing::holed_slab(genus);
+  const Topology topo = analyze(quads);
+  const Triangulation tri = triangulate(quads);
+  PolygonMesh m;
+  m.positions = quads.positions;
+  std::vector<std::array<int, 3>> t;
+  for (std::size_t i = 0; i < tri.triangles.size(); ++i) {
+    auto x = tri.triangles[i];
+    if (topo.flipped[tri.triangle_face[i]]) std::swap(x[1], x[2]);
+    t.push_back(x);
+  }
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    auto md = [&](int a, int b) {
+      const auto k = std::minmax(a, b);
+      const auto it = mid.find(k);
+      if (it != mid.end()) return it->second;
+      m.positions.push_back(0.5 * (m.positions[a] + m.positions[b]));
+      return mid[k] = m.vertex_count() - 1;
+    };
+    std::vector<std::array<int, 3>> u;
+    for (const auto& [a, b, c] : t) {
+      const int ab = md(a, b), bc = md(b, c), ca = md(c, a);
+      u.insert(u.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
+    }
+    t = u;
+  }
+  for (const auto& x : t) m.add_face({x[0], x[1], x[2]});
+  return m;
+}
+
+std::vector<std::array<int, 3>> triangles_of(const PolygonMesh& m) {
+  std::vector<std::array<int, 3>> t;
+  for (int f = 0; f < m.face_count(); ++f) t.push_back({m.corner_vertex[3 * f], m.corner_vertex[3 * f + 1], m.corner_vertex[3 * f + 2]});
+  return t;
+}
+
+TEST(HyperbolicTriangle, AreaAndOrientation) {
+  // The triangle of three corners of the regular 4n-gon round its centre... simpler: an
+  // ideal-like check: a tiny triangle's area is ~ 4x its Euclidean area at the origin, and
+  // the whole polygon split into 4n triangles from its centre sums to 4π(n − 1).
+  for (int n = 2; n <= 4; ++n) {
+    const FundamentalPolygon p(n);
+    double sum = 0;
+    for (int i = 0; i < p.edge_count(); ++i) sum += hyperbolic_triangle_area(0.0, p.corner(i), p.corner((i + 1) % p.edge_count()));
+    EXPECT_NEAR(sum, p.area(), 1e-12 * p.area());
+  }
+  const double e = 1e-4;
+  EXPECT_NEAR(hyperbolic_triangle_area(0.0, e, Complex(0, e)), 4 * 0.5 * e * e, 1e-12);
+  EXPECT_LT(hyperbolic_triangle_area(0.0, Complex(0, e), e), 0);
+  EXPECT_GT(klein_signed_area2(0.0, e, Complex(0, e)), 0);
+}
+
+TEST(NTorusMap, GeneratedGenus2To6) {
+  for (int genus = 2; genus <= 6; ++genus) {
+    const PolygonMesh m = slab(genus, genus <= 3 ? 2 : 1);
+    const auto t0 = std::chrono::steady_clock::now();
+    const NTorusMap map = n_torus_map(m.positions, triangles_of(m));
+    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const FundamentalPolygon polygon(genus);
+    EXPECT_EQ(map.refined_flipped, 0) << "genus " << genus;
+    EXPECT_EQ(map.flipped, 0) << "genus " << genus;
+    EXPECT_NEAR(map.area, polygon.area(), 1e-9 * polygon.area()) << "genus " << genus;
+    EXPECT_LT(map.seam_error, 1e-9);
+    // Canonical points inside the central polygon.
+    for (int v = 0; v < m.vertex_count(); ++v) ASSERT_TRUE(polygon.contains(map.vertex[v], 1e-9)) << v;
+    // Twin seam copies: deck(position) is the vertex's canonical point.
+    for (std::size_t x = 0; x < map.disk.vertex_of.size(); ++x)
+      ASSERT_LT(std::abs(map.deck[x](map.disk_position[x]) - map.vertex[map.disk.vertex_of[x]]), 1e-9);
+    {
+      std::vector<int> pieces(m.face_count(), 0);
+      for (int o : map.schema.triangle_origin) ++pieces[o];
+      const auto tris = triangles_of(m);
+      for (int t = 0; t < m.face_count(); ++t) {
+        const auto& c = map.corners[t];
+        if (klein_signed_area2(c[0], c[1], c[2]) > 0) continue;
+        int at_base = 0;
+        for (int v : tris[t]) at_base += v == map.schema.base_vertex;
+        std::printf("  flipped %d: pieces %d base %d area2 %.3e\n", t, pieces[t], at_base, klein_signed_area2(c[0], c[1], c[2]));
+      }
+      std::printf("  refined flipped %d\n", map.refined_flipped);
+    }
+    std::printf("genus %d: %d triangles -> %zu refined, %d dividing edges, %d+%d moves, area %.12f / %.12f, seam %.2e, %.3f s\n",
+                genus, m.face_count(), map.schema.triangles.size(), map.dividing_edges, map.schema.vertex_moves,
+                map.schema.word_moves, map.area, polygon.area(), map.seam_error, seconds);
+  }
+}
+
+TEST(NTorusMap, RejectsGenusBelowTwo) {
+  const PolygonMesh torus = testing::triangulated(testing::quad_grid(8, 6, true, true));
+  EXPECT_THROW(n_torus_map(torus.positions, triangles_of(torus)), InputError);
+}
+
+TEST(NTorusParameterize, Genus2EndToEnd) {
+  const PolygonMesh m = slab(2, 2);
+  const Parameterization r = parameterize(m);
+  ASSERT_EQ(r.components.size(), 1u);
+  const ComponentMap& c = r.components[0];
+  EXPECT_EQ(c.manifold, ManifoldKind::n_torus);
+  EXPECT_TRUE(c.bijective) << c.failure;
+  EXPECT_EQ(c.flipped_faces, 0);
+  EXPECT_EQ(c.faces_without_chart, 0);
+  ASSERT_TRUE(c.loops_length);
+  EXPECT_GT(*c.loops_length, 0);
+  const NTorusAtlas atlas(2);
+  // Orientation in the Klein model; chart positions agree with the canonical points.
+  for (std::size_t t = 0; t < c.triangles.size(); ++t) {
+    const auto& z = c.corner_canonical[t];
+    EXPECT_GT(klein_signed_area2({z[0].x(), z[0].y()}, {z[1].x(), z[1].y()}, {z[2].x(), z[2].y()}), 0);
+    const int ch = c.triangle_chart[t];
+    ASSERT_GE(ch, 0);
+    for (int k = 0; k < 3; ++k) {
+      const Eigen::Vector3d P = atlas.chart_to_canonical(ch, c.corner_st[t][k]).value;
+      const Complex want(z[k].x(), z[k].y());
+      const Complex rep = atlas.polygon().reduction(want)(want);
+      EXPECT_LT(std::abs(Complex(P.x(), P.y()) - rep), 1e-9);
+    }
+  }
+  // Locate round trip: each vertex's canonical point and triangle centroids (Klein).
+  int found = 0;
+  for (std::size_t t = 0; t < c.triangles.size(); t += 7) {
+    Complex k(0.0);
+    for (int i = 0; i < 3; ++i) k += poincare_to_klein({c.corner_canonical[t][i].x(), c.corner_canonical[t][i].y()});
+    const Complex p = klein_to_poincare(k / 3.0);
+    const auto [tri, bary] = c.inverse->locate({p.real(), p.imag(), 0});
+    ASSERT_EQ(tri, static_cast<int>(t));
+    EXPECT_NEAR(bary.x(), 1.0 / 3, 1e-9);
+    EXPECT_NEAR(bary.y(), 1.0 / 3, 1e-9);
+    ++found;
+  }
+  EXPECT_GT(found, 10);
+  EXPECT_GT(c.distortion.conformal_mean, 1);
+  EXPECT_TRUE(std::isfinite(c.distortion.area_rms));
+}
+
+}  // namespace
+}  // namespace manifold_uv
