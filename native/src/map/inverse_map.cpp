@@ -165,6 +165,7 @@ class HyperbolicInverse : public InverseMap {
       for (int i = 0; i < 3; ++i) z[i] = Complex(corners[t][i].x(), corners[t][i].y()), k[i] = poincare_to_klein(z[i]);
       const Complex centre = klein_to_poincare((k[0] + k[1] + k[2]) / 3.0);
       std::vector<Complex> placed;  // moved centroids, to bin each copy once
+      klein_.push_back({to_vector(k[0]), to_vector(k[1]), to_vector(k[2])});
       for (int i = -1; i < 3; ++i) {
         const Complex p = i < 0 ? centre : z[i];
         const Lft g = polygon_.reduction(p);
@@ -176,7 +177,8 @@ class HyperbolicInverse : public InverseMap {
         std::array<Eigen::Vector2d, 3> tri;
         for (int j = 0; j < 3; ++j) tri[j] = to_vector(poincare_to_klein(g(z[j])));
         tris.push_back(tri);
-        ids.push_back(static_cast<int>(t));
+        ids.push_back(static_cast<int>(copies_.size()));
+        copies_.push_back({static_cast<int>(t), g.inverse()});
       }
     }
     grid_.build(tris, ids);
@@ -186,12 +188,28 @@ class HyperbolicInverse : public InverseMap {
     if (!std::isfinite(P.x()) || !std::isfinite(P.y()) || !(std::abs(z) < 1))
       return {-1, Eigen::Vector3d::Constant(std::nan(""))};
     const Complex r = polygon_.reduction(z)(z);
-    return grid_.find(to_vector(poincare_to_klein(r)));
+    const auto hit = grid_.find(to_vector(poincare_to_klein(r)));
+    if (hit.first < 0) return hit;
+    // Barycentric coordinates in the triangle's own connected copy, not the moved one (the
+    // Klein model's isometries are projective, not affine).
+    const Copy& c = copies_[hit.first];
+    const auto& t = klein_[c.triangle];
+    const Eigen::Vector2d q = to_vector(poincare_to_klein(c.back(r)));
+    const Eigen::Vector2d a = t[1] - t[0], b = t[2] - t[0], e = q - t[0];
+    const double det = a.x() * b.y() - a.y() * b.x();
+    const double l1 = (e.x() * b.y() - e.y() * b.x()) / det, l2 = (a.x() * e.y() - a.y() * e.x()) / det;
+    return {c.triangle, Eigen::Vector3d(1 - l1 - l2, l1, l2)};
   }
 
  private:
+  struct Copy {
+    int triangle;
+    Lft back;  // from the binned copy to the triangle's own
+  };
   FundamentalPolygon polygon_;
   TriangleGrid grid_;
+  std::vector<Copy> copies_;
+  std::vector<std::array<Eigen::Vector2d, 3>> klein_;
 };
 
 }  // namespace

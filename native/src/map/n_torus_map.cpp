@@ -12,6 +12,8 @@
 #include "manifold_uv/map/disk_mesh.h"
 #include "manifold_uv/map/floater_weights.h"
 #include "manifold_uv/map/project.h"
+#include "manifold_uv/map/symmetric_weights.h"
+#include "manifold_uv/mesh/halfedge_mesh.h"
 
 namespace manifold_uv {
 namespace {
@@ -202,16 +204,91 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       const int x = d.triangles[f][k], y = d.triangles[f][(k + 1) % 3];
       if (x != chain[i] || y != chain[i + 1]) g = (g * out.deck[x] * out.deck[y].inverse()).normalized();
     }
-    return g(out.vertex[b]);
+    return g;
   };
-  out.corners.resize(triangles.size());
-  for (std::size_t t = 0; t < triangles.size(); ++t) {
+  const int T = static_cast<int>(triangles.size()), V0 = static_cast<int>(positions.size());
+  std::vector<std::array<Lft, 2>> corner_lift(T);  // corner 0 -> corners 1, 2
+  for (int t = 0; t < T; ++t) corner_lift[t] = {lift(triangles[t][0], triangles[t][1]), lift(triangles[t][0], triangles[t][2])};
+  std::vector<Complex> p(out.vertex.begin(), out.vertex.begin() + V0);
+  auto evaluate = [&](const std::vector<Complex>& q, int& flipped, double& area) {
+    flipped = 0;
+    area = 0;
+    for (int t = 0; t < T; ++t) {
+      const auto& v = triangles[t];
+      const Complex c0 = q[v[0]], c1 = corner_lift[t][0](q[v[1]]), c2 = corner_lift[t][1](q[v[2]]);
+      flipped += !(klein_signed_area2(c0, c1, c2) > 0);
+      area += hyperbolic_triangle_area(c0, c1, c2);
+    }
+  };
+  evaluate(p, out.flipped, out.area);
+  out.tutte_flipped = out.flipped;
+
+  // Relaxation on the input triangles: the equivariant harmonic map of the hyperbolic metric
+  // (Colin de Verdière 1991: with positive symmetric weights its minimiser is an embedding),
+  // Gauss-Seidel steps to the weighted hyperboloid centroid of each vertex's neighbours, all
+  // vertices free (the seams move too; the deck transformations stay). The best state seen
+  // (fewest flips) is kept, so the checks decide.
+  {
+    PolygonMesh pm;
+    pm.positions = positions;
+    for (const auto& t : triangles) pm.add_face({t[0], t[1], t[2]});
+    const HalfedgeMesh he(pm, std::vector<char>(pm.face_count(), 0));
+    const std::vector<double> w = symmetric_mean_value_weights(he, positions);
+    struct Neighbour {
+      int vertex;
+      Lft lift;
+      double weight;
+    };
+    std::vector<std::vector<Neighbour>> ring(V0);
+    for (int t = 0; t < T; ++t) {
+      const auto& v = triangles[t];
+      const Lft l[3] = {Lft{}, corner_lift[t][0], corner_lift[t][1]};
+      for (int k = 0; k < 3; ++k) {
+        const int j = (k + 1) % 3;
+        ring[v[k]].push_back({v[j], (l[k].inverse() * l[j]).normalized(), w[3 * t + k]});
+      }
+    }
+    const long budget = 40000000;
+    const int sweeps = static_cast<int>(std::clamp<long>(budget / (3L * T + 1), 20, 2000));
+    std::vector<Complex> best = p;
+    int best_flipped = out.flipped;
+    for (int sweep = 1; sweep <= sweeps && best_flipped > 0; ++sweep) {
+      for (int v = 0; v < V0; ++v) {
+        double x0 = 0, x1 = 0, x2 = 0;
+        for (const Neighbour& nb : ring[v]) {
+          const Complex z = nb.lift(p[nb.vertex]);
+          const double r = std::norm(z), f = nb.weight / (1 - r);
+          x0 += f * (1 + r), x1 += f * 2 * z.real(), x2 += f * 2 * z.imag();
+        }
+        const double n = std::sqrt(x0 * x0 - x1 * x1 - x2 * x2);
+        x0 /= n, x1 /= n, x2 /= n;
+        p[v] = Complex(x1, x2) / (1 + x0);
+      }
+      if (sweep % 10 == 0 || sweep == sweeps) {
+        int flipped;
+        double area;
+        evaluate(p, flipped, area);
+        if (flipped < best_flipped) best_flipped = flipped, best = p;
+      }
+    }
+    p = best;
+  }
+  // Back into the central polygon: each vertex by its own deck transformation, the corner
+  // lifts conjugated to match.
+  std::vector<Lft> into(V0);
+  for (int v = 0; v < V0; ++v) {
+    into[v] = polygon.reduction(p[v]);
+    p[v] = into[v](p[v]);
+    out.vertex[v] = p[v];
+  }
+  for (int t = 0; t < T; ++t)
+    for (int j = 0; j < 2; ++j)
+      corner_lift[t][j] = (into[triangles[t][0]] * corner_lift[t][j] * into[triangles[t][j + 1]].inverse()).normalized();
+  evaluate(p, out.flipped, out.area);
+  out.corners.resize(T);
+  for (int t = 0; t < T; ++t) {
     const auto& v = triangles[t];
-    out.corners[t] = {out.vertex[v[0]], lift(v[0], v[1]), lift(v[0], v[2])};
-    const auto& c = out.corners[t];
-    const double a2 = klein_signed_area2(c[0], c[1], c[2]);
-    out.flipped += !(a2 > 0);
-    out.area += hyperbolic_triangle_area(c[0], c[1], c[2]);
+    out.corners[t] = {p[v[0]], corner_lift[t][0](p[v[1]]), corner_lift[t][1](p[v[2]])};
   }
   return out;
 }

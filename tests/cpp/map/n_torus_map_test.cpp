@@ -87,22 +87,9 @@ TEST(NTorusMap, GeneratedGenus2To6) {
     for (int v = 0; v < m.vertex_count(); ++v) ASSERT_TRUE(polygon.contains(map.vertex[v], 1e-9)) << v;
     // Twin seam copies: deck(position) is the vertex's canonical point.
     for (std::size_t x = 0; x < map.disk.vertex_of.size(); ++x)
-      ASSERT_LT(std::abs(map.deck[x](map.disk_position[x]) - map.vertex[map.disk.vertex_of[x]]), 1e-9);
-    {
-      std::vector<int> pieces(m.face_count(), 0);
-      for (int o : map.schema.triangle_origin) ++pieces[o];
-      const auto tris = triangles_of(m);
-      for (int t = 0; t < m.face_count(); ++t) {
-        const auto& c = map.corners[t];
-        if (klein_signed_area2(c[0], c[1], c[2]) > 0) continue;
-        int at_base = 0;
-        for (int v : tris[t]) at_base += v == map.schema.base_vertex;
-        std::printf("  flipped %d: pieces %d base %d area2 %.3e\n", t, pieces[t], at_base, klein_signed_area2(c[0], c[1], c[2]));
-      }
-      std::printf("  refined flipped %d\n", map.refined_flipped);
-    }
-    std::printf("genus %d: %d triangles -> %zu refined, %d dividing edges, %d+%d moves, area %.12f / %.12f, seam %.2e, %.3f s\n",
-                genus, m.face_count(), map.schema.triangles.size(), map.dividing_edges, map.schema.vertex_moves,
+      ASSERT_LT(std::abs(map.deck[x](map.disk_position[x]) - map.disk_position[map.disk.vertex_of[x]]), 1e-9);
+    std::printf("genus %d: flipped after Tutte %d, after relaxing %d; %d triangles -> %zu refined, %d dividing edges, %d+%d moves, area %.12f / %.12f, seam %.2e, %.3f s\n",
+                genus, map.tutte_flipped, map.flipped, m.face_count(), map.schema.triangles.size(), map.dividing_edges, map.schema.vertex_moves,
                 map.schema.word_moves, map.area, polygon.area(), map.seam_error, seconds);
   }
 }

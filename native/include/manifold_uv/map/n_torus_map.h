@@ -5,7 +5,9 @@
 /// where the polygon is convex (the base's copies on the corners, the sides by arc length,
 /// each twin side the image of its partner under the side pairing), dividing edges are split,
 /// and the interior is Floater's convex combination (Tutte's theorem: no fold). The result
-/// goes to the Poincaré disk. Checks in the universal cover: every triangle positive there, the
+/// goes to the Poincaré disk. Input triangles the loops cut through may still fold as
+/// straight triangles, so the input vertices are then relaxed towards the equivariant harmonic
+/// map of the hyperbolic metric (the deck transformations fixed by the cut). Checks in the universal cover: every triangle positive there, the
 /// hyperbolic areas summing to 4π(n − 1), twin seam points agreeing under the pairings.
 #include <Eigen/Core>
 #include <array>
@@ -33,7 +35,10 @@ struct NTorusMap {
   std::vector<std::array<Complex, 3>> corners;
   /// Refined disk triangles not positive in the Klein model (0 is Tutte's guarantee) ...
   int refined_flipped = 0;
-  /// ... and input triangles not positive (Klein signed area of their connected copy).
+  /// ... input triangles not positive (Klein signed area of their connected copy) after the
+  /// Tutte map, where the loops cut through input triangles ...
+  int tutte_flipped = 0;
+  /// ... and after the relaxation on the input triangles, which gives the final vertices.
   int flipped = 0;
   /// Sum of the input triangles' hyperbolic areas (4π(n − 1) for a bijection).
   double area = 0;
