@@ -61,11 +61,15 @@ ComponentImage build_n_torus(const LocalSurface& s, const Atlas& atlas, double d
   b.flipped = map.flipped;
   const double area = nt.polygon().area();
   const bool area_ok = std::abs(map.area - area) < 1e-9 * area;
-  b.valid = map.flipped == 0 && map.refined_flipped == 0 && area_ok && map.seam_error < 1e-9;
+  // The verdict is the final map's (after the relaxation): orientation and area in the cover,
+  // and the cut's seams agreeing under the pairings.
+  b.valid = map.flipped == 0 && area_ok && map.seam_error < 1e-9;
   if (!b.valid)
-    b.failure = std::to_string(map.flipped) + " faces (" + std::to_string(map.refined_flipped) +
-                " refined) not positive in the hyperbolic cover, area " + std::to_string(map.area) +
-                " of " + std::to_string(area) + ", seam error " + std::to_string(map.seam_error);
+    b.failure = std::to_string(map.flipped) + " faces not positive in the hyperbolic cover (" +
+                std::to_string(map.tutte_flipped) + " after the Tutte map, " +
+                std::to_string(map.refined_flipped) + " refined ones there), area " +
+                std::to_string(map.area) + " of " + std::to_string(area) + ", seam error " +
+                std::to_string(map.seam_error);
   return b;
 }
 

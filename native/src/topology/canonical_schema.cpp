@@ -342,6 +342,16 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     if (s.genus < 1) throw InputError("canonical_schema needs a surface of genus >= 1, this one has genus 0");
     s.base_vertex = probe.base_vertex;
   }
+  // A coarse surface leaves the moves' paths no interior vertices to run through, so they
+  // would cut through triangles again and again: subdivide it first (1 -> 4, midpoints).
+  while (static_cast<int>(s.triangles.size()) < 2000 * s.genus) {
+    std::set<Edge> all;
+    for (const auto& t : s.triangles)
+      for (int k = 0; k < 3; ++k) all.insert(key(t[k], t[(k + 1) % 3]));
+    std::vector<std::array<int, 2>> edges;
+    for (const auto& [a, b] : all) edges.push_back({a, b});
+    split_edges(s, edges);
+  }
   for (;;) {
     const HalfedgeMesh he = halfedges();
     std::vector<std::array<int, 2>> star;

@@ -74,7 +74,7 @@ TEST(HyperbolicTriangle, AreaAndOrientation) {
 
 TEST(NTorusMap, GeneratedGenus2To6) {
   for (int genus = 2; genus <= 6; ++genus) {
-    const PolygonMesh m = slab(genus, genus <= 3 ? 2 : 1);
+    const PolygonMesh m = slab(genus, 2);
     const auto t0 = std::chrono::steady_clock::now();
     const NTorusMap map = n_torus_map(m.positions, triangles_of(m));
     const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();

@@ -1,0 +1,41 @@
+"""The map benchmark's n-holed torus row (issue #5, item 5): CGAL's genus-3 refined_elephant
+(~90k faces) end to end through `manifold-uv map`, under /usr/bin/time -v.
+
+    PYTHONPATH=addon /usr/bin/python3 bench/n_torus_map.py [--mesh refined_elephant.off]
+
+Prints one row: triangles, the map's own seconds, wall seconds, peak MB, bijective, flipped
+faces, loops' length and the hyperbolic distortion figures. It is not a test.
+"""
+import argparse
+import json
+import os
+import sys
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+import cgal_data  # noqa: E402
+from compare_map import run  # noqa: E402
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--mesh", default="refined_elephant.off")
+    parser.add_argument("--binary", default=os.path.join(ROOT, "build", "bin", "manifold-uv"))
+    args = parser.parse_args()
+    path = cgal_data.mesh_path(args.mesh)
+    stdout, wall, mb = run([args.binary, "map", path, "--json"])
+    report = json.loads(stdout)
+    triangles = cgal_data.census()[args.mesh]["triangles"]
+    for c in report["components"]:
+        d = c["distortion"]
+        print(f"{args.mesh}\ttriangles {triangles}\tgenus {c['genus']}\tseconds {report['seconds']:.2f}"
+              f"\twall {wall:.2f}\tpeak_mb {mb:.0f}\tbijective {c['bijective']}"
+              f"\tflipped {c['flipped_faces']}\tloops_length {c.get('loops_length', float('nan')):.3f}"
+              f"\tarea_rms {d['area_rms']:.3f}\tconformal_mean {d['conformal_mean']:.3f}"
+              f"\tstretch_l2 {d['stretch_l2']:.3f}")
+
+
+if __name__ == "__main__":
+    main()

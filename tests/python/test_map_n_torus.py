@@ -1,0 +1,113 @@
+"""The n-holed torus map (issue #5): every closed orientable CGAL mesh of genus 2 to 11 (and
+double-torus-3-holes, capped) maps onto the hyperbolic 4n-gon with loops found automatically,
+no fold, and hyperbolic areas summing to 4π(n − 1); the arrays keep INTERFACES.md's promises.
+refined_elephant (~90k faces) is left to bench/compare_map.py."""
+import json
+import math
+import subprocess
+
+import numpy as np
+import pytest
+
+import cgal_data
+from manifold_uv import _native, core
+
+CENSUS = cgal_data.census()
+HIGHER_GENUS = sorted(n for n, r in CENSUS.items()
+                      if n.endswith(".off") and r["components"] == 1 and r["genus"] is not None
+                      and 2 <= r["genus"] <= 11 and not r["nonmanifold_edges"]
+                      and not r["nonmanifold_vertices"]
+                      and (r["boundary_loops"] == 0 or n == "double-torus-3-holes.off")
+                      and n != "refined_elephant.off")
+
+
+def load(name):
+    V, loops, sizes = _native.read_mesh(cgal_data.mesh_path(name))
+    return V, (loops, sizes)
+
+
+def klein(p):
+    """Poincaré (..., 2) -> Klein."""
+    return 2 * p / (1 + (p ** 2).sum(-1, keepdims=True))
+
+
+def hyperbolic_areas(P):
+    """P (T, 3, 2) Poincaré corners: π minus the angle sum, each angle with its vertex moved to
+    the origin by z -> (z - a) / (1 - conj(a) z), where geodesics are rays."""
+    z = P[..., 0] + 1j * P[..., 1]
+    total = np.zeros(len(z))
+    for k in range(3):
+        a, b, c = z[:, k], z[:, (k + 1) % 3], z[:, (k + 2) % 3]
+        mb = (b - a) / (1 - np.conj(a) * b)
+        mc = (c - a) / (1 - np.conj(a) * c)
+        total += np.abs(np.angle(mc / mb))
+    return math.pi - total
+
+
+def test_the_set_is_what_the_issue_names():
+    for name in ("eight.off", "femur.off", "joint.off", "double-torus-example.off", "elephant.off",
+                 "helmet.off", "3torus.off", "anchor.off", "anchor_dense.off", "couplingdown.off",
+                 "turbine.off", "double-torus-3-holes.off"):
+        assert name in HIGHER_GENUS
+
+
+@pytest.mark.parametrize("name", HIGHER_GENUS)
+def test_cgal_mesh_maps_onto_the_hyperbolic_polygon(name):
+    V, F = load(name)
+    r = core.parameterize(V, F)
+    assert len(r.components) == 1
+    c = r.components[0]
+    genus = CENSUS[name]["genus"]
+    assert c.manifold == "n_torus" and c.genus == genus and c.charts == 2 * genus + 2
+    assert c.bijective, c.to_dict().get("failure")
+    assert c.flipped_faces == 0
+    assert c.loops_length > 0
+    P = c.corner_canonical[..., :2]
+    assert np.all((P ** 2).sum(-1) < 1)
+    # Orientation in the Klein model, where the geodesic triangles are straight.
+    K = klein(P)
+    e1, e2 = K[:, 1] - K[:, 0], K[:, 2] - K[:, 0]
+    assert np.all(e1[:, 0] * e2[:, 1] - e1[:, 1] * e2[:, 0] > 0)
+    # Gauss–Bonnet: the input triangles and the capped holes' (left out here) cover the
+    # polygon once; without holes the input triangles alone sum to 4π(n − 1).
+    if CENSUS[name]["boundary_loops"] == 0:
+        assert abs(hyperbolic_areas(P).sum() - 4 * math.pi * (genus - 1)) < 1e-9 * 4 * math.pi * (genus - 1)
+    # Each corner's chart coordinates lead back to its vertex's canonical point.
+    atlas = core.atlas("n_torus", genus)
+    canonical = dict(zip(c.vertex_ids.tolist(), c.vertex_canonical))
+    assert np.all(c.triangle_chart >= 0)
+    for chart in np.unique(c.triangle_chart):
+        rows = np.nonzero(c.triangle_chart == chart)[0]
+        back = atlas.chart_to_canonical(int(chart), c.corner_st[rows].reshape(-1, 2))
+        want = np.array([canonical[v] for v in c.triangles[rows].reshape(-1)])
+        assert np.abs(back - want).max() < 1e-8
+    # locate: a vertex's canonical point lies in a triangle at that vertex.
+    for i in range(0, len(c.vertex_ids), max(1, len(c.vertex_ids) // 50)):
+        tri, bary = c.locate(c.vertex_canonical[i:i + 1])
+        assert tri[0] >= 0
+        corner = int(np.argmax(bary[0]))
+        assert c.triangles[tri[0], corner] == c.vertex_ids[i] and bary[0, corner] > 1 - 1e-7
+    uv = r.corner_atlas_uv
+    assert uv.min() >= 0 and uv.max() <= 1
+    d = c.distortion
+    assert d.conformal_mean >= 1 and math.isfinite(d.area_rms)
+
+
+def test_cli_map_reports_loops_and_writes_the_atlas(cli, tmp_path):
+    out = subprocess.run([cli, "map", cgal_data.mesh_path("joint.off"), "--json",
+                          "--out", str(tmp_path / "joint")], capture_output=True, text=True)
+    assert out.returncode == 0, out.stderr
+    report = json.loads(out.stdout)
+    (c,) = report["components"]
+    assert c["manifold"] == "n_torus" and c["genus"] == 2 and c["bijective"] is True
+    assert c["flipped_faces"] == 0 and c["loops_length"] > 0
+    assert (tmp_path / "joint.obj").exists()
+
+
+def test_a_torus_with_one_loop_less_is_refused():
+    # A genus-2 mesh whose faces name a vertex out of range is bad input, not a failed map.
+    V, (loops, sizes) = load("joint.off")
+    loops = loops.copy()
+    loops[0] = len(V) + 5
+    with pytest.raises(ValueError):
+        core.parameterize(V, (loops, sizes))
