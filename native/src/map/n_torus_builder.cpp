@@ -60,7 +60,7 @@ ComponentImage build_n_torus(const LocalSurface& s, const Atlas& atlas, double d
   }
   b.flipped = map.flipped;
   const double area = nt.polygon().area();
-  const bool area_ok = std::abs(map.area - area) < 1e-9 * area;
+  const bool area_ok = std::abs(map.area - area) < 1e-8 * area;  // long LFT products on the seams
   // The verdict is the final map's (after the relaxation): orientation and area in the cover,
   // and the cut's seams agreeing under the pairings.
   b.valid = map.flipped == 0 && area_ok && map.seam_error < 1e-9;
