@@ -16,7 +16,8 @@ Eigen::Vector3d point(Complex z) { return {z.real(), z.imag(), 0}; }
 bool n_torus_chart(const NTorusAtlas& atlas, const std::array<Complex, 3>& z, int c,
                    std::array<Eigen::Vector2d, 3>& st, double& margin) {
   const FundamentalPolygon& polygon = atlas.polygon();
-  const Complex centre = klein_to_poincare((poincare_to_klein(z[0]) + poincare_to_klein(z[1]) + poincare_to_klein(z[2])) / 3.0);
+  const Complex centre = klein_to_poincare(
+      (poincare_to_klein(z[0]) + poincare_to_klein(z[1]) + poincare_to_klein(z[2])) / 3.0);
   const auto jet = atlas.canonical_to_chart(c, point(polygon.reduction(centre)(centre)));
   if (!jet) return false;
   const Lft& cover = atlas.chart_cover(c);
@@ -41,7 +42,8 @@ ComponentImage build_n_torus(const LocalSurface& s, const Atlas& atlas, double d
   const auto& nt = dynamic_cast<const NTorusAtlas&>(atlas);
   std::vector<std::array<int, 3>> triangles;
   for (int f = 0; f < s.mesh.face_count(); ++f)
-    triangles.push_back({s.mesh.corner_vertex[3 * f], s.mesh.corner_vertex[3 * f + 1], s.mesh.corner_vertex[3 * f + 2]});
+    triangles.push_back({s.mesh.corner_vertex[3 * f], s.mesh.corner_vertex[3 * f + 1],
+                         s.mesh.corner_vertex[3 * f + 2]});
   const NTorusMap map = n_torus_map(s.mesh.positions, triangles);
   b.loops_length = map.schema.loops_length / diagonal;
   for (int v = 0; v < s.mesh.vertex_count(); ++v) b.vertex.push_back(point(map.vertex[v]));
@@ -55,7 +57,8 @@ ComponentImage build_n_torus(const LocalSurface& s, const Atlas& atlas, double d
     for (int c = 0; c < atlas.chart_count(); ++c) {
       std::array<Eigen::Vector2d, 3> st;
       double margin;
-      if (n_torus_chart(nt, z, c, st, margin) && margin > best) best = margin, b.triangle_chart[t] = c, b.corner_st[t] = st;
+      if (n_torus_chart(nt, z, c, st, margin) && margin > best)
+        best = margin, b.triangle_chart[t] = c, b.corner_st[t] = st;
     }
   }
   b.flipped = map.flipped;

@@ -46,7 +46,8 @@ std::vector<int> sides_at(const CutDisk& d, int k) {
 std::vector<std::array<int, 2>> dividing_edges(const CanonicalSchema& s, const CutDisk& d) {
   std::set<std::pair<int, int>> loop;
   for (const auto& side : s.sides)
-    for (std::size_t i = 0; i + 1 < side.size(); ++i) loop.insert(std::minmax(side[i], side[i + 1]));
+    for (std::size_t i = 0; i + 1 < side.size(); ++i)
+      loop.insert(std::minmax(side[i], side[i + 1]));
   std::vector<int> at(d.vertex_of.size(), -1);
   for (std::size_t k = 0; k < d.boundary.size(); ++k) at[d.boundary[k]] = static_cast<int>(k);
   std::set<std::pair<int, int>> found;
@@ -81,7 +82,8 @@ double hyperbolic_triangle_area(Complex a, Complex b, Complex c) {
 
 double klein_signed_area2(Complex a, Complex b, Complex c) {
   const Complex p = poincare_to_klein(a), q = poincare_to_klein(b), r = poincare_to_klein(c);
-  return (q.real() - p.real()) * (r.imag() - p.imag()) - (q.imag() - p.imag()) * (r.real() - p.real());
+  return (q.real() - p.real()) * (r.imag() - p.imag()) -
+         (q.imag() - p.imag()) * (r.real() - p.real());
 }
 
 NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
@@ -90,7 +92,8 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   out.schema = canonical_schema(positions, triangles);
   CanonicalSchema& s = out.schema;
   if (s.genus < 2)
-    throw InputError("the n-holed torus map needs genus >= 2, this surface has genus " + std::to_string(s.genus));
+    throw InputError("the n-holed torus map needs genus >= 2, this surface has genus " +
+                     std::to_string(s.genus));
   const FundamentalPolygon polygon(s.genus);
   const int E = polygon.edge_count();
 
@@ -120,7 +123,8 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
     std::vector<double> arc(n + 1, 0.0);
     for (int t = 0; t < n; ++t)
       arc[t + 1] = arc[t] + (s.positions[d.vertex_of[d.boundary[side_index(i, t + 1)]]] -
-                             s.positions[d.vertex_of[d.boundary[side_index(i, t)]]]).norm();
+                             s.positions[d.vertex_of[d.boundary[side_index(i, t)]]])
+                                .norm();
     const Complex a = polygon.corner((i + E - 1) % E), b = polygon.corner(i);
     const int j = polygon.partner(i);
     const Lft to_partner = polygon.pairing(i).inverse();
@@ -135,14 +139,16 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
     }
   }
   for (int k = 0; k < B; ++k)
-    if (!fixed[d.boundary[k]]) throw std::logic_error("n_torus_map: a boundary vertex was not placed");
+    if (!fixed[d.boundary[k]])
+      throw std::logic_error("n_torus_map: a boundary vertex was not placed");
 
   // Interior: Floater's weights, the boundary fixed in the Klein model where it is convex.
   std::vector<Eigen::Vector3d> disk_positions(D);
   for (int x = 0; x < D; ++x) disk_positions[x] = s.positions[d.vertex_of[x]];
   const DiskMesh disk = make_disk(disk_positions, d.triangles);
   for (int x = 0; x < D; ++x)
-    if (disk.vertex_input[x] != x) throw std::logic_error("n_torus_map: the cut disk renumbered its vertices");
+    if (disk.vertex_input[x] != x)
+      throw std::logic_error("n_torus_map: the cut disk renumbered its vertices");
   const FloaterWeights weights = floater_weights(disk);
   Eigen::MatrixX2d uv = Eigen::MatrixX2d::Zero(D, 2);
   std::vector<char> free(D, 0);
@@ -157,7 +163,8 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   for (int x = 0; x < D; ++x)
     if (free[x]) z[x] = klein_to_poincare({uv(x, 0), uv(x, 1)});
   out.disk_position = z;
-  for (const auto& t : d.triangles) out.refined_flipped += !(klein_signed_area2(z[t[0]], z[t[1]], z[t[2]]) > 0);
+  for (const auto& t : d.triangles)
+    out.refined_flipped += !(klein_signed_area2(z[t[0]], z[t[1]], z[t[2]]) > 0);
 
   // Deck transformations: the twin of a point on side i is a point on side partner(i), and
   // deck(twin) = deck(point) ∘ g_i. Spread from each vertex's own copy (identity).
@@ -165,7 +172,8 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   std::vector<std::vector<std::pair<int, int>>> twins(D);  // (twin, side of this copy)
   for (int i = 0; i < E; ++i) {
     const int n = side_length(i), j = polygon.partner(i);
-    for (int t = 0; t <= n; ++t) twins[d.boundary[side_index(i, t)]].push_back({d.boundary[side_index(j, n - t)], i});
+    for (int t = 0; t <= n; ++t)
+      twins[d.boundary[side_index(i, t)]].push_back({d.boundary[side_index(j, n - t)], i});
   }
   std::vector<char> known(D, 0);
   for (int v = 0; v < static_cast<int>(s.positions.size()); ++v) {
@@ -185,7 +193,8 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   for (int v = 0; v < static_cast<int>(s.positions.size()); ++v) out.vertex[v] = z[v];
   for (int x = 0; x < D; ++x) {
     if (!known[x]) throw std::logic_error("n_torus_map: a seam copy without a deck transformation");
-    out.seam_error = std::max(out.seam_error, std::abs(out.deck[x](z[x]) - out.vertex[d.vertex_of[x]]));
+    out.seam_error =
+        std::max(out.seam_error, std::abs(out.deck[x](z[x]) - out.vertex[d.vertex_of[x]]));
     for (const auto& [y, i] : twins[x])  // the twins' positions agree under the pairing
       out.seam_error = std::max(out.seam_error, std::abs(polygon.pairing(i)(z[y]) - z[x]));
   }
@@ -193,22 +202,27 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   // Input triangles: corner 0 at its canonical point, the others carried along the refined
   // edges of the triangle's sides by the lift of each edge, deck(tail) ∘ deck(head)⁻¹ in
   // the face holding it.
-  std::map<std::pair<int, int>, std::pair<int, int>> directed;  // (tail, head) -> (face, corner of tail)
+  std::map<std::pair<int, int>, std::pair<int, int>>
+      directed;  // (tail, head) -> (face, corner of tail)
   for (std::size_t f = 0; f < s.triangles.size(); ++f)
-    for (int k = 0; k < 3; ++k) directed[{s.triangles[f][k], s.triangles[f][(k + 1) % 3]}] = {static_cast<int>(f), k};
+    for (int k = 0; k < 3; ++k)
+      directed[{s.triangles[f][k], s.triangles[f][(k + 1) % 3]}] = {static_cast<int>(f), k};
   auto lift = [&](int a, int b) {
     Lft g;
     const std::vector<int> chain = edge_chain(s, a, b);
     for (std::size_t i = 0; i + 1 < chain.size(); ++i) {
       const auto [f, k] = directed.at({chain[i], chain[i + 1]});
       const int x = d.triangles[f][k], y = d.triangles[f][(k + 1) % 3];
-      if (x != chain[i] || y != chain[i + 1]) g = (g * out.deck[x] * out.deck[y].inverse()).normalized();
+      if (x != chain[i] || y != chain[i + 1])
+        g = (g * out.deck[x] * out.deck[y].inverse()).normalized();
     }
     return g;
   };
   const int T = static_cast<int>(triangles.size()), V0 = static_cast<int>(positions.size());
   std::vector<std::array<Lft, 2>> corner_lift(T);  // corner 0 -> corners 1, 2
-  for (int t = 0; t < T; ++t) corner_lift[t] = {lift(triangles[t][0], triangles[t][1]), lift(triangles[t][0], triangles[t][2])};
+  for (int t = 0; t < T; ++t)
+    corner_lift[t] = {lift(triangles[t][0], triangles[t][1]),
+                      lift(triangles[t][0], triangles[t][2])};
   std::vector<Complex> p(out.vertex.begin(), out.vertex.begin() + V0);
   auto evaluate = [&](const std::vector<Complex>& q, int& flipped, double& area) {
     flipped = 0;
@@ -249,7 +263,8 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       }
     }
     auto is_identity = [](const Lft& l) {
-      return std::abs(l.b) < 1e-15 && std::abs(l.c) < 1e-15 && std::abs(l.a - l.d) < 1e-15 * std::abs(l.a);
+      return std::abs(l.b) < 1e-15 && std::abs(l.c) < 1e-15 &&
+             std::abs(l.a - l.d) < 1e-15 * std::abs(l.a);
     };
     std::vector<std::vector<char>> plain(V0);
     for (int v = 0; v < V0; ++v)
@@ -269,7 +284,8 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       int count = 0;
       for (int t = 0; t < T; ++t) {
         const auto& v = triangles[t];
-        const Complex c0 = p[v[0]], c1 = corner_lift[t][0](p[v[1]]), c2 = corner_lift[t][1](p[v[2]]);
+        const Complex c0 = p[v[0]], c1 = corner_lift[t][0](p[v[1]]),
+                      c2 = corner_lift[t][1](p[v[2]]);
         if (klein_signed_area2(c0, c1, c2) > 0) continue;
         ++count;
         if (vertices) vertices->insert(vertices->end(), v.begin(), v.end());
@@ -307,8 +323,10 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       for (int sweep = 0; sweep < 200; ++sweep)
         for (int v : local) step(v);
       const int flipped = folded(nullptr);
-      if (flipped < best_flipped) best_flipped = flipped, best = p;
-      else p = best;
+      if (flipped < best_flipped)
+        best_flipped = flipped, best = p;
+      else
+        p = best;
     }
     p = best;
   }
@@ -322,7 +340,9 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   }
   for (int t = 0; t < T; ++t)
     for (int j = 0; j < 2; ++j)
-      corner_lift[t][j] = (into[triangles[t][0]] * corner_lift[t][j] * into[triangles[t][j + 1]].inverse()).normalized();
+      corner_lift[t][j] =
+          (into[triangles[t][0]] * corner_lift[t][j] * into[triangles[t][j + 1]].inverse())
+              .normalized();
   evaluate(p, out.flipped, out.area);
   out.corners.resize(T);
   for (int t = 0; t < T; ++t) {

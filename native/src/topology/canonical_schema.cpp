@@ -22,7 +22,10 @@ Edge key(int a, int b) { return std::minmax(a, b); }
 // and the disk's boundary read off K.
 class CutSurface {
  public:
-  CutSurface(CanonicalSchema& s, std::set<Edge> cut, int base) : s_(s), cut_(std::move(cut)), base_(base) { rebuild(); }
+  CutSurface(CanonicalSchema& s, std::set<Edge> cut, int base)
+      : s_(s), cut_(std::move(cut)), base_(base) {
+    rebuild();
+  }
 
   const HalfedgeMesh& he() const { return *he_; }
   bool in_cut(int h) const { return in_cut_[h]; }
@@ -59,7 +62,8 @@ class CutSurface {
       std::vector<int> deg(s_.positions.size(), 0);
       for (const auto& [a, b] : cut_) ++deg[a], ++deg[b];
       for (auto it = cut_.begin(); it != cut_.end();) {
-        if ((deg[it->first] == 1 && it->first != base_) || (deg[it->second] == 1 && it->second != base_)) {
+        if ((deg[it->first] == 1 && it->first != base_) ||
+            (deg[it->second] == 1 && it->second != base_)) {
           --deg[it->first], --deg[it->second];
           it = cut_.erase(it);
           changed = any = true;
@@ -80,7 +84,8 @@ class CutSurface {
     std::vector<Step> path = find_path(p, q, true);
     std::set<Edge> along, crossed;
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
-      if (path[i].vertex >= 0 && path[i + 1].vertex >= 0) along.insert(key(path[i].vertex, path[i + 1].vertex));
+      if (path[i].vertex >= 0 && path[i + 1].vertex >= 0)
+        along.insert(key(path[i].vertex, path[i + 1].vertex));
     const HalfedgeMesh& m = *he_;
     bool conflict = false;
     for (const Step& st : path)
@@ -96,7 +101,8 @@ class CutSurface {
         continue;
       }
       if (st.via >= 0) {
-        const int v = add_vertex(0.5 * (s_.positions[m.tail(st.via)] + s_.positions[m.head(st.via)]));
+        const int v =
+            add_vertex(0.5 * (s_.positions[m.tail(st.via)] + s_.positions[m.head(st.via)]));
         mid[st.via] = mid[m.twin(st.via)] = v;
         s_.midpoints[key(m.tail(st.via), m.head(st.via))] = v;
         curve.push_back(v);
@@ -149,7 +155,8 @@ class CutSurface {
     degree_.assign(s_.positions.size(), 0);
     int first = -1;
     for (int h = 0; h < nh; ++h) {
-      if (he_->is_boundary(h)) throw std::logic_error("canonical_schema: refined surface has a boundary");
+      if (he_->is_boundary(h))
+        throw std::logic_error("canonical_schema: refined surface has a boundary");
       in_cut_[h] = cut_.count(key(he_->tail(h), he_->head(h))) > 0;
       if (in_cut_[h]) {
         ++degree_[he_->tail(h)];
@@ -182,7 +189,8 @@ class CutSurface {
   }
 
   // Shortest path from corner p to corner q inside the disk over interior vertices (edges,
-  // when `vertices`) and face centroids (weighted 1000x, so they are used only where no edge path is left).
+  // when `vertices`) and face centroids (weighted 1000x, so they are used only where no edge path
+  // is left).
   std::vector<Step> find_path(int p, int q, bool vertices) const {
     const HalfedgeMesh& m = *he_;
     const int V = m.vertex_count(), F = m.face_count(), END = V + F, START = V + F + 1;
@@ -195,7 +203,11 @@ class CutSurface {
     std::vector<int> parent(V + F + 2, -1), via(V + F + 2, -1);
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    auto pos = [&](int node) { return node < V ? s_.positions[node] : node == START ? s_.positions[from] : centroid(node - V); };
+    auto pos = [&](int node) {
+      return node < V        ? s_.positions[node]
+             : node == START ? s_.positions[from]
+                             : centroid(node - V);
+    };
     auto relax = [&](int x, int y, double w, int h) {
       const double d = dist[x] + w * (pos(y == END ? to : y) - pos(x)).norm();
       if (d < dist[y]) dist[y] = d, parent[y] = x, via[y] = h, queue.push({d, y});
@@ -239,13 +251,16 @@ class CutSurface {
         h = m.next(h);
       } while (h != h0);
     }
-    if (parent[END] < 0) throw std::logic_error("canonical_schema: no path inside the disk between two corners");
+    if (parent[END] < 0)
+      throw std::logic_error("canonical_schema: no path inside the disk between two corners");
     std::vector<Step> path;
     path.push_back({to, -1, -1});
     for (int x = parent[END]; x != START; x = parent[x]) {
       Step st;
-      if (x < V) st.vertex = x;
-      else st.face = x - V, st.via = via[x];
+      if (x < V)
+        st.vertex = x;
+      else
+        st.face = x - V, st.via = via[x];
       path.push_back(st);
     }
     path.push_back({from, -1, -1});
@@ -319,7 +334,8 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
   CanonicalSchema s;
   s.positions = positions;
   s.triangles = triangles;
-  for (std::size_t t = 0; t < triangles.size(); ++t) s.triangle_origin.push_back(static_cast<int>(t));
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    s.triangle_origin.push_back(static_cast<int>(t));
   if (triangles.empty()) throw InputError("canonical_schema needs triangles, got none");
   for (std::size_t t = 0; t < triangles.size(); ++t)
     for (int v : triangles[t])
@@ -339,7 +355,8 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     const HalfedgeMesh he = halfedges();
     const HomologyBasis probe = homology_basis(he, s.positions);
     s.genus = static_cast<int>(probe.loops.size()) / 2;
-    if (s.genus < 1) throw InputError("canonical_schema needs a surface of genus >= 1, this one has genus 0");
+    if (s.genus < 1)
+      throw InputError("canonical_schema needs a surface of genus >= 1, this one has genus 0");
     s.base_vertex = probe.base_vertex;
   }
   // A coarse surface leaves the moves' paths no interior vertices to run through, so they
@@ -408,7 +425,8 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
         for (int h : side) path.push_back(m.head(h));
         s.sides.push_back(std::move(path));
       }
-      for (const auto& [a, b] : cs.cut()) s.loops_length += (s.positions[a] - s.positions[b]).norm();
+      for (const auto& [a, b] : cs.cut())
+        s.loops_length += (s.positions[a] - s.positions[b]).norm();
       return s;
     }
     auto at = [&](int i) { return ((i % L) + L) % L; };
@@ -453,8 +471,8 @@ void split_edges(CanonicalSchema& s, const std::vector<std::array<int, 2>>& edge
   for (const auto& e : edges) {
     const Edge k = key(e[0], e[1]);
     if (!existing.count(k))
-      throw InputError("split_edges: vertices " + std::to_string(e[0]) + " and " + std::to_string(e[1]) +
-                       " are not joined by an edge");
+      throw InputError("split_edges: vertices " + std::to_string(e[0]) + " and " +
+                       std::to_string(e[1]) + " are not joined by an edge");
     if (loop_edges.count(k))
       throw InputError("split_edges: edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) +
                        " lies on a loop");

@@ -52,7 +52,8 @@ PolygonMesh slab(int genus, int levels) {
 
 std::vector<std::array<int, 3>> triangles_of(const PolygonMesh& m) {
   std::vector<std::array<int, 3>> t;
-  for (int f = 0; f < m.face_count(); ++f) t.push_back({m.corner_vertex[3 * f], m.corner_vertex[3 * f + 1], m.corner_vertex[3 * f + 2]});
+  for (int f = 0; f < m.face_count(); ++f)
+    t.push_back({m.corner_vertex[3 * f], m.corner_vertex[3 * f + 1], m.corner_vertex[3 * f + 2]});
   return t;
 }
 
@@ -63,7 +64,8 @@ TEST(HyperbolicTriangle, AreaAndOrientation) {
   for (int n = 2; n <= 4; ++n) {
     const FundamentalPolygon p(n);
     double sum = 0;
-    for (int i = 0; i < p.edge_count(); ++i) sum += hyperbolic_triangle_area(0.0, p.corner(i), p.corner((i + 1) % p.edge_count()));
+    for (int i = 0; i < p.edge_count(); ++i)
+      sum += hyperbolic_triangle_area(0.0, p.corner(i), p.corner((i + 1) % p.edge_count()));
     EXPECT_NEAR(sum, p.area(), 1e-12 * p.area());
   }
   const double e = 1e-4;
@@ -77,7 +79,8 @@ TEST(NTorusMap, GeneratedGenus2To6) {
     const PolygonMesh m = slab(genus, 2);
     const auto t0 = std::chrono::steady_clock::now();
     const NTorusMap map = n_torus_map(m.positions, triangles_of(m));
-    const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    const double seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const FundamentalPolygon polygon(genus);
     // Tutte's guarantee on the refined disk, for every genus; the input triangles after the
     // relaxation for genus 2-5 (genus 6 on this coarse slab keeps a few folds: see the docs).
@@ -88,13 +91,19 @@ TEST(NTorusMap, GeneratedGenus2To6) {
     }
     EXPECT_LT(map.seam_error, 1e-9);
     // Canonical points inside the central polygon.
-    for (int v = 0; v < m.vertex_count(); ++v) ASSERT_TRUE(polygon.contains(map.vertex[v], 1e-9)) << v;
+    for (int v = 0; v < m.vertex_count(); ++v)
+      ASSERT_TRUE(polygon.contains(map.vertex[v], 1e-9)) << v;
     // Twin seam copies: deck(position) is the vertex's canonical point.
     for (std::size_t x = 0; x < map.disk.vertex_of.size(); ++x)
-      ASSERT_LT(std::abs(map.deck[x](map.disk_position[x]) - map.disk_position[map.disk.vertex_of[x]]), 1e-9);
-    std::printf("genus %d: flipped after Tutte %d, after relaxing %d; %d triangles -> %zu refined, %d dividing edges, %d+%d moves, area %.12f / %.12f, seam %.2e, %.3f s\n",
-                genus, map.tutte_flipped, map.flipped, m.face_count(), map.schema.triangles.size(), map.dividing_edges, map.schema.vertex_moves,
-                map.schema.word_moves, map.area, polygon.area(), map.seam_error, seconds);
+      ASSERT_LT(
+          std::abs(map.deck[x](map.disk_position[x]) - map.disk_position[map.disk.vertex_of[x]]),
+          1e-9);
+    std::printf(
+        "genus %d: flipped after Tutte %d, after relaxing %d; %d triangles -> %zu refined, %d "
+        "dividing edges, %d+%d moves, area %.12f / %.12f, seam %.2e, %.3f s\n",
+        genus, map.tutte_flipped, map.flipped, m.face_count(), map.schema.triangles.size(),
+        map.dividing_edges, map.schema.vertex_moves, map.schema.word_moves, map.area,
+        polygon.area(), map.seam_error, seconds);
   }
 }
 
@@ -118,7 +127,8 @@ TEST(NTorusParameterize, Genus2EndToEnd) {
   // Orientation in the Klein model; chart positions agree with the canonical points.
   for (std::size_t t = 0; t < c.triangles.size(); ++t) {
     const auto& z = c.corner_canonical[t];
-    EXPECT_GT(klein_signed_area2({z[0].x(), z[0].y()}, {z[1].x(), z[1].y()}, {z[2].x(), z[2].y()}), 0);
+    EXPECT_GT(klein_signed_area2({z[0].x(), z[0].y()}, {z[1].x(), z[1].y()}, {z[2].x(), z[2].y()}),
+              0);
     const int ch = c.triangle_chart[t];
     ASSERT_GE(ch, 0);
     for (int k = 0; k < 3; ++k) {
@@ -132,7 +142,8 @@ TEST(NTorusParameterize, Genus2EndToEnd) {
   int found = 0;
   for (std::size_t t = 0; t < c.triangles.size(); t += 7) {
     Complex k(0.0);
-    for (int i = 0; i < 3; ++i) k += poincare_to_klein({c.corner_canonical[t][i].x(), c.corner_canonical[t][i].y()});
+    for (int i = 0; i < 3; ++i)
+      k += poincare_to_klein({c.corner_canonical[t][i].x(), c.corner_canonical[t][i].y()});
     const Complex p = klein_to_poincare(k / 3.0);
     const auto [tri, bary] = c.inverse->locate({p.real(), p.imag(), 0});
     ASSERT_EQ(tri, static_cast<int>(t));
@@ -155,13 +166,16 @@ TEST(HyperbolicDistortion, IsometricTriangleIsIdeal) {
   // A small triangle at the origin of the Poincaré disk and the mesh triangle of its hyperbolic
   // side lengths: no distortion. An image corner on the unit circle is refused.
   const double e = 1e-3;
-  const std::array<Eigen::Vector3d, 3> image{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(e, 0, 0), Eigen::Vector3d(0, e, 0)};
+  const std::array<Eigen::Vector3d, 3> image{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(e, 0, 0),
+                                             Eigen::Vector3d(0, e, 0)};
   const double a = hyperbolic_distance(0.0, e);
-  const std::array<Eigen::Vector3d, 3> mesh{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(a, 0, 0), Eigen::Vector3d(0, a, 0)};
+  const std::array<Eigen::Vector3d, 3> mesh{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(a, 0, 0),
+                                            Eigen::Vector3d(0, a, 0)};
   const Distortion d = hyperbolic_distortion({mesh}, {image}, 0);
   EXPECT_NEAR(d.conformal_max, 1, 1e-5);
   EXPECT_NEAR(d.area_max, 1, 1e-12);
-  const std::array<Eigen::Vector3d, 3> outside{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, e, 0)};
+  const std::array<Eigen::Vector3d, 3> outside{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0),
+                                               Eigen::Vector3d(0, e, 0)};
   EXPECT_THROW(hyperbolic_distortion({mesh}, {outside}, 0), InputError);
 }
 

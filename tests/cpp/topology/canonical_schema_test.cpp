@@ -14,7 +14,8 @@ namespace manifold_uv {
 namespace {
 
 // A closed genus-n triangle surface, subdivided `levels` times (midpoints, 1 -> 4).
-std::pair<std::vector<Eigen::Vector3d>, std::vector<std::array<int, 3>>> surface(int genus, int levels) {
+std::pair<std::vector<Eigen::Vector3d>, std::vector<std::array<int, 3>>> surface(int genus,
+                                                                                 int levels) {
   const PolygonMesh slab = testing::holed_slab(genus);
   const Topology topo = analyze(slab);
   const Triangulation tri = triangulate(slab);
@@ -45,7 +46,8 @@ std::pair<std::vector<Eigen::Vector3d>, std::vector<std::array<int, 3>>> surface
 }
 
 // The properties of a canonical system, read back from the refined surface alone.
-void expect_canonical(const CanonicalSchema& s, int genus, int input_vertices, int input_triangles) {
+void expect_canonical(const CanonicalSchema& s, int genus, int input_vertices,
+                      int input_triangles) {
   ASSERT_EQ(s.genus, genus);
   ASSERT_EQ(s.sides.size(), static_cast<std::size_t>(4 * genus));
   // Refined triangles lie in input triangles; input vertices keep their places.
@@ -68,17 +70,21 @@ void expect_canonical(const CanonicalSchema& s, int genus, int input_vertices, i
   for (int i = 0; i < 4 * genus; ++i) {
     if (i % 4 >= 2) continue;
     for (std::size_t k = 1; k + 1 < s.sides[i].size(); ++k) {
-      EXPECT_FALSE(seen.count(s.sides[i][k])) << "vertex " << s.sides[i][k] << " on two loops or twice";
+      EXPECT_FALSE(seen.count(s.sides[i][k]))
+          << "vertex " << s.sides[i][k] << " on two loops or twice";
       seen[s.sides[i][k]] = i;
     }
-    for (std::size_t k = 0; k + 1 < s.sides[i].size(); ++k) loop_edges.insert(std::minmax(s.sides[i][k], s.sides[i][k + 1]));
+    for (std::size_t k = 0; k + 1 < s.sides[i].size(); ++k)
+      loop_edges.insert(std::minmax(s.sides[i][k], s.sides[i][k + 1]));
   }
   // Cutting along them leaves one disk: V − E + F = 1 on the cut surface.
   const CutDisk d = cut_disk(s);
   std::set<std::pair<int, int>> edges;
   for (const auto& t : d.triangles)
     for (int k = 0; k < 3; ++k) edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
-  EXPECT_EQ(static_cast<long>(d.vertex_of.size()) - static_cast<long>(edges.size()) + static_cast<long>(d.triangles.size()), 1);
+  EXPECT_EQ(static_cast<long>(d.vertex_of.size()) - static_cast<long>(edges.size()) +
+                static_cast<long>(d.triangles.size()),
+            1);
   EXPECT_EQ(d.boundary.size(), 2 * loop_edges.size());
   // Every edge of the surface was an edge, the loop ones on the disk's boundary twice.
   (void)input_vertices;
@@ -90,8 +96,8 @@ TEST(CanonicalSchema, GeneratedGenus2To4) {
     const CanonicalSchema s = canonical_schema(p, t);
     expect_canonical(s, genus, static_cast<int>(p.size()), static_cast<int>(t.size()));
     EXPECT_GT(s.loops_length, 0);
-    std::printf("genus %d: %zu -> %zu triangles, %d + %d moves, loops %.3f\n", genus, t.size(), s.triangles.size(),
-                s.vertex_moves, s.word_moves, s.loops_length);
+    std::printf("genus %d: %zu -> %zu triangles, %d + %d moves, loops %.3f\n", genus, t.size(),
+                s.triangles.size(), s.vertex_moves, s.word_moves, s.loops_length);
   }
 }
 
@@ -99,7 +105,8 @@ TEST(CanonicalSchema, Torus) {
   const PolygonMesh torus = testing::triangulated(testing::quad_grid(8, 6, true, true));
   std::vector<std::array<int, 3>> t;
   for (int f = 0; f < torus.face_count(); ++f)
-    t.push_back({torus.corner_vertex[3 * f], torus.corner_vertex[3 * f + 1], torus.corner_vertex[3 * f + 2]});
+    t.push_back({torus.corner_vertex[3 * f], torus.corner_vertex[3 * f + 1],
+                 torus.corner_vertex[3 * f + 2]});
   const CanonicalSchema s = canonical_schema(torus.positions, t);
   expect_canonical(s, 1, torus.vertex_count(), torus.face_count());
 }
@@ -108,8 +115,9 @@ TEST(CanonicalSchema, RejectsBadInput) {
   const PolygonMesh sphere = testing::icosphere(1);
   std::vector<std::array<int, 3>> t;
   for (int f = 0; f < sphere.face_count(); ++f)
-    t.push_back({sphere.corner_vertex[3 * f], sphere.corner_vertex[3 * f + 1], sphere.corner_vertex[3 * f + 2]});
-  EXPECT_THROW(canonical_schema(sphere.positions, t), InputError);   // genus 0
+    t.push_back({sphere.corner_vertex[3 * f], sphere.corner_vertex[3 * f + 1],
+                 sphere.corner_vertex[3 * f + 2]});
+  EXPECT_THROW(canonical_schema(sphere.positions, t), InputError);  // genus 0
   auto open = t;
   open.pop_back();
   EXPECT_THROW(canonical_schema(sphere.positions, open), InputError);  // a boundary
@@ -123,11 +131,12 @@ TEST(CanonicalSchema, SplitEdgesKeepsLoops) {
   const auto [p, t] = surface(2, 1);
   CanonicalSchema s = canonical_schema(p, t);
   EXPECT_THROW(split_edges(s, {{s.sides[0][0], s.sides[0][1]}}), InputError);  // on a loop
-  EXPECT_THROW(split_edges(s, {{0, 0}}), InputError);                           // not an edge
+  EXPECT_THROW(split_edges(s, {{0, 0}}), InputError);                          // not an edge
   // Split an edge off the loops: the chain of that edge runs through the midpoint.
   std::set<std::pair<int, int>> loop;
   for (const auto& side : s.sides)
-    for (std::size_t k = 0; k + 1 < side.size(); ++k) loop.insert(std::minmax(side[k], side[k + 1]));
+    for (std::size_t k = 0; k + 1 < side.size(); ++k)
+      loop.insert(std::minmax(side[k], side[k + 1]));
   std::array<int, 2> e{-1, -1};
   for (const auto& tri : s.triangles)
     if (!loop.count(std::minmax(tri[0], tri[1]))) {
@@ -141,7 +150,8 @@ TEST(CanonicalSchema, SplitEdgesKeepsLoops) {
   ASSERT_EQ(chain.size(), 3u);
   EXPECT_EQ(chain.front(), e[0]);
   EXPECT_EQ(chain.back(), e[1]);
-  EXPECT_NEAR((s.positions[chain[1]] - 0.5 * (s.positions[e[0]] + s.positions[e[1]])).norm(), 0, 1e-15);
+  EXPECT_NEAR((s.positions[chain[1]] - 0.5 * (s.positions[e[0]] + s.positions[e[1]])).norm(), 0,
+              1e-15);
   expect_canonical(s, 2, static_cast<int>(p.size()), static_cast<int>(t.size()));
 }
 

@@ -7,8 +7,9 @@
 /// and the interior is Floater's convex combination (Tutte's theorem: no fold). The result
 /// goes to the Poincaré disk. Input triangles the loops cut through may still fold as
 /// straight triangles, so the input vertices are then relaxed towards the equivariant harmonic
-/// map of the hyperbolic metric (the deck transformations fixed by the cut). Checks in the universal cover: every triangle positive there, the
-/// hyperbolic areas summing to 4π(n − 1), twin seam points agreeing under the pairings.
+/// map of the hyperbolic metric (the deck transformations fixed by the cut). Checks in the
+/// universal cover: every triangle positive there, the hyperbolic areas summing to 4π(n − 1), twin
+/// seam points agreeing under the pairings.
 #include <Eigen/Core>
 #include <array>
 #include <vector>
