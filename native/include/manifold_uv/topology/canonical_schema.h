@@ -39,10 +39,13 @@ struct CanonicalSchema {
   int vertex_moves = 0, word_moves = 0;
 };
 
-/// The canonical system of a closed, consistently oriented triangle surface (positions #V by
-/// 3, triangles #T, every vertex used). Throws InputError for a surface with a boundary, of
-/// genus 0, or not a manifold. Cost O(moves · #T log #T); moves grow with the genus and the
-/// branching of the tree–cotree cut graph (tens on CGAL's genus 2–11 meshes).
+/// The canonical system of a closed, consistently oriented manifold triangle surface (positions
+/// #V by 3, triangles #T, every vertex used; manifoldness is the caller's, as topology analysis
+/// checks it). A surface of fewer than 2000·n triangles is first subdivided 1 -> 4, and the
+/// base's star is refined until the base has 12n + 8 neighbours, so the moves' paths can run
+/// along edges. Throws InputError for no triangles, an index out of range, a boundary, genus 0.
+/// Cost O(moves · #T' log #T'); moves grow with the genus and the branching of the tree–cotree
+/// cut graph (2 to 50 on the tested meshes), #T' with the refinement the moves need.
 CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
                                  const std::vector<std::array<int, 3>>& triangles);
 
