@@ -9,14 +9,31 @@ faces, loops' length and the hyperbolic distortion figures. It is not a test.
 import argparse
 import json
 import os
+import subprocess
 import sys
+import tempfile
+import time
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ROOT = os.path.dirname(HERE)
 sys.path.insert(0, HERE)
 sys.path.insert(0, os.path.join(ROOT, "tests"))
 import cgal_data  # noqa: E402
-from compare_map import run  # noqa: E402
+
+
+def run(cmd, timeout=3600):
+    """(stdout, wall seconds, peak MB); exit status 3 (a map not verified bijective) is a
+    result here, not an error."""
+    with tempfile.NamedTemporaryFile("r", suffix=".time") as log:
+        start = time.perf_counter()
+        proc = subprocess.run(["/usr/bin/time", "-v", "-o", log.name] + cmd, capture_output=True,
+                              text=True, timeout=timeout)
+        wall = time.perf_counter() - start
+        rss_kb = next((int(line.split(":")[1]) for line in log.read().splitlines()
+                       if "Maximum resident set size" in line), 0)
+    if proc.returncode not in (0, 3):
+        raise RuntimeError(f"{' '.join(cmd)} exited with {proc.returncode}:\n{proc.stderr[-2000:]}")
+    return proc.stdout, wall, rss_kb / 1024
 
 
 def main():
@@ -34,7 +51,7 @@ def main():
               f"\twall {wall:.2f}\tpeak_mb {mb:.0f}\tbijective {c['bijective']}"
               f"\tflipped {c['flipped_faces']}\tloops_length {c.get('loops_length', float('nan')):.3f}"
               f"\tarea_rms {d['area_rms']:.3f}\tconformal_mean {d['conformal_mean']:.3f}"
-              f"\tstretch_l2 {d['stretch_l2']:.3f}")
+              f"\tstretch_l2 {d['stretch_l2']:.3f}\tfailure {c.get('failure', '')}")
 
 
 if __name__ == "__main__":
