@@ -45,6 +45,7 @@ def main():
     stdout, wall, mb = run([args.binary, "map", path, "--json"])
     report = json.loads(stdout)
     triangles = cgal_data.census()[args.mesh]["triangles"]
+    print(json.dumps(report["components"]))
     for c in report["components"]:
         d = c["distortion"]
         print(f"{args.mesh}\ttriangles {triangles}\tgenus {c['genus']}\tseconds {report['seconds']:.2f}"

@@ -106,9 +106,12 @@ TEST(Parameterization, HolesCappedComponentsAndRejections) {
     for (int v : t) EXPECT_LT(v, tube.vertex_count());
 
   EXPECT_THROW(parameterize(testing::quad_grid(9, 3, true, false, true)), InputError);  // Möbius
+  // Genus 2 (quads, 3 x 5 cells): the n-holed torus builder maps it (issue #5).
   const Parameterization genus2 = parameterize(testing::holed_slab(2));
-  EXPECT_FALSE(genus2.components[0].bijective);
-  EXPECT_FALSE(genus2.components[0].failure.empty());
+  EXPECT_EQ(genus2.components[0].manifold, ManifoldKind::n_torus);
+  EXPECT_TRUE(genus2.components[0].bijective) << genus2.components[0].failure;
+  EXPECT_TRUE(genus2.components[0].failure.empty());
+  EXPECT_EQ(genus2.components[0].flipped_faces, 0);
 }
 
 TEST(Parameterization, Deterministic) {
