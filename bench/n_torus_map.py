@@ -45,14 +45,17 @@ def main():
     stdout, wall, mb = run([args.binary, "map", path, "--json"])
     report = json.loads(stdout)
     triangles = cgal_data.census()[args.mesh]["triangles"]
-    print(json.dumps(report["components"]))
+    def f(x):
+        return "-" if x is None else f"{x:.3f}"
+
     for c in report["components"]:
         d = c["distortion"]
         print(f"{args.mesh}\ttriangles {triangles}\tgenus {c['genus']}\tseconds {report['seconds']:.2f}"
               f"\twall {wall:.2f}\tpeak_mb {mb:.0f}\tbijective {c['bijective']}"
-              f"\tflipped {c['flipped_faces']}\tloops_length {c.get('loops_length', float('nan')):.3f}"
-              f"\tarea_rms {d['area_rms']:.3f}\tconformal_mean {d['conformal_mean']:.3f}"
-              f"\tstretch_l2 {d['stretch_l2']:.3f}\tfailure {c.get('failure', '')}")
+              f"\tflipped {c['flipped_faces']}\twithout_chart {c['faces_without_chart']}"
+              f"\tloops_length {f(c.get('loops_length'))}\tarea_rms {f(d['area_rms'])}"
+              f"\tconformal_mean {f(d['conformal_mean'])}\tstretch_l2 {f(d['stretch_l2'])}"
+              f"\tfailure {c.get('failure', '')}")
 
 
 if __name__ == "__main__":
