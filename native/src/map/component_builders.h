@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "manifold_uv/atlas/atlas.h"
+#include "manifold_uv/map/parameterization.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
 #include "manifold_uv/mesh/triangulation.h"
 #include "manifold_uv/topology/hole_capping.h"
@@ -42,6 +43,8 @@ struct ComponentImage {
   int flipped = 0;
   std::string failure;
   std::optional<double> loops_length;
+  std::string construction;
+  int repaired = 0;
 };
 
 double signed_area(const std::array<Eigen::Vector2d, 3>& t);
@@ -51,9 +54,10 @@ void assign_periodic_charts(const Atlas& atlas, bool wrap_t, ComponentImage& b);
 void assign_sphere_charts(const Atlas& atlas, ComponentImage& b);
 
 ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int component,
-                           const Triangulation& triangulation, const LocalSurface& s);
+                           const Triangulation& triangulation, const LocalSurface& s,
+                           const MapOptions& options);
 ComponentImage build_cylinder(const LocalSurface& s, const Atlas& atlas);
 ComponentImage build_torus(const LocalSurface& s, const Atlas& atlas, double diagonal);
-ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas);
+ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas, const MapOptions& options);
 
 }  // namespace manifold_uv::detail

@@ -87,7 +87,10 @@ GrownDisk grow_disk(const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>
   const auto seed_corners = region.halfedges(seed);
   std::vector<int> sources;
   for (int h : seed_corners) sources.push_back(mesh.tail(h));
-  const VertexDistances d = vertex_distances(mesh, positions, sources);
+  // A face target needs only the seed's neighbourhood (a disk of F faces has about F/2
+  // vertices); unsettled vertices stay at infinity and their faces come last, by index.
+  const int settle = options.target_area > 0 || options.target_faces <= 0 ? 0 : 2 * options.target_faces + 64;
+  const VertexDistances d = vertex_distances(mesh, positions, sources, {}, settle);
   auto priority = [&](int f) {
     double p = 0;
     for (int h : region.halfedges(f)) p = std::max(p, d.distance[mesh.tail(h)]);

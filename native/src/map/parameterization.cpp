@@ -20,6 +20,10 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  if (options.relax_resolves < 0 || options.relax_sweeps < 0)
+    throw InputError("relax needs non-negative re-projections and sweeps, got " +
+                     std::to_string(options.relax_resolves) + " and " +
+                     std::to_string(options.relax_sweeps));
   const Topology topo = analyze(mesh, options.cap_holes);
   for (std::size_t c = 0; c < topo.components.size(); ++c)
     if (!topo.components[c].orientable)
@@ -48,11 +52,11 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
 
     ComponentImage b;
     if (cm.manifold == ManifoldKind::plane) {
-      b = build_plane(mesh, topo, static_cast<int>(ci), triangulation, s);
+      b = build_plane(mesh, topo, static_cast<int>(ci), triangulation, s, options);
     } else if (cm.manifold == ManifoldKind::torus) {
       b = build_torus(s, *atlas, diagonal);
     } else if (cm.manifold == ManifoldKind::sphere) {
-      b = build_sphere(s, *atlas);
+      b = build_sphere(s, *atlas, options);
     } else if (cm.manifold == ManifoldKind::cylinder) {
       b = build_cylinder(s, *atlas);
     } else {
@@ -110,6 +114,8 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
     cm.bijective = b.valid;
     cm.failure = b.failure;
     cm.loops_length = b.loops_length;
+    cm.construction = b.construction;
+    cm.repaired_faces = b.repaired;
 
     if (!cm.triangles.empty()) {
       std::vector<std::array<Eigen::Vector3d, 3>> mesh_tris, image_tris;

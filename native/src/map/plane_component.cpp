@@ -1,17 +1,33 @@
 #include "component_builders.h"
 #include "manifold_uv/map/disk_mesh.h"
 #include "manifold_uv/map/plane_builder.h"
+#include "manifold_uv/map/repair.h"
+#include "manifold_uv/map/stretch_relax.h"
 #include "manifold_uv/map/validity.h"
 
 namespace manifold_uv::detail {
 
-// The disk onto the unit square (§5.4.1), checked on the split disk; the outputs stay on the
-// input triangles, whose corners are input vertices.
+// The disk onto the unit square (§5.4.1), checked on the split disk, repaired where the check
+// fails, then relaxed; the outputs stay on the input triangles, whose corners are input
+// vertices.
 ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int component,
-                           const Triangulation& triangulation, const LocalSurface& s) {
+                           const Triangulation& triangulation, const LocalSurface& s,
+                           const MapOptions& options) {
   ComponentImage b;
-  const PlaneMap plane = build_plane_map(make_disk(mesh, topo, component, triangulation));
-  const PlanarValidity validity = check_unit_square_map(plane.disk, plane.uv);
+  PlaneMap plane = build_plane_map(make_disk(mesh, topo, component, triangulation));
+  PlanarValidity validity = check_unit_square_map(plane.disk, plane.uv);
+  if (!validity.bijective && validity.flipped_faces > 0) {
+    // The square's loop runs counter-clockwise, so a valid map is positive.
+    b.repaired = validity.flipped_faces;
+    repair_planar_map(plane.disk.triangles, plane.disk.positions, 1.0, plane.uv);
+    validity = check_unit_square_map(plane.disk, plane.uv);
+  }
+  if (validity.bijective && (options.relax_resolves > 0 || options.relax_sweeps > 0)) {
+    Eigen::MatrixX2d uv = plane.uv;
+    stretch_relax(plane.disk, plane.weights, {options.relax_resolves, options.relax_sweeps}, uv);
+    // Valid by construction; the check has the last word.
+    if (check_unit_square_map(plane.disk, uv).bijective) plane.uv = std::move(uv);
+  }
   std::vector<int> disk_of_input(mesh.vertex_count(), -1);
   for (int d = 0; d < plane.disk.vertex_count(); ++d)
     if (plane.disk.vertex_input[d] >= 0) disk_of_input[plane.disk.vertex_input[d]] = d;
@@ -30,7 +46,8 @@ ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int co
   b.valid = validity.bijective;
   if (!b.valid)
     b.failure = std::to_string(validity.flipped_faces) + " faces flipped in the square, area error " +
-                std::to_string(validity.area_error);
+                std::to_string(validity.area_error) +
+                (b.repaired > 0 ? " (after the repair)" : "");
   return b;
 }
 

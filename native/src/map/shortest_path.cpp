@@ -26,7 +26,7 @@ void check_vertex(const HalfedgeMesh& mesh, const std::vector<char>& blocked, in
 VertexDistances vertex_distances(const HalfedgeMesh& mesh,
                                  const std::vector<Eigen::Vector3d>& positions,
                                  const std::vector<int>& sources,
-                                 const std::vector<char>& blocked) {
+                                 const std::vector<char>& blocked, int max_settled) {
   const int nv = mesh.vertex_count();
   if (static_cast<int>(positions.size()) != nv)
     throw InputError("the path search has " + std::to_string(positions.size()) +
@@ -43,11 +43,13 @@ VertexDistances vertex_distances(const HalfedgeMesh& mesh,
   for (int s : sources)
     if (out.distance[s] > 0) out.distance[s] = 0, heap.push({0.0, s});
   std::vector<char> done(nv, 0);
-  while (!heap.empty()) {
+  int settled = 0;
+  while (!heap.empty() && (max_settled <= 0 || settled < max_settled)) {
     const auto [d, v] = heap.top();
     heap.pop();
     if (done[v]) continue;
     done[v] = 1;
+    ++settled;
     const int first = mesh.vertex_halfedge(v);
     if (first < 0) continue;
     // Round v: rotate() visits every outgoing halfedge, the boundary one included.

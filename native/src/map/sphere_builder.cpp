@@ -5,25 +5,94 @@
 
 #include "component_builders.h"
 #include "manifold_uv/map/convex_sphere_map.h"
+#include "manifold_uv/map/paper_sphere_map.h"
+#include "manifold_uv/map/repair.h"
+#include "manifold_uv/map/sphere_relax.h"
 #include "manifold_uv/map/symmetric_weights.h"
 
 namespace manifold_uv::detail {
+namespace {
 
-// The sphere with a guarantee: Tutte, Maxwell-Cremona, central projection.
-ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas) {
+int folded_faces(const std::vector<std::array<int, 3>>& triangles,
+                 const std::vector<Eigen::Vector3d>& p) {
+  int n = 0;
+  // Orientation in difference form, exact enough for tiny triangles.
+  for (const auto& t : triangles) n += !(sphere_orientation(p[t[0]], p[t[1]], p[t[2]]) > 0);
+  return n;
+}
+
+double solid_angle_sum(const std::vector<std::array<int, 3>>& triangles,
+                       const std::vector<Eigen::Vector3d>& p) {
+  double solid = 0;
+  for (const auto& t : triangles) {
+    const Eigen::Vector3d &a = p[t[0]], &b = p[t[1]], &c = p[t[2]];
+    solid += 2 * std::atan2(a.dot(b.cross(c)), 1 + a.dot(b) + b.dot(c) + c.dot(a));
+  }
+  return solid;
+}
+
+}  // namespace
+
+// The paper's construction where it verifies, else (or by choice) the one with a guarantee:
+// Tutte, Maxwell-Cremona, central projection; then relaxed on the sphere.
+ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas, const MapOptions& options) {
   ComponentImage b;
   const HalfedgeMesh he = oriented_halfedges(s.mesh);
-  const SphereMapResult map = convex_sphere_map(he, symmetric_mean_value_weights(he, s.mesh.positions));
-  b.vertex = map.position;
-  double solid = 0;
-  for (int f = 0; f < s.mesh.face_count(); ++f) {
-    std::array<Eigen::Vector3d, 3> p;
-    for (int k = 0; k < 3; ++k) p[k] = map.position[s.mesh.corner_vertex[3 * f + k]];
-    b.corners.push_back(p);
-    // Orientation in difference form, exact enough for tiny triangles.
-    if (!(p[0].dot((p[1] - p[0]).cross(p[2] - p[0])) > 0)) ++b.flipped;
-    solid += 2 * std::atan2(p[0].dot(p[1].cross(p[2])), 1 + p[0].dot(p[1]) + p[1].dot(p[2]) + p[2].dot(p[0]));
+  std::vector<std::array<int, 3>> triangles(s.mesh.face_count());
+  for (int f = 0; f < s.mesh.face_count(); ++f)
+    for (int k = 0; k < 3; ++k) triangles[f][k] = s.mesh.corner_vertex[3 * f + k];
+  const std::vector<double> weights = symmetric_mean_value_weights(he, s.mesh.positions);
+  // Faces no chart holds (only on coarse meshes): fewer is better, the rotation search below
+  // is costly.
+  auto without_chart_of = [&](const std::vector<Eigen::Vector3d>& p) {
+    ComponentImage x;
+    for (const auto& t : triangles) x.corners.push_back({p[t[0]], p[t[1]], p[t[2]]});
+    assign_sphere_charts(atlas, x);
+    return std::count(x.triangle_chart.begin(), x.triangle_chart.end(), -1);
+  };
+  std::string paper_failure;
+  if (options.sphere != SphereConstruction::convex) {
+    PaperSphereMap paper = paper_sphere_map(triangles, s.mesh.positions);
+    if (paper.valid || options.sphere == SphereConstruction::paper) {
+      b.vertex = std::move(paper.position);
+      b.construction = "paper";
+      b.repaired = paper.folded_before_repair;
+    }
+    if (!paper.valid) paper_failure = paper.failure;
   }
+  const bool paper_holds_all = !b.vertex.empty() && without_chart_of(b.vertex) == 0;
+  if (options.sphere != SphereConstruction::paper && !paper_holds_all) {
+    std::vector<Eigen::Vector3d> convex = convex_sphere_map(he, weights).position;
+    int repaired = folded_faces(triangles, convex);
+    if (repaired > 0) repair_sphere_map(triangles, s.mesh.positions, convex);
+    // Automatic: the paper's map where every face has a chart or it leaves fewer without one
+    // than the convex map (before the rotation search below, which favours neither).
+    if (b.vertex.empty() || without_chart_of(convex) <= without_chart_of(b.vertex)) {
+      b.vertex = std::move(convex);
+      b.construction = "convex";
+      b.repaired = repaired;
+    }
+  }
+  if (b.vertex.empty()) {
+    b.failure = "the paper's sphere construction failed: " + paper_failure;
+    return b;
+  }
+  // Relax only a valid map whose faces all have a chart (a coarse mesh's large faces are
+  // better left where the rotation search can fit them): its kernel-bounded steps keep it
+  // valid, and the result is kept only if every face still has a chart.
+  if (options.relax_sweeps > 0 && folded_faces(triangles, b.vertex) == 0 &&
+      without_chart_of(b.vertex) == 0) {
+    std::vector<Eigen::Vector3d> relaxed = b.vertex;
+    for (int k = 0; k < options.relax_sweeps; ++k)
+      relax_sphere(he, sphere_stretch_weights(he, s.mesh.positions, weights, relaxed), 1, relaxed);
+    if (folded_faces(triangles, relaxed) == 0 &&
+        std::abs(solid_angle_sum(triangles, relaxed) - 4 * M_PI) < 1e-9 &&
+        without_chart_of(relaxed) == 0)
+      b.vertex = std::move(relaxed);
+  }
+  b.flipped = folded_faces(triangles, b.vertex);
+  const double solid = solid_angle_sum(triangles, b.vertex);
+  for (const auto& t : triangles) b.corners.push_back({b.vertex[t[0]], b.vertex[t[1]], b.vertex[t[2]]});
   assign_sphere_charts(atlas, b);
   // On a coarse mesh a triangle's corners can be too far apart for any one chart; a rotation
   // of the sphere keeps the map valid, so try a fixed sequence of them and keep the best.
@@ -47,7 +116,8 @@ ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas) {
   b.valid = b.flipped == 0 && std::abs(solid - 4 * M_PI) < 1e-9;
   if (!b.valid)
     b.failure = std::to_string(b.flipped) + " faces fold on the sphere (solid angles sum to " +
-                std::to_string(solid / M_PI) + "π); the convex map lost precision (long limbs?)";
+                std::to_string(solid / M_PI) + "π) after the repair, in the " + b.construction +
+                " construction" + (paper_failure.empty() ? "" : " (the paper's: " + paper_failure + ")");
   return b;
 }
 

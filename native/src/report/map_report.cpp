@@ -34,6 +34,8 @@ nlohmann::ordered_json to_json(const ComponentMap& c) {
   j["faces_without_chart"] = c.faces_without_chart;
   j["distortion"] = to_json(c.distortion);
   if (c.loops_length) j["loops_length"] = *c.loops_length;
+  if (!c.construction.empty()) j["construction"] = c.construction;
+  if (c.repaired_faces > 0) j["repaired_faces"] = c.repaired_faces;
   if (!c.bijective) j["failure"] = c.failure;
   j["seconds"] = c.seconds;
   return j;

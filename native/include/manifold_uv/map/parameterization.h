@@ -17,9 +17,21 @@
 
 namespace manifold_uv {
 
+/// Which sphere map to build (§5.4.4): the paper's disk-of-1/6-area construction, the convex
+/// construction with a guarantee (convex_sphere_map.h), or the paper's where it verifies and
+/// the convex one where it folds.
+enum class SphereConstruction { automatic, paper, convex };
+
 struct MapOptions {
   CapHoles cap_holes = CapHoles::automatic;
   PackOptions pack;
+  /// Relax after the initial map (§5.4), kept only where it lowers the L2 stretch and never
+  /// breaking validity. Plane: re-projections of the whole square with Yoshizawa's stretch
+  /// weights (one sparse solve each), then kernel-bounded sweeps toward the stretch-weighted
+  /// centroid (stretch_relax.h). Sphere: kernel-bounded sweeps on the sphere
+  /// (sphere_relax.h). The defaults cost about one more solve; 0 and 0 keep the initial map.
+  int relax_resolves = 1, relax_sweeps = 5;
+  SphereConstruction sphere = SphereConstruction::automatic;
 };
 
 /// The inverse map of one component (§5.3, "inverting these functions"): canonical points
@@ -45,6 +57,10 @@ struct ComponentMap {
   int faces_without_chart = 0;
   /// Why the map is not bijective (empty when it is).
   std::string failure;
+  /// Sphere components: "paper" or "convex", the construction that made the map.
+  std::string construction;
+  /// Faces the builder's first map had flipped, which the repair then re-projected.
+  int repaired_faces = 0;
   Distortion distortion;
   /// Total length of the cutting loops (torus), relative to the bounding diagonal.
   std::optional<double> loops_length;

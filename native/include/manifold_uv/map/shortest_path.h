@@ -18,11 +18,14 @@ struct VertexDistances {
 
 /// Distances from every source vertex. positions  #V by 3 (one per mesh vertex); blocked: #V
 /// flags (empty for none), a blocked vertex is never entered, and a blocked source is an
-/// InputError, as are indices out of range or sizes that do not match. Cost O(#H log #V).
+/// InputError, as are indices out of range or sizes that do not match. max_settled > 0 stops
+/// the search once that many vertices are settled (the nearest ones; the rest stay at
+/// infinity), for searches that only need a neighbourhood. Cost O(#H log #V), or
+/// O(k log k) for a neighbourhood of k vertices.
 VertexDistances vertex_distances(const HalfedgeMesh& mesh,
                                  const std::vector<Eigen::Vector3d>& positions,
                                  const std::vector<int>& sources,
-                                 const std::vector<char>& blocked = {});
+                                 const std::vector<char>& blocked = {}, int max_settled = 0);
 
 /// The vertices of a shortest path from `from` to `to` (both included, from first) avoiding
 /// the blocked vertices; empty when every path is blocked. Throws InputError as
