@@ -201,16 +201,38 @@ PaperSphereMap paper_sphere_map(const std::vector<std::array<int, 3>>& triangles
       rest_vertices.push_back(d);
   std::array<double, 4> side{0.25, 0.25, 0.25, 0.25};  // bottom, right, top, left margins
   auto quads_for = [&] { return layout(side[3], side[1], side[0], side[2]); };
-  for (int it = 0; it < 16; ++it) {
+  auto shares = [&] {
     const auto quads = quads_for();
     std::array<double, 5> area{};
     for (int d : rest_vertices)
       area[locate(quads, rest_uv.row(d).transpose())] += vertex_area[rest_disk.vertex_input[d]];
-    for (int k = 0; k < 4; ++k) {
-      const double ratio = std::clamp(total / 6 / std::max(area[k + 1], 1e-300), 0.25, 4.0);
-      side[k] = std::clamp(side[k] * std::pow(ratio, 0.6), 0.02, 0.47);
-    }
+    return area;
+  };
+  // One margin for all four sides first: the inner rectangle's share falls as it grows.
+  double lo = 0.02, hi = 0.48;
+  for (int it = 0; it < 24; ++it) {
+    side.fill(0.5 * (lo + hi));
+    (shares()[0] > total / 6 ? lo : hi) = side[0];
   }
+  // Then each side on its own, in small steps (the sides pull on each other's shares), keeping
+  // the most even layout met.
+  auto unevenness = [&](const std::array<double, 5>& area) {
+    double worst = 0;
+    for (double a : area) worst = std::max(worst, std::abs(a / total - 1.0 / 6));
+    return worst;
+  };
+  std::array<double, 4> best = side;
+  double best_unevenness = unevenness(shares());
+  for (int it = 0; it < 12; ++it) {
+    const auto area = shares();
+    for (int k = 0; k < 4; ++k) {
+      const double ratio = std::clamp(total / 6 / std::max(area[k + 1], 1e-300), 0.5, 2.0);
+      side[k] = std::clamp(side[k] * std::pow(ratio, 0.25), 0.02, 0.47);
+    }
+    const double u = unevenness(shares());
+    if (u < best_unevenness) best_unevenness = u, best = side;
+  }
+  side = best;
 
   const auto quads = quads_for();
   out.position.assign(nv, Vec3::Zero());

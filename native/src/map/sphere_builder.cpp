@@ -42,33 +42,35 @@ ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas, const Map
   for (int f = 0; f < s.mesh.face_count(); ++f)
     for (int k = 0; k < 3; ++k) triangles[f][k] = s.mesh.corner_vertex[3 * f + k];
   const std::vector<double> weights = symmetric_mean_value_weights(he, s.mesh.positions);
-  // Faces no chart holds (only on coarse meshes): fewer is better, the rotation search below
-  // is costly.
-  auto without_chart_of = [&](const std::vector<Eigen::Vector3d>& p) {
+  // A candidate map with its charts; faces no chart holds (only on coarse meshes) count
+  // against it, and the rotation search below is costly.
+  auto charted = [&](std::vector<Eigen::Vector3d> p) {
     ComponentImage x;
-    for (const auto& t : triangles) x.corners.push_back({p[t[0]], p[t[1]], p[t[2]]});
+    x.vertex = std::move(p);
+    for (const auto& t : triangles) x.corners.push_back({x.vertex[t[0]], x.vertex[t[1]], x.vertex[t[2]]});
     assign_sphere_charts(atlas, x);
-    return std::count(x.triangle_chart.begin(), x.triangle_chart.end(), -1);
+    return x;
   };
+  auto without_chart = [](const ComponentImage& x) { return std::count(x.triangle_chart.begin(), x.triangle_chart.end(), -1); };
   std::string paper_failure;
   if (options.sphere != SphereConstruction::convex) {
     PaperSphereMap paper = paper_sphere_map(triangles, s.mesh.positions);
-    if (paper.valid || options.sphere == SphereConstruction::paper) {
-      b.vertex = std::move(paper.position);
+    if ((paper.valid || options.sphere == SphereConstruction::paper) && !paper.position.empty()) {
+      b = charted(std::move(paper.position));
       b.construction = "paper";
       b.repaired = paper.folded_before_repair;
     }
     if (!paper.valid) paper_failure = paper.failure;
   }
-  const bool paper_holds_all = !b.vertex.empty() && without_chart_of(b.vertex) == 0;
-  if (options.sphere != SphereConstruction::paper && !paper_holds_all) {
+  if (options.sphere != SphereConstruction::paper && (b.vertex.empty() || without_chart(b) > 0)) {
     std::vector<Eigen::Vector3d> convex = convex_sphere_map(he, weights).position;
-    int repaired = folded_faces(triangles, convex);
+    const int repaired = folded_faces(triangles, convex);
     if (repaired > 0) repair_sphere_map(triangles, s.mesh.positions, convex);
+    ComponentImage c = charted(std::move(convex));
     // Automatic: the paper's map where every face has a chart or it leaves fewer without one
     // than the convex map (before the rotation search below, which favours neither).
-    if (b.vertex.empty() || without_chart_of(convex) <= without_chart_of(b.vertex)) {
-      b.vertex = std::move(convex);
+    if (b.vertex.empty() || without_chart(c) <= without_chart(b)) {
+      b = std::move(c);
       b.construction = "convex";
       b.repaired = repaired;
     }
@@ -80,23 +82,26 @@ ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas, const Map
   // Relax only a valid map whose faces all have a chart (a coarse mesh's large faces are
   // better left where the rotation search can fit them): its kernel-bounded steps keep it
   // valid, and the result is kept only if every face still has a chart.
-  if (options.relax_sweeps > 0 && folded_faces(triangles, b.vertex) == 0 &&
-      without_chart_of(b.vertex) == 0) {
+  if (options.relax_sweeps > 0 && folded_faces(triangles, b.vertex) == 0 && without_chart(b) == 0) {
     std::vector<Eigen::Vector3d> relaxed = b.vertex;
-    for (int k = 0; k < options.relax_sweeps; ++k)
-      relax_sphere(he, sphere_stretch_weights(he, s.mesh.positions, weights, relaxed), 1, relaxed);
+    // The stretch weights of the first map serve every sweep: recomputing them per sweep
+    // costs a distortion pass each and changed the outcome little.
+    const std::vector<double> w = sphere_stretch_weights(he, s.mesh.positions, weights, relaxed);
+    relax_sphere(he, w, options.relax_sweeps, relaxed);
     if (folded_faces(triangles, relaxed) == 0 &&
-        std::abs(solid_angle_sum(triangles, relaxed) - 4 * M_PI) < 1e-9 &&
-        without_chart_of(relaxed) == 0)
-      b.vertex = std::move(relaxed);
+        std::abs(solid_angle_sum(triangles, relaxed) - 4 * M_PI) < 1e-9) {
+      ComponentImage r = charted(std::move(relaxed));
+      if (without_chart(r) == 0) {
+        r.construction = b.construction;
+        r.repaired = b.repaired;
+        b = std::move(r);
+      }
+    }
   }
   b.flipped = folded_faces(triangles, b.vertex);
   const double solid = solid_angle_sum(triangles, b.vertex);
-  for (const auto& t : triangles) b.corners.push_back({b.vertex[t[0]], b.vertex[t[1]], b.vertex[t[2]]});
-  assign_sphere_charts(atlas, b);
   // On a coarse mesh a triangle's corners can be too far apart for any one chart; a rotation
   // of the sphere keeps the map valid, so try a fixed sequence of them and keep the best.
-  auto without_chart = [](const ComponentImage& x) { return std::count(x.triangle_chart.begin(), x.triangle_chart.end(), -1); };
   if (without_chart(b) > 0 && b.corners.size() <= 20000) {
     std::mt19937_64 rng(20030512);
     std::normal_distribution<double> normal;
