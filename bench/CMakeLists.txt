@@ -3,7 +3,7 @@ file(GLOB MANIFOLD_UV_BENCH_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR
 foreach(source ${MANIFOLD_UV_BENCH_SOURCES})
   get_filename_component(name ${source} NAME_WE)
   add_executable(${name} ${source})
-  target_link_libraries(${name} PRIVATE manifold_uv)
+  target_link_libraries(${name} PRIVATE manifold_uv suitesparse)
 endforeach()
 
 # CGAL's Floater (mean-value) parameterizer, the reference of bench/compare_map.py; built only

@@ -15,9 +15,35 @@
 #include "manifold_uv/map/floater_weights.h"
 #include "manifold_uv/map/plane_builder.h"
 #include "manifold_uv/map/project.h"
+#include "manifold_uv/map/stretch_relax.h"
+#include <Eigen/CholmodSupport>
+#include <Eigen/IterativeLinearSolvers>
 #include "manifold_uv/map/validity.h"
 
 using namespace manifold_uv;
+
+// BiCGSTAB's preconditioner: a CHOLMOD factor of the symmetric part (A + Aᵀ)/2 of Floater's
+// matrix (the speed experiment of issue 4, item 7).
+class SymmetricPartPreconditioner {
+ public:
+  SymmetricPartPreconditioner() = default;
+  template <typename M>
+  SymmetricPartPreconditioner& analyzePattern(const M&) { return *this; }
+  template <typename M>
+  SymmetricPartPreconditioner& factorize(const M& a) { return compute(a); }
+  template <typename M>
+  SymmetricPartPreconditioner& compute(const M& a) {
+    const Eigen::SparseMatrix<double> s = 0.5 * (Eigen::SparseMatrix<double>(a) + Eigen::SparseMatrix<double>(a.transpose()));
+    llt_.compute(s);
+    return *this;
+  }
+  template <typename R>
+  Eigen::VectorXd solve(const R& b) const { return llt_.solve(b); }
+  Eigen::ComputationInfo info() const { return llt_.info(); }
+
+ private:
+  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt_;
+};
 
 static double cpu_seconds() {
   rusage usage{};
@@ -142,6 +168,60 @@ int main(int argc, char** argv) {
   std::printf(
       "relax, 5 sweeps               %.3f s (CPU %.3f s) (%d moves, %d shortened, %d refused)\n",
       t0.wall_seconds(), t0.cpu_seconds_(), relaxed.moves, relaxed.shortened, relaxed.refused);
+
+  // The relax parameterize() runs after the plane map (MapOptions defaults: one re-projection
+  // with Yoshizawa's stretch weights, five kernel-bounded sweeps).
+  t0 = Stopwatch();
+  Eigen::MatrixX2d relaxed_uv = project(map.disk, map.weights, boundary_uv);
+  const StretchRelaxStats sr = stretch_relax(map.disk, map.weights, {1, 5}, relaxed_uv);
+  const Distortion dr = plane_distortion(map.disk, relaxed_uv);
+  std::printf(
+      "stretch relax (1 re-projection, 5 sweeps) %.3f s (CPU %.3f s): stretch L2 %.4f -> %.4f, "
+      "area_rms %.4f -> %.4f, conformal mean %.4f -> %.4f, bijective %d\n",
+      t0.wall_seconds(), t0.cpu_seconds_(), sr.stretch_before, sr.stretch_after, d.area_rms,
+      dr.area_rms, d.conformal_mean, dr.conformal_mean,
+      check_unit_square_map(map.disk, relaxed_uv).bijective);
+
+  // Speed experiment: BiCGSTAB preconditioned by a CHOLMOD factor of the symmetric part,
+  // from a zero and from a near guess (the map before a re-projection round).
+  {
+    std::vector<int> row(map.disk.vertex_count(), -1);
+    int n = 0;
+    for (int v = 0; v < map.disk.vertex_count(); ++v)
+      if (map.weights.row_size(v) > 0) row[v] = n++;
+    std::vector<Eigen::Triplet<double>> entries;
+    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
+    for (int v = 0; v < map.disk.vertex_count(); ++v) {
+      if (row[v] < 0) continue;
+      entries.emplace_back(row[v], row[v], 1.0);
+      for (int k = map.weights.start[v]; k < map.weights.start[v + 1]; ++k) {
+        const int j = map.weights.neighbour[k];
+        if (row[j] >= 0) entries.emplace_back(row[v], row[j], -map.weights.weight[k]);
+        else rhs.row(row[v]) += map.weights.weight[k] * boundary_uv.row(std::find(map.disk.boundary.begin(), map.disk.boundary.end(), j) - map.disk.boundary.begin());
+      }
+    }
+    Eigen::SparseMatrix<double> a(n, n);
+    a.setFromTriplets(entries.begin(), entries.end());
+    Eigen::MatrixX2d reference(n, 2);
+    for (int v = 0; v < map.disk.vertex_count(); ++v)
+      if (row[v] >= 0) reference.row(row[v]) = map.uv.row(v);
+    t0 = Stopwatch();
+    Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, SymmetricPartPreconditioner> it;
+    it.setTolerance(1e-12);
+    it.compute(a);
+    const double t_factor = t0.cpu_seconds_();
+    Eigen::MatrixX2d x(n, 2);
+    int iterations = 0;
+    for (int c = 0; c < 2; ++c) {
+      x.col(c) = it.solve(rhs.col(c));
+      iterations += static_cast<int>(it.iterations());
+    }
+    std::printf(
+        "BiCGSTAB + CHOLMOD(sym. part)   %.3f s (CPU %.3f s, factor %.3f s), %d iterations for "
+        "both columns, largest difference to UMFPACK's %.2e\n",
+        t0.wall_seconds(), t0.cpu_seconds_(), t_factor, iterations,
+        (x - reference).cwiseAbs().maxCoeff());
+  }
   std::printf("peak resident memory          %.0f MiB\n", peak_mib());
   return validity.bijective ? 0 : 1;
 }

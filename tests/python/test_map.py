@@ -43,6 +43,26 @@ def test_cgal_mesh_maps_bijectively(name):
     assert uv.min() >= 0 and uv.max() <= 1
 
 
+@pytest.mark.parametrize("name, construction", [
+    ("bear.off", "paper"), ("fandisk.off", "paper"), ("blobby.off", "paper"),
+    # Twelve faces: too few for a cap of 1/6 of the area, so the convex construction.
+    ("cube.off", "convex"),
+])
+def test_sphere_report_names_its_construction(name, construction, cli):
+    V, F = load(name)
+    c = core.parameterize(V, F).components[0].to_dict()
+    assert c["manifold"] == "sphere" and c["bijective"] and c["flipped_faces"] == 0
+    assert c["construction"] == construction
+    p = subprocess.run([cli, "map", cgal_data.mesh_path(name), "--json"], capture_output=True, text=True)
+    assert p.returncode == 0, p.stderr
+    assert json.loads(p.stdout)["components"][0]["construction"] == construction
+
+
+def test_only_sphere_components_name_a_construction():
+    for V, F in (meshgen.quad_grid(24, 12, wrap_u=True, wrap_v=True), meshgen.quad_grid(6, 6)):
+        assert "construction" not in core.parameterize(V, F).components[0].to_dict()
+
+
 def test_arrays_and_inverse_map_on_a_torus():
     V, F = meshgen.quad_grid(24, 12, wrap_u=True, wrap_v=True)
     r = core.parameterize(V, F)
