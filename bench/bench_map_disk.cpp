@@ -33,7 +33,21 @@ class SymmetricPartPreconditioner {
   SymmetricPartPreconditioner& factorize(const M& a) { return compute(a); }
   template <typename M>
   SymmetricPartPreconditioner& compute(const M& a) {
-    const Eigen::SparseMatrix<double> s = 0.5 * (Eigen::SparseMatrix<double>(a) + Eigen::SparseMatrix<double>(a.transpose()));
+    // The symmetric part itself is indefinite (CHOLMOD says so on the 400k disk); take its
+    // off-diagonal entries and a diagonal that makes every row weakly dominant, plus the
+    // row's weight on fixed vertices: a symmetric M-matrix, positive definite.
+    const Eigen::SparseMatrix<double> full(a);
+    Eigen::SparseMatrix<double> off = 0.5 * (full + Eigen::SparseMatrix<double>(full.transpose()));
+    off.prune([](int r, int c, double) { return r != c; });
+    Eigen::VectorXd fixed_part = Eigen::VectorXd::Zero(full.rows());
+    for (int k = 0; k < full.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(full, k); it; ++it)
+        fixed_part[it.row()] += it.value();  // row sum of A: the weight on fixed vertices
+    Eigen::VectorXd diag = fixed_part;
+    for (int k = 0; k < off.outerSize(); ++k)
+      for (Eigen::SparseMatrix<double>::InnerIterator it(off, k); it; ++it) diag[it.row()] -= it.value();
+    Eigen::SparseMatrix<double> s = off;
+    for (int i = 0; i < s.rows(); ++i) s.coeffRef(i, i) = diag[i] + (i == 0 ? 0.0 : 0.0);
     llt_.compute(s);
     return *this;
   }

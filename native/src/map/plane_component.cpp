@@ -22,9 +22,11 @@ ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int co
     repair_planar_map(plane.disk.triangles, plane.disk.positions, 1.0, plane.uv);
     validity = check_unit_square_map(plane.disk, plane.uv);
   }
-  if (validity.bijective && (options.relax_resolves > 0 || options.relax_sweeps > 0)) {
+  const int resolves =
+      plane.disk.triangle_count() <= options.relax_max_triangles ? options.relax_resolves : 0;
+  if (validity.bijective && (resolves > 0 || options.relax_sweeps > 0)) {
     Eigen::MatrixX2d uv = plane.uv;
-    stretch_relax(plane.disk, plane.weights, {options.relax_resolves, options.relax_sweeps}, uv);
+    stretch_relax(plane.disk, plane.weights, {resolves, options.relax_sweeps}, uv);
     // Valid by construction; the check has the last word.
     if (check_unit_square_map(plane.disk, uv).bijective) plane.uv = std::move(uv);
   }

@@ -9,7 +9,8 @@
 /// bilinearly onto its cube face, and cube points go to the sphere by central projection.
 /// Inside the cap Floater's theorem holds in the Gnomonic plane; triangles straddling the
 /// quadrilaterals' seams can still fold, so the result is checked (every face det > 0, solid
-/// angles 4π), folds are repaired (repair.h), and the seams are re-projected.
+/// angles 4π), folds are repaired (repair.h), and the seams are re-projected: a disk round
+/// each cube corner and edge midpoint, solved again in its Gnomonic plane and kept where valid.
 #include <Eigen/Core>
 #include <array>
 #include <string>

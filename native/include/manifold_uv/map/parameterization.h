@@ -31,6 +31,10 @@ struct MapOptions {
   /// centroid (stretch_relax.h). Sphere: kernel-bounded sweeps on the sphere
   /// (sphere_relax.h). The defaults cost about one more solve; 0 and 0 keep the initial map.
   int relax_resolves = 1, relax_sweeps = 5;
+  /// Plane components above this many triangles skip the relax's re-projections (each costs
+  /// as much as the map's own solve: 1.6 s CPU on the 400k-triangle disk of
+  /// bench/bench_map_disk.cpp, where it lowered the L2 stretch only from 1.282 to 1.280).
+  int relax_max_triangles = 200000;
   SphereConstruction sphere = SphereConstruction::automatic;
 };
 
