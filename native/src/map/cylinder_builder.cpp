@@ -4,6 +4,7 @@
 #include "manifold_uv/map/disk_mesh.h"
 #include "manifold_uv/map/edge_split.h"
 #include "manifold_uv/map/periodic_strip_map.h"
+#include "manifold_uv/map/repair.h"
 #include "manifold_uv/map/symmetric_weights.h"
 
 namespace manifold_uv::detail {
@@ -44,6 +45,13 @@ ComponentImage build_cylinder(const LocalSurface& s, const Atlas& atlas) {
     for (int h = 0; h < he.halfedge_count(); ++h)
       map.shift[h].x() = -map.shift[h].x() + cell[he.head(h)] - cell[he.tail(h)];
     area = -area;
+  }
+  // Valid by Tutte's theorem in the strip; should doubles fold a face, repair it first.
+  for (int f = 0; f < he.face_count(); ++f) b.repaired += !(signed_area(cover_triangle(he, map, f)) > 0);
+  if (b.repaired > 0) {
+    repair_periodic_map(he, solve_mesh.positions, map, false);
+    area = 0;
+    for (int f = 0; f < he.face_count(); ++f) area += signed_area(cover_triangle(he, map, f));
   }
   for (int f = 0; f < he.face_count(); ++f)
     if (!(signed_area(cover_triangle(he, map, f)) > 0)) ++b.flipped;

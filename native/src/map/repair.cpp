@@ -202,4 +202,83 @@ RepairStats repair_sphere_map(const std::vector<std::array<int, 3>>& triangles,
   });
 }
 
+RepairStats repair_periodic_map(const HalfedgeMesh& mesh,
+                                const std::vector<Eigen::Vector3d>& positions, PeriodicMap& map,
+                                bool wrap_t, int max_faces) {
+  const int nv = mesh.vertex_count(), nf = mesh.face_count();
+  if (static_cast<int>(positions.size()) != nv || static_cast<int>(map.position.size()) != nv ||
+      static_cast<int>(map.shift.size()) != mesh.halfedge_count())
+    throw InputError("repair_periodic_map needs positions and map positions per vertex (" +
+                     std::to_string(nv) + ") and a shift per halfedge (" +
+                     std::to_string(mesh.halfedge_count()) + ")");
+  std::vector<std::array<int, 3>> triangles(nf);
+  for (int f = 0; f < nf; ++f) {
+    const int h = mesh.face_halfedge(f);
+    triangles[f] = {mesh.tail(h), mesh.head(h), mesh.head(mesh.next(h))};
+  }
+  auto wrong = [&](int f) {
+    const auto c = cover_triangle(mesh, map, f);
+    return !(signed_area2(c[0], c[1], c[2]) > 0);
+  };
+  auto edge = [&](int h) {  // the image of h in the cover
+    return Eigen::Vector2d(map.position[mesh.head(h)] + map.shift[h].cast<double>() -
+                           map.position[mesh.tail(h)]);
+  };
+  Eigen::MatrixX2d uv = Eigen::MatrixX2d::Zero(nv, 2);
+  std::vector<char> known(nv, 0);
+  auto reproject = [&](const std::vector<int>& region) {
+    // Unwrap: the region is a disk, so walking its faces' edges from one corner lifts every
+    // vertex to one copy, whatever the order.
+    std::vector<char> in(nf, 0);
+    for (int f : region) in[f] = 1;
+    std::vector<int> vertices;
+    const int s0 = triangles[region[0]][0];
+    uv.row(s0) = map.position[s0].transpose();
+    known[s0] = 1;
+    vertices.push_back(s0);
+    for (bool grew = true; grew;) {
+      grew = false;
+      for (int f : region)
+        for (int h = mesh.face_halfedge(f), k = 0; k < 3; h = mesh.next(h), ++k) {
+          const int a = mesh.tail(h), b = mesh.head(h);
+          if (known[a] && !known[b]) {
+            uv.row(b) = uv.row(a) + edge(h).transpose();
+            known[b] = 1, vertices.push_back(b), grew = true;
+          } else if (known[b] && !known[a]) {
+            uv.row(a) = uv.row(b) - edge(h).transpose();
+            known[a] = 1, vertices.push_back(a), grew = true;
+          }
+        }
+    }
+    const Eigen::MatrixX2d before = uv;
+    const RegionProjection r = reproject_region(triangles, positions, region, 1.0, uv);
+    if (r.accepted) {
+      // Moved vertices (the region's interior) wrap back into [0,1) (the cylinder's t is not
+      // periodic and stays); their edges' translations follow from the unwrapped copy.
+      std::vector<int> moved;
+      for (int v : vertices)
+        if (uv.row(v) != before.row(v)) moved.push_back(v);
+      for (int v : moved) {
+        Eigen::Vector2d p = uv.row(v).transpose();
+        p.x() -= std::floor(p.x());
+        if (wrap_t) p.y() -= std::floor(p.y());
+        map.position[v] = p;
+      }
+      for (int v : moved)
+        for (int h = mesh.vertex_halfedge(v);;) {
+          for (int g : {h, mesh.twin(h)}) {
+            const Eigen::Vector2d want = uv.row(mesh.head(g)) - uv.row(mesh.tail(g));
+            const Eigen::Vector2d have = map.position[mesh.head(g)] - map.position[mesh.tail(g)];
+            map.shift[g] = (want - have).array().round().cast<int>().matrix();
+          }
+          h = mesh.rotate(h);
+          if (h == mesh.vertex_halfedge(v)) break;
+        }
+    }
+    for (int v : vertices) known[v] = 0;
+    return r;
+  };
+  return repair(triangles, positions, max_faces, wrong, reproject);
+}
+
 }  // namespace manifold_uv

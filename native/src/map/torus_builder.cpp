@@ -3,6 +3,7 @@
 
 #include "component_builders.h"
 #include "manifold_uv/map/periodic_harmonic_map.h"
+#include "manifold_uv/map/repair.h"
 #include "manifold_uv/map/symmetric_weights.h"
 #include "manifold_uv/topology/homology_basis.h"
 
@@ -21,7 +22,10 @@ ComponentImage build_torus(const LocalSurface& s, const Atlas& atlas, double dia
   ComponentImage b;
   const HalfedgeMesh he = oriented_halfedges(s.mesh);
   const HomologyBasis basis = homology_basis(he, s.mesh.positions);
-  const PeriodicMap map = periodic_harmonic_map(he, basis, symmetric_mean_value_weights(he, s.mesh.positions));
+  PeriodicMap map = periodic_harmonic_map(he, basis, symmetric_mean_value_weights(he, s.mesh.positions));
+  // Valid by Gortler-Gotsman-Thurston; should doubles fold a face, repair it before checking.
+  for (int f = 0; f < he.face_count(); ++f) b.repaired += !(signed_area(cover_triangle(he, map, f)) > 0);
+  if (b.repaired > 0) repair_periodic_map(he, s.mesh.positions, map, true);
   b.loops_length = basis.total_length / diagonal;
   b.vertex.resize(s.mesh.vertex_count());
   for (int v = 0; v < s.mesh.vertex_count(); ++v) b.vertex[v] = torus_point(map.position[v].x(), map.position[v].y());

@@ -7,6 +7,7 @@
 #include "manifold_uv/error.h"
 #include "manifold_uv/map/convex_sphere_map.h"
 #include "manifold_uv/map/grow_disk.h"
+#include "manifold_uv/topology/homology_basis.h"
 #include "manifold_uv/map/plane_builder.h"
 #include "manifold_uv/map/symmetric_weights.h"
 #include "manifold_uv/map/validity.h"
@@ -129,6 +130,66 @@ TEST(Repair, RefusesBadInput) {
   EXPECT_THROW(reproject_region(t, p, {0, 31}, 1.0, uv), InputError);
   std::vector<Eigen::Vector3d> sphere(3);
   EXPECT_THROW(repair_sphere_map(t, p, sphere), InputError);
+}
+
+}  // namespace
+}  // namespace manifold_uv
+
+namespace manifold_uv {
+namespace {
+
+TEST(Repair, BrokenTorusMapComesBackBijective) {
+  const testing::TriangleMesh m = testing::triangle_mesh(testing::quad_grid(24, 12, true, true));
+  const HalfedgeMesh he = m.halfedges();
+  PeriodicMap map = periodic_harmonic_map(he, homology_basis(he, m.positions),
+                                          symmetric_mean_value_weights(he, m.positions));
+  auto cover_check = [&](int& flipped) {
+    double area = 0;
+    flipped = 0;
+    for (int f = 0; f < he.face_count(); ++f) {
+      const auto c = cover_triangle(he, map, f);
+      const double a = 0.5 * signed_area2(c[0], c[1], c[2]);
+      flipped += !(a > 0);
+      area += a;
+    }
+    return area;
+  };
+  int flipped = 0;
+  ASSERT_NEAR(cover_check(flipped), 1, 1e-9);
+  ASSERT_EQ(flipped, 0);
+  // Two vertices away from the square's sides, pushed across an edge of their star (their
+  // positions stay in [0,1)², so the translations still hold).
+  int broken = 0;
+  for (int v = 0; v < he.vertex_count() && broken < 2; ++v) {
+    const Eigen::Vector2d p = map.position[v];
+    if (p.minCoeff() < 0.3 || p.maxCoeff() > 0.7 || v % 7) continue;
+    const int h = he.vertex_halfedge(v);
+    const Eigen::Vector2d a = map.position[he.head(h)] + map.shift[h].cast<double>();
+    const int g = he.next(h);
+    const Eigen::Vector2d b = a + map.position[he.head(g)] + map.shift[g].cast<double>() - map.position[he.tail(g)];
+    const Eigen::Vector2d dir = (b - a).normalized(), foot = a + dir * (p - a).dot(dir);
+    map.position[v] = foot + 1.5 * (foot - p);
+    ++broken;
+  }
+  ASSERT_EQ(broken, 2);
+  cover_check(flipped);
+  ASSERT_GT(flipped, 0);
+  const RepairStats stats = repair_periodic_map(he, m.positions, map, true);
+  EXPECT_EQ(stats.flipped_after, 0);
+  EXPECT_NEAR(cover_check(flipped), 1, 1e-9);
+  EXPECT_EQ(flipped, 0);
+  for (const auto& p : map.position) {
+    EXPECT_GE(p.minCoeff(), 0);
+    EXPECT_LT(p.maxCoeff(), 1);
+  }
+}
+
+TEST(Repair, PeriodicRepairRefusesBadInput) {
+  const testing::TriangleMesh m = testing::triangle_mesh(testing::quad_grid(6, 4, true, true));
+  const HalfedgeMesh he = m.halfedges();
+  PeriodicMap map;
+  map.position.resize(3);
+  EXPECT_THROW(repair_periodic_map(he, m.positions, map, true), InputError);
 }
 
 }  // namespace

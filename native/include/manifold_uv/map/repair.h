@@ -12,6 +12,7 @@
 #include <array>
 #include <vector>
 
+#include "manifold_uv/map/periodic_harmonic_map.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
 
 namespace manifold_uv {
@@ -60,6 +61,16 @@ RepairStats repair_planar_map(const std::vector<std::array<int, 3>>& triangles,
 RepairStats repair_sphere_map(const std::vector<std::array<int, 3>>& triangles,
                               const std::vector<Eigen::Vector3d>& positions,
                               std::vector<Eigen::Vector3d>& sphere, int max_faces = 1 << 17);
+
+/// The same for a map into the flat torus or cylinder (periodic_harmonic_map.h,
+/// periodic_strip_map.h): a face is wrong where its cover triangle is not positive; each
+/// region (a disk) is unwrapped into one copy in the cover, re-projected there, and its moved
+/// vertices are wrapped back with their edges' translations recomputed. mesh: the map's
+/// triangle mesh (boundary vertices, the cylinder's rims, never move); positions  #V in space;
+/// wrap_t: t is periodic too (the torus; the cylinder's t is not).
+RepairStats repair_periodic_map(const HalfedgeMesh& mesh,
+                                const std::vector<Eigen::Vector3d>& positions, PeriodicMap& map,
+                                bool wrap_t, int max_faces = 1 << 17);
 
 /// Re-projection of a region of a sphere map in its Gnomonic plane (see reproject_region).
 RegionProjection reproject_sphere_region(const std::vector<std::array<int, 3>>& triangles,
