@@ -222,6 +222,7 @@ int main(int argc, char** argv) {
     t0 = Stopwatch();
     Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, SymmetricPartPreconditioner> it;
     it.setTolerance(1e-12);
+    it.setMaxIterations(300);
     it.compute(a);
     const double t_factor = t0.cpu_seconds_();
     Eigen::MatrixX2d x(n, 2);
@@ -231,8 +232,8 @@ int main(int argc, char** argv) {
       iterations += static_cast<int>(it.iterations());
     }
     std::printf(
-        "BiCGSTAB + CHOLMOD(sym. part)   %.3f s (CPU %.3f s, factor %.3f s), %d iterations for "
-        "both columns, largest difference to UMFPACK's %.2e\n",
+        "BiCGSTAB + CHOLMOD(sym. M-matrix) %.3f s (CPU %.3f s, factor %.3f s), %d iterations "
+        "for both columns (at most 300 each), largest difference to UMFPACK's %.2e\n",
         t0.wall_seconds(), t0.cpu_seconds_(), t_factor, iterations,
         (x - reference).cwiseAbs().maxCoeff());
   }
