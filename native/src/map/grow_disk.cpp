@@ -72,8 +72,8 @@ GrownDisk grow_disk(const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>
                     int seed, const GrowDiskOptions& options) {
   const int nf = mesh.face_count();
   if (seed < 0 || seed >= nf)
-    throw InputError("the disk's seed face " + std::to_string(seed) + " is out of range, expected 0 to " +
-                     std::to_string(nf - 1));
+    throw InputError("the disk's seed face " + std::to_string(seed) +
+                     " is out of range, expected 0 to " + std::to_string(nf - 1));
   if (static_cast<int>(positions.size()) != mesh.vertex_count())
     throw InputError("grow_disk has " + std::to_string(positions.size()) +
                      " positions for a mesh of " + std::to_string(mesh.vertex_count()) +
@@ -89,7 +89,8 @@ GrownDisk grow_disk(const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>
   for (int h : seed_corners) sources.push_back(mesh.tail(h));
   // A face target needs only the seed's neighbourhood (a disk of F faces has about F/2
   // vertices); unsettled vertices stay at infinity and their faces come last, by index.
-  const int settle = options.target_area > 0 || options.target_faces <= 0 ? 0 : 2 * options.target_faces + 64;
+  const int settle =
+      options.target_area > 0 || options.target_faces <= 0 ? 0 : 2 * options.target_faces + 64;
   const VertexDistances d = vertex_distances(mesh, positions, sources, {}, settle);
   auto priority = [&](int f) {
     double p = 0;
@@ -177,7 +178,8 @@ RegionTopology region_topology(const HalfedgeMesh& mesh, const std::vector<char>
   std::vector<char> seen(mesh.halfedge_count(), 0);
   std::vector<std::vector<int>> leaving(mesh.vertex_count());
   for (int h = 0; h < mesh.halfedge_count(); ++h)
-    if (inside(mesh.face(h)) && !inside(mesh.face(mesh.twin(h)))) leaving[mesh.tail(h)].push_back(h);
+    if (inside(mesh.face(h)) && !inside(mesh.face(mesh.twin(h))))
+      leaving[mesh.tail(h)].push_back(h);
   for (int h = 0; h < mesh.halfedge_count(); ++h) {
     if (seen[h] || !inside(mesh.face(h)) || inside(mesh.face(mesh.twin(h)))) continue;
     ++out.boundary_loops;

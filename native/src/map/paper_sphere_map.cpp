@@ -139,8 +139,10 @@ void reproject_seams(const HalfedgeMesh& mesh, const std::vector<std::array<int,
     for (int v = 1; v < static_cast<int>(out.position.size()); ++v)
       if (out.position[v].dot(spot) > out.position[nearest].dot(spot)) nearest = v;
     if (mesh.vertex_halfedge(nearest) < 0) continue;
-    const GrownDisk region = grow_disk(mesh, positions, mesh.face(mesh.vertex_halfedge(nearest)), grow);
-    out.seam_regions += reproject_sphere_region(triangles, positions, region.faces, out.position).accepted;
+    const GrownDisk region =
+        grow_disk(mesh, positions, mesh.face(mesh.vertex_halfedge(nearest)), grow);
+    out.seam_regions +=
+        reproject_sphere_region(triangles, positions, region.faces, out.position).accepted;
   }
 }
 
@@ -152,7 +154,8 @@ PaperSphereMap paper_sphere_map(const std::vector<std::array<int, 3>>& triangles
   const int nv = static_cast<int>(positions.size()), nt = static_cast<int>(triangles.size());
   const HalfedgeMesh mesh = triangle_halfedges(triangles, nv);
   for (int h = 0; h < mesh.halfedge_count(); ++h)
-    if (mesh.is_boundary(h)) throw InputError("the paper's sphere construction needs a closed mesh");
+    if (mesh.is_boundary(h))
+      throw InputError("the paper's sphere construction needs a closed mesh");
 
   std::vector<double> face_area(nt), vertex_area(nv, 0.0);
   double total = 0;
@@ -208,8 +211,8 @@ PaperSphereMap paper_sphere_map(const std::vector<std::array<int, 3>>& triangles
   const DiskMesh rest = make_disk(positions, rest_tris);
   std::vector<int> corners;
   for (std::size_t i = 0; i < rest.boundary.size(); ++i)
-    if (std::find(corner_vertex.begin(), corner_vertex.end(), rest.vertex_input[rest.boundary[i]]) !=
-        corner_vertex.end())
+    if (std::find(corner_vertex.begin(), corner_vertex.end(),
+                  rest.vertex_input[rest.boundary[i]]) != corner_vertex.end())
       corners.push_back(static_cast<int>(i));
   if (corners.size() != 4) {
     out.failure = "the rest's boundary is not the cap's";
@@ -267,7 +270,8 @@ PaperSphereMap paper_sphere_map(const std::vector<std::array<int, 3>>& triangles
   const auto quads = quads_for();
   out.position.assign(nv, Vec3::Zero());
   for (int v = 0; v < nv; ++v)
-    if (on_cap[v]) out.position[v] = Vec3(2 * cap_uv[v].x() - 1, 2 * cap_uv[v].y() - 1, 1).normalized();
+    if (on_cap[v])
+      out.position[v] = Vec3(2 * cap_uv[v].x() - 1, 2 * cap_uv[v].y() - 1, 1).normalized();
   for (int d : rest_vertices) {
     const Vec2 x = rest_uv.row(d).transpose();
     const Quad& q = quads[locate(quads, x)];

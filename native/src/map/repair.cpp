@@ -77,8 +77,7 @@ RepairStats repair(const std::vector<std::array<int, 3>>& triangles,
   const std::vector<int> before = wrong_triangles(nt, wrong);
   stats.flipped_before = static_cast<int>(before.size());
   if (before.empty()) return stats;
-  const HalfedgeMesh mesh =
-      triangle_halfedges(triangles, static_cast<int>(positions.size()));
+  const HalfedgeMesh mesh = triangle_halfedges(triangles, static_cast<int>(positions.size()));
   for (int t : before) {
     if (!wrong(t)) continue;  // fixed with an earlier region
     std::size_t last = 0;

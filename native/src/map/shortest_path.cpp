@@ -25,8 +25,8 @@ void check_vertex(const HalfedgeMesh& mesh, const std::vector<char>& blocked, in
 
 VertexDistances vertex_distances(const HalfedgeMesh& mesh,
                                  const std::vector<Eigen::Vector3d>& positions,
-                                 const std::vector<int>& sources,
-                                 const std::vector<char>& blocked, int max_settled) {
+                                 const std::vector<int>& sources, const std::vector<char>& blocked,
+                                 int max_settled) {
   const int nv = mesh.vertex_count();
   if (static_cast<int>(positions.size()) != nv)
     throw InputError("the path search has " + std::to_string(positions.size()) +

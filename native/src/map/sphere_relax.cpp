@@ -76,17 +76,20 @@ std::vector<double> sphere_stretch_weights(const HalfedgeMesh& mesh,
   const int nv = mesh.vertex_count();
   if (static_cast<int>(positions.size()) != nv || static_cast<int>(sphere.size()) != nv ||
       static_cast<int>(weights.size()) != mesh.halfedge_count())
-    throw InputError("sphere_stretch_weights needs positions and sphere points per vertex and "
-                     "weights per halfedge");
+    throw InputError(
+        "sphere_stretch_weights needs positions and sphere points per vertex and "
+        "weights per halfedge");
   std::vector<double> sum(nv, 0), area(nv, 0);
   for (int f = 0; f < mesh.face_count(); ++f) {
     const int h = mesh.face_halfedge(f);
     const std::array<int, 3> v{mesh.tail(h), mesh.head(h), mesh.head(mesh.next(h))};
-    const TriangleDistortion d = triangle_distortion({positions[v[0]], positions[v[1]], positions[v[2]]},
-                                                     {sphere[v[0]], sphere[v[1]], sphere[v[2]]});
+    const TriangleDistortion d =
+        triangle_distortion({positions[v[0]], positions[v[1]], positions[v[2]]},
+                            {sphere[v[0]], sphere[v[1]], sphere[v[2]]});
     if (!(d.mesh_area > 0)) continue;
     double s2 = 1e24;
-    if (d.sigma2 > 0) s2 = std::min(s2, (1 / (d.sigma1 * d.sigma1) + 1 / (d.sigma2 * d.sigma2)) / 2);
+    if (d.sigma2 > 0)
+      s2 = std::min(s2, (1 / (d.sigma1 * d.sigma1) + 1 / (d.sigma2 * d.sigma2)) / 2);
     for (int x : v) sum[x] += d.mesh_area * s2, area[x] += d.mesh_area;
   }
   std::vector<double> out(weights.size());

@@ -15,7 +15,8 @@ constexpr double kFlatStretch = 1e12;
 // Every triangle of the orientation of the whole map (its total signed area).
 bool all_oriented(const DiskMesh& disk, const Eigen::MatrixX2d& uv) {
   double total = 0;
-  for (const auto& t : disk.triangles) total += signed_area2(uv.row(t[0]), uv.row(t[1]), uv.row(t[2]));
+  for (const auto& t : disk.triangles)
+    total += signed_area2(uv.row(t[0]), uv.row(t[1]), uv.row(t[2]));
   const double sign = total < 0 ? -1.0 : 1.0;
   for (const auto& t : disk.triangles)
     if (!(sign * signed_area2(uv.row(t[0]), uv.row(t[1]), uv.row(t[2])) > 0)) return false;
@@ -39,7 +40,8 @@ std::vector<double> vertex_stretch(const DiskMesh& disk, const Eigen::MatrixX2d&
     const TriangleDistortion d = triangle_distortion(mesh, image);
     if (!(d.mesh_area > 0)) continue;
     double s2 = kFlatStretch * kFlatStretch;
-    if (d.sigma2 > 0) s2 = std::min(s2, (1 / (d.sigma1 * d.sigma1) + 1 / (d.sigma2 * d.sigma2)) / 2);
+    if (d.sigma2 > 0)
+      s2 = std::min(s2, (1 / (d.sigma1 * d.sigma1) + 1 / (d.sigma2 * d.sigma2)) / 2);
     for (int v : t) sum[v] += d.mesh_area * s2, area[v] += d.mesh_area;
   }
   std::vector<double> out(nv, 1.0);
@@ -94,8 +96,8 @@ StretchRelaxStats stretch_relax(const DiskMesh& disk, const FloaterWeights& weig
   }
   if (options.sweeps > 0) {
     Eigen::MatrixX2d trial = uv;
-    const RelaxStats r =
-        relax(disk, stars, stretch_weights(current, vertex_stretch(disk, uv)), options.sweeps, trial);
+    const RelaxStats r = relax(disk, stars, stretch_weights(current, vertex_stretch(disk, uv)),
+                               options.sweeps, trial);
     const double s = plane_distortion(disk, trial).stretch_l2;
     if (s < stats.stretch_after) {
       uv = std::move(trial);

@@ -14,9 +14,9 @@ namespace {
 double total_area(const testing::TriangleMesh& m) {
   double a = 0;
   for (const auto& t : m.triangles)
-    a += 0.5 * (m.positions[t[1]] - m.positions[t[0]])
-                   .cross(m.positions[t[2]] - m.positions[t[0]])
-                   .norm();
+    a +=
+        0.5 *
+        (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).norm();
   return a;
 }
 
@@ -45,8 +45,8 @@ void check_disks(const testing::TriangleMesh& m, const std::vector<int>& seeds) 
         options.target_area = fraction * area;
         options.clean_up = clean;
         const GrownDisk disk = grow_disk(he, m.positions, seed, options);
-        SCOPED_TRACE(::testing::Message() << "seed " << seed << ", fraction " << fraction
-                                          << ", clean-up " << clean);
+        SCOPED_TRACE(::testing::Message()
+                     << "seed " << seed << ", fraction " << fraction << ", clean-up " << clean);
         const RegionTopology topo = region_topology(he, disk.in_disk);
         EXPECT_EQ(topo.euler_characteristic, 1);
         EXPECT_EQ(topo.boundary_loops, 1);
@@ -95,12 +95,17 @@ TEST(GrowDisk, FaceTargetAndNearestFirst) {
   // Grown nearest first on a round sphere: the region is a cap, so every face of it is
   // nearer the seed than the farthest quarter of the region's radius would allow otherwise.
   const Eigen::Vector3d seed = (m.positions[m.triangles[0][0]] + m.positions[m.triangles[0][1]] +
-                                m.positions[m.triangles[0][2]]) / 3;
+                                m.positions[m.triangles[0][2]]) /
+                               3;
   double inside = 0, outside = 1e9;
   for (int f = 0; f < static_cast<int>(m.triangles.size()); ++f) {
     const auto& t = m.triangles[f];
-    const double d = ((m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]) / 3 - seed).norm();
-    if (disk.in_disk[f]) inside = std::max(inside, d); else outside = std::min(outside, d);
+    const double d =
+        ((m.positions[t[0]] + m.positions[t[1]] + m.positions[t[2]]) / 3 - seed).norm();
+    if (disk.in_disk[f])
+      inside = std::max(inside, d);
+    else
+      outside = std::min(outside, d);
   }
   EXPECT_LT(inside, 2.5 * outside);
 }
@@ -120,7 +125,8 @@ TEST(GrowDisk, CleanUpRemovesFinsAndFillsChinks) {
       const GrownDisk raw = grow_disk(he, m.positions, seed, options);
       options.clean_up = true;
       const GrownDisk clean = grow_disk(he, m.positions, seed, options);
-      const auto before = fins_and_chinks(he, raw.in_disk), after = fins_and_chinks(he, clean.in_disk);
+      const auto before = fins_and_chinks(he, raw.in_disk),
+                 after = fins_and_chinks(he, clean.in_disk);
       raw_with += before[0] + before[1] > 0;
       EXPECT_EQ(after[0] + after[1], 0);
       EXPECT_EQ(clean.fins_removed > 0 || clean.chinks_filled > 0, before[0] + before[1] > 0);
@@ -150,7 +156,10 @@ TEST(GrowDisk, RegionTopologyNamesAnAnnulusAndAPinch) {
     int common = 0;
     for (int a : m.triangles[0])
       for (int b : m.triangles[f]) common += a == b;
-    if (common == 1) { two[f] = 1; break; }
+    if (common == 1) {
+      two[f] = 1;
+      break;
+    }
   }
   EXPECT_EQ(region_topology(he, two).pinched_vertices, 1);
 }

@@ -7,10 +7,10 @@
 #include "manifold_uv/error.h"
 #include "manifold_uv/map/convex_sphere_map.h"
 #include "manifold_uv/map/grow_disk.h"
-#include "manifold_uv/topology/homology_basis.h"
 #include "manifold_uv/map/plane_builder.h"
 #include "manifold_uv/map/symmetric_weights.h"
 #include "manifold_uv/map/validity.h"
+#include "manifold_uv/topology/homology_basis.h"
 #include "map/map_test_support.h"
 #include "map/mesh_algorithms_support.h"
 
@@ -92,7 +92,8 @@ TEST(Repair, BrokenSphereMapComesBackBijective) {
   }
   auto folded = [&] {
     int n = 0;
-    for (const auto& t : m.triangles) n += !(sphere_orientation(sphere[t[0]], sphere[t[1]], sphere[t[2]]) > 0);
+    for (const auto& t : m.triangles)
+      n += !(sphere_orientation(sphere[t[0]], sphere[t[1]], sphere[t[2]]) > 0);
     return n;
   };
   ASSERT_GT(folded(), 0);
@@ -166,7 +167,8 @@ TEST(Repair, BrokenTorusMapComesBackBijective) {
     const int h = he.vertex_halfedge(v);
     const Eigen::Vector2d a = map.position[he.head(h)] + map.shift[h].cast<double>();
     const int g = he.next(h);
-    const Eigen::Vector2d b = a + map.position[he.head(g)] + map.shift[g].cast<double>() - map.position[he.tail(g)];
+    const Eigen::Vector2d b =
+        a + map.position[he.head(g)] + map.shift[g].cast<double>() - map.position[he.tail(g)];
     const Eigen::Vector2d dir = (b - a).normalized(), foot = a + dir * (p - a).dot(dir);
     map.position[v] = foot + 1.5 * (foot - p);
     ++broken;

@@ -30,7 +30,8 @@ SphereCheck check(const testing::TriangleMesh& m, const std::vector<Eigen::Vecto
   return c;
 }
 
-Distortion sphere_distortion(const testing::TriangleMesh& m, const std::vector<Eigen::Vector3d>& s) {
+Distortion sphere_distortion(const testing::TriangleMesh& m,
+                             const std::vector<Eigen::Vector3d>& s) {
   std::vector<std::array<Eigen::Vector3d, 3>> mesh, image;
   for (const auto& t : m.triangles) {
     mesh.push_back({m.positions[t[0]], m.positions[t[1]], m.positions[t[2]]});
@@ -52,9 +53,9 @@ TEST(PaperSphereMap, IcosphereIsBijectiveWithSixEqualShares) {
   std::array<double, 6> share{};
   double total = 0;
   for (const auto& t : m.triangles) {
-    const double a = 0.5 * (m.positions[t[1]] - m.positions[t[0]])
-                               .cross(m.positions[t[2]] - m.positions[t[0]])
-                               .norm();
+    const double a =
+        0.5 *
+        (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).norm();
     total += a;
     for (int v : t) {
       const Eigen::Vector3d& p = map.position[v];
@@ -70,10 +71,11 @@ TEST(PaperSphereMap, CgalMeshesVerifyOrSayWhy) {
   const std::string dir = testing::cgal_meshes_dir();
   if (dir.empty()) GTEST_SKIP() << "CGAL meshes not extracted";
   int valid = 0;
-  for (const std::string name : {"bear.off", "fandisk.off", "blobby.off", "retinal.off", "spool.off",
-                                 "cube.off"}) {
+  for (const std::string name :
+       {"bear.off", "fandisk.off", "blobby.off", "retinal.off", "spool.off", "cube.off"}) {
     SCOPED_TRACE(name);
-    const testing::TriangleMesh m = testing::triangle_mesh(testing::read_off_for_tests(dir + "/" + name));
+    const testing::TriangleMesh m =
+        testing::triangle_mesh(testing::read_off_for_tests(dir + "/" + name));
     const PaperSphereMap map = paper_sphere_map(m.triangles, m.positions);
     if (!map.valid) {
       EXPECT_FALSE(map.failure.empty());
@@ -85,7 +87,8 @@ TEST(PaperSphereMap, CgalMeshesVerifyOrSayWhy) {
     EXPECT_NEAR(c.solid, 4 * M_PI, 1e-9);
     // Less area distortion than the convex construction's squeeze, on these organic shapes.
     const HalfedgeMesh he = m.halfedges();
-    const auto convex = convex_sphere_map(he, symmetric_mean_value_weights(he, m.positions)).position;
+    const auto convex =
+        convex_sphere_map(he, symmetric_mean_value_weights(he, m.positions)).position;
     if (name != "cube.off")
       EXPECT_LT(sphere_distortion(m, map.position).area_rms, sphere_distortion(m, convex).area_rms);
   }
@@ -100,7 +103,8 @@ TEST(PaperSphereMap, RefusesAMeshWithBoundary) {
 TEST(SphereRelax, KeepsTheMapBijectiveAndSpreadsTheSqueeze) {
   const std::string dir = testing::cgal_meshes_dir();
   if (dir.empty()) GTEST_SKIP() << "CGAL meshes not extracted";
-  const testing::TriangleMesh m = testing::triangle_mesh(testing::read_off_for_tests(dir + "/bear.off"));
+  const testing::TriangleMesh m =
+      testing::triangle_mesh(testing::read_off_for_tests(dir + "/bear.off"));
   const HalfedgeMesh he = m.halfedges();
   const std::vector<double> w = symmetric_mean_value_weights(he, m.positions);
   std::vector<Eigen::Vector3d> s = convex_sphere_map(he, w).position;

@@ -18,7 +18,8 @@ TEST(StretchRelax, LowersStretchAndKeepsTheMapBijectiveOnCgalDisks) {
   for (const std::string name : {"mushroom.off", "lion-head.off", "three_peaks.off", "blob.off",
                                  "plane.off", "patch-01.off"}) {
     SCOPED_TRACE(name);
-    const PlaneMap plane = build_plane_map(testing::disk_of(testing::read_off_for_tests(dir + "/" + name)));
+    const PlaneMap plane =
+        build_plane_map(testing::disk_of(testing::read_off_for_tests(dir + "/" + name)));
     Eigen::MatrixX2d uv = plane.uv;
     const Distortion before = plane_distortion(plane.disk, uv);
     const StretchRelaxStats stats = stretch_relax(plane.disk, plane.weights, {}, uv);
