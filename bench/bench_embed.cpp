@@ -36,11 +36,13 @@ PolygonMesh torus(int nu, int nv) {
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
       const double th = 2 * M_PI * j / nv, ph = 2 * M_PI * i / nu;
-      mesh.positions.push_back({(1.5 + std::cos(th)) * std::cos(ph), (1.5 + std::cos(th)) * std::sin(ph), std::sin(th)});
+      mesh.positions.push_back(
+          {(1.5 + std::cos(th)) * std::cos(ph), (1.5 + std::cos(th)) * std::sin(ph), std::sin(th)});
     }
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i)
-      mesh.add_face({j * nu + i, j * nu + (i + 1) % nu, ((j + 1) % nv) * nu + (i + 1) % nu, ((j + 1) % nv) * nu + i});
+      mesh.add_face({j * nu + i, j * nu + (i + 1) % nu, ((j + 1) % nv) * nu + (i + 1) % nu,
+                     ((j + 1) % nv) * nu + i});
   return mesh;
 }
 
@@ -48,7 +50,8 @@ PolygonMesh torus(int nu, int nv) {
 
 int main(int argc, char** argv) {
   const PolygonMesh mesh = argc > 1 ? read_mesh(argv[1]) : torus(448, 224);
-  std::printf("mesh: %s, %d vertices, %d faces\n", argc > 1 ? argv[1] : "generated torus", mesh.vertex_count(), mesh.face_count());
+  std::printf("mesh: %s, %d vertices, %d faces\n", argc > 1 ? argv[1] : "generated torus",
+              mesh.vertex_count(), mesh.face_count());
 
   double t0 = wall_now();
   Parameterization p = parameterize(mesh);
@@ -63,7 +66,8 @@ int main(int argc, char** argv) {
   ComponentEmbedding e;
   e.map = map;
   e.surface = fit_embedding(map, mesh.positions, EmbedMethod::spline);
-  std::printf("spline fit: %.2f s wall, %.2f s CPU (all threads; %d charts)\n", wall_now() - t0, cpu_now() - f0, map.charts);
+  std::printf("spline fit: %.2f s wall, %.2f s CPU (all threads; %d charts)\n", wall_now() - t0,
+              cpu_now() - f0, map.charts);
 
   const int count = 1000000;
   std::mt19937 random(1);
@@ -80,16 +84,20 @@ int main(int argc, char** argv) {
   double c0 = cpu_now();
   for (int k = 0; k < count; ++k) checksum += e.evaluate(triangle[k], bary[k]).gaussian;
   const double embed_rate = count / (cpu_now() - c0);
-  std::printf("embedding evaluation (position, normal, curvature at mesh points): %.3g points/s\n", embed_rate);
+  std::printf("embedding evaluation (position, normal, curvature at mesh points): %.3g points/s\n",
+              embed_rate);
 
   const LimitSurface limit(mesh);
   std::vector<int> face(count);
   for (int k = 0; k < count; ++k) face[k] = static_cast<int>(random() % mesh.face_count());
-  for (int f = 0; f < mesh.face_count(); ++f) checksum += limit.evaluate(f, 0.5, 0.5).gaussian;  // warm the cache
+  for (int f = 0; f < mesh.face_count(); ++f)
+    checksum += limit.evaluate(f, 0.5, 0.5).gaussian;  // warm the cache
   c0 = cpu_now();
-  for (int k = 0; k < count; ++k) checksum += limit.evaluate(face[k], bary[k].y(), bary[k].z()).gaussian;
+  for (int k = 0; k < count; ++k)
+    checksum += limit.evaluate(face[k], bary[k].y(), bary[k].z()).gaussian;
   const double limit_rate = count / (cpu_now() - c0);
-  std::printf("OpenSubdiv Bfr limit evaluation (%s, with curvature): %.3g points/s\n", limit.scheme().c_str(), limit_rate);
+  std::printf("OpenSubdiv Bfr limit evaluation (%s, with curvature): %.3g points/s\n",
+              limit.scheme().c_str(), limit_rate);
   std::printf("ratio embedding / Bfr: %.2f\n", embed_rate / limit_rate);
 
   t0 = wall_now();

@@ -26,7 +26,8 @@ struct EmbedCommandOptions {
 void write_tessellation(const std::string& path, const MeshEmbedding& m, int density) {
   std::ofstream out(path);
   if (!out) throw InputError("cannot write " + path);
-  out << std::setprecision(17) << "# manifold-uv embed: the smooth surface, " << density << " segments per mesh edge\n";
+  out << std::setprecision(17) << "# manifold-uv embed: the smooth surface, " << density
+      << " segments per mesh edge\n";
   long long base = 1;
   for (std::size_t i = 0; i < m.components.size(); ++i) {
     const ComponentEmbedding& e = m.components[i];
@@ -48,14 +49,17 @@ void write_tessellation(const std::string& path, const MeshEmbedding& m, int den
 void print_text(const MeshEmbedding& m) {
   for (std::size_t i = 0; i < m.components.size(); ++i) {
     const ComponentEmbedding& e = m.components[i];
-    std::cout << "component " << i << ": " << to_string(e.map.manifold) << ", " << to_string(e.method);
+    std::cout << "component " << i << ": " << to_string(e.map.manifold) << ", "
+              << to_string(e.method);
     if (!e.surface) {
       std::cout << ", no surface: " << e.failure << "\n";
       continue;
     }
-    std::cout << ", area " << e.area << ", vertex error max " << e.vertex_error_max << " rms " << e.vertex_error_rms;
+    std::cout << ", area " << e.area << ", vertex error max " << e.vertex_error_max << " rms "
+              << e.vertex_error_rms;
     if (e.opensubdiv)
-      std::cout << ", " << e.opensubdiv->scheme << " limit distance rms " << e.opensubdiv->distance_rms;
+      std::cout << ", " << e.opensubdiv->scheme << " limit distance rms "
+                << e.opensubdiv->distance_rms;
     std::cout << "\n";
   }
 }
@@ -64,14 +68,20 @@ void print_text(const MeshEmbedding& m) {
 
 Action add_embed(CLI::App& app) {
   auto o = std::make_shared<EmbedCommandOptions>();
-  CLI::App* sub = app.add_subcommand("embed", "Smooth embedding of the manifold (§6): chart fits blended into one surface");
+  CLI::App* sub = app.add_subcommand(
+      "embed", "Smooth embedding of the manifold (§6): chart fits blended into one surface");
   sub->add_option("mesh", o->mesh, "OBJ, OFF or PLY file")->required();
   sub->add_flag("--json", o->json, "Print one JSON object");
-  sub->add_option("--method", o->method, "spline (default), rbf (reduced centres) or rbf-exact (dense, at most 3000 vertices per chart)")
+  sub->add_option("--method", o->method,
+                  "spline (default), rbf (reduced centres) or rbf-exact (dense, at most 3000 "
+                  "vertices per chart)")
       ->check(CLI::IsMember({"spline", "rbf", "rbf-exact"}));
-  sub->add_option("--cap-holes", o->cap_holes, "Which boundary loops to cap virtually")->check(CLI::IsMember({"auto", "all"}));
-  sub->add_option("--out", o->out, "Write PREFIX.obj: a watertight tessellation of the smooth surface");
-  sub->add_option("--density", o->density, "Segments per mesh edge in the tessellation")->check(CLI::Range(1, 64));
+  sub->add_option("--cap-holes", o->cap_holes, "Which boundary loops to cap virtually")
+      ->check(CLI::IsMember({"auto", "all"}));
+  sub->add_option("--out", o->out,
+                  "Write PREFIX.obj: a watertight tessellation of the smooth surface");
+  sub->add_option("--density", o->density, "Segments per mesh edge in the tessellation")
+      ->check(CLI::Range(1, 64));
   return [o]() {
     const PolygonMesh mesh = read_mesh(o->mesh);
     EmbedOptions options;

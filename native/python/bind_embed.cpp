@@ -26,7 +26,8 @@ py::array_t<double> vectors(const std::vector<Eigen::Vector3d>& v) {
 }
 
 py::dict evaluate(const ComponentEmbedding& e, const Indices& triangles, const Positions& bary) {
-  if (triangles.ndim() != 1 || bary.ndim() != 2 || bary.shape(1) != 3 || bary.shape(0) != triangles.shape(0))
+  if (triangles.ndim() != 1 || bary.ndim() != 2 || bary.shape(1) != 3 ||
+      bary.shape(0) != triangles.shape(0))
     throw std::invalid_argument("evaluate needs triangles (K,) and bary (K, 3)");
   const py::ssize_t K = triangles.shape(0);
   std::vector<SurfacePoint> points(K);
@@ -34,7 +35,8 @@ py::dict evaluate(const ComponentEmbedding& e, const Indices& triangles, const P
     py::gil_scoped_release release;
     const int* t = triangles.data();
     const double* b = bary.data();
-    for (py::ssize_t k = 0; k < K; ++k) points[k] = e.evaluate(t[k], {b[3 * k], b[3 * k + 1], b[3 * k + 2]});
+    for (py::ssize_t k = 0; k < K; ++k)
+      points[k] = e.evaluate(t[k], {b[3 * k], b[3 * k + 1], b[3 * k + 2]});
   }
   std::vector<Eigen::Vector3d> position(K), normal(K), d1(K), d2(K);
   py::array_t<double> gaussian(K), mean(K), k1(K), k2(K), area_element(K);
@@ -66,15 +68,21 @@ py::dict evaluate(const ComponentEmbedding& e, const Indices& triangles, const P
 
 void bind_embed(py::module_& m) {
   py::class_<ComponentEmbedding, std::shared_ptr<ComponentEmbedding>>(m, "ComponentEmbedding")
-      .def_property_readonly("report_json", [](const ComponentEmbedding& e) { return to_json(e).dump(); })
-      .def_property_readonly("triangle_count", [](const ComponentEmbedding& e) { return e.map.triangles.size(); })
-      .def_property_readonly("has_surface", [](const ComponentEmbedding& e) { return e.surface != nullptr; })
-      .def_property_readonly("triangles", [](const ComponentEmbedding& e) {
-        py::array_t<int> out({static_cast<py::ssize_t>(e.map.triangles.size()), py::ssize_t{3}});
-        for (std::size_t t = 0; t < e.map.triangles.size(); ++t)
-          for (int k = 0; k < 3; ++k) out.mutable_data()[3 * t + k] = e.map.triangles[t][k];
-        return out;
-      })
+      .def_property_readonly("report_json",
+                             [](const ComponentEmbedding& e) { return to_json(e).dump(); })
+      .def_property_readonly("triangle_count",
+                             [](const ComponentEmbedding& e) { return e.map.triangles.size(); })
+      .def_property_readonly("has_surface",
+                             [](const ComponentEmbedding& e) { return e.surface != nullptr; })
+      .def_property_readonly(
+          "triangles",
+          [](const ComponentEmbedding& e) {
+            py::array_t<int> out(
+                {static_cast<py::ssize_t>(e.map.triangles.size()), py::ssize_t{3}});
+            for (std::size_t t = 0; t < e.map.triangles.size(); ++t)
+              for (int k = 0; k < 3; ++k) out.mutable_data()[3 * t + k] = e.map.triangles[t][k];
+            return out;
+          })
       .def("evaluate", &evaluate, py::arg("triangles"), py::arg("bary"))
       .def(
           "tessellate",
@@ -94,8 +102,8 @@ void bind_embed(py::module_& m) {
 
   m.def(
       "embed",
-      [](const Positions& V, const Indices& loop_vertices, const Indices& face_sizes, const std::string& method,
-         const std::string& cap_holes) {
+      [](const Positions& V, const Indices& loop_vertices, const Indices& face_sizes,
+         const std::string& method, const std::string& cap_holes) {
         EmbedOptions options;
         options.method = embed_method_from_string(method);
         options.map.cap_holes = cap_holes_from_string(cap_holes);
@@ -106,12 +114,15 @@ void bind_embed(py::module_& m) {
           result = embed(mesh, options);
         }
         py::list components;
-        for (auto& c : result.components) components.append(std::make_shared<ComponentEmbedding>(std::move(c)));
+        for (auto& c : result.components)
+          components.append(std::make_shared<ComponentEmbedding>(std::move(c)));
         result.components.clear();
         return py::make_tuple(to_json(result).dump(), components);
       },
       py::arg("V"), py::arg("loop_vertices"), py::arg("face_sizes"), py::arg("method") = "spline",
-      py::arg("cap_holes") = "auto", "Smooth surface of every component: (report json text without components, [ComponentEmbedding]).");
+      py::arg("cap_holes") = "auto",
+      "Smooth surface of every component: (report json text without components, "
+      "[ComponentEmbedding]).");
 }
 
 }  // namespace manifold_uv::python

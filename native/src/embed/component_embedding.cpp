@@ -23,7 +23,8 @@ int chart_orientation(const ComponentMap& map) {
   for (std::size_t t = 0; t < map.triangles.size(); ++t) {
     if (map.triangle_chart[t] < 0) continue;
     const auto& c = map.corner_st[t];
-    const double area = (c[1] - c[0]).x() * (c[2] - c[0]).y() - (c[1] - c[0]).y() * (c[2] - c[0]).x();
+    const double area =
+        (c[1] - c[0]).x() * (c[2] - c[0]).y() - (c[1] - c[0]).y() * (c[2] - c[0]).x();
     positive += area > 0;
     negative += area < 0;
   }
@@ -63,7 +64,8 @@ std::string to_string(EmbedMethod method) {
 EmbedMethod embed_method_from_string(const std::string& word) {
   for (EmbedMethod m : {EmbedMethod::spline, EmbedMethod::rbf, EmbedMethod::rbf_exact})
     if (word == to_string(m)) return m;
-  throw InputError("unknown embedding method \"" + word + "\": expected one of spline, rbf, rbf-exact");
+  throw InputError("unknown embedding method \"" + word +
+                   "\": expected one of spline, rbf, rbf-exact");
 }
 
 std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
@@ -71,8 +73,9 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
                                                EmbedMethod method, const SplineOptions& spline,
                                                int rbf_centres) {
   if (map.vertex_ids.size() != map.vertex_canonical.size())
-    throw InputError("the component map has " + std::to_string(map.vertex_ids.size()) + " vertex ids but " +
-                     std::to_string(map.vertex_canonical.size()) + " canonical points");
+    throw InputError("the component map has " + std::to_string(map.vertex_ids.size()) +
+                     " vertex ids but " + std::to_string(map.vertex_canonical.size()) +
+                     " canonical points");
   std::shared_ptr<const Atlas> atlas = make_atlas(map.manifold, map.genus);
   const int charts = atlas->chart_count();
   std::vector<ChartSamples> samples(charts);
@@ -118,7 +121,8 @@ SurfacePoint ComponentEmbedding::evaluate(int triangle, const Eigen::Vector3d& b
   return surface->point(p.chart, p.st);
 }
 
-ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map, const EmbedOptions& options) {
+ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
+                                   const EmbedOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   ComponentEmbedding e;
   e.method = options.method;
@@ -132,7 +136,8 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map, co
                 " faces lie in no single chart: the smooth surface cannot be evaluated on them";
     return e;
   }
-  e.surface = fit_embedding(e.map, mesh.positions, options.method, options.spline, options.rbf_centres);
+  e.surface =
+      fit_embedding(e.map, mesh.positions, options.method, options.spline, options.rbf_centres);
   // A mesh of a few huge triangles can have triangles whose image leaves every chart that
   // holds their corners (a 12-triangle cube on the sphere): the component is then reported
   // without a surface, like an unverified map.
@@ -148,7 +153,8 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map, co
         const int v = e.map.triangles[t][k];
         if (seen[v]) continue;
         seen[v] = 1;
-        const Eigen::Vector3d p = e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
+        const Eigen::Vector3d p =
+            e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
         const double d = (p - mesh.positions[v]).norm() / diagonal;
         e.vertex_error_max = std::max(e.vertex_error_max, d);
         sum += d * d;
@@ -165,7 +171,8 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map, co
   return e;
 }
 
-LimitComparison compare_component(const ComponentEmbedding& e, const LimitSurface& limit, double diagonal) {
+LimitComparison compare_component(const ComponentEmbedding& e, const LimitSurface& limit,
+                                  double diagonal) {
   std::vector<Eigen::Vector3d> samples;
   std::vector<double> gaussian;
   const Eigen::Vector3d centroid = Eigen::Vector3d::Constant(1.0 / 3);
@@ -183,12 +190,14 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Parameterization p = parameterize(mesh, options.map);
   MeshEmbedding result;
-  for (ComponentMap& map : p.components) result.components.push_back(embed_component(mesh, std::move(map), options));
+  for (ComponentMap& map : p.components)
+    result.components.push_back(embed_component(mesh, std::move(map), options));
   if (options.compare_limit) {
     const auto limit_start = std::chrono::steady_clock::now();
     const LimitSurface limit(mesh);
     const double diagonal = bounding_diagonal(mesh);
-    const double share = seconds_since(limit_start) / std::max<std::size_t>(result.components.size(), 1);
+    const double share =
+        seconds_since(limit_start) / std::max<std::size_t>(result.components.size(), 1);
     for (ComponentEmbedding& e : result.components) {
       if (!e.surface) continue;
       const auto component_start = std::chrono::steady_clock::now();

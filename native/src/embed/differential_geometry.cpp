@@ -31,7 +31,8 @@ SurfacePoint surface_point(const ChartJet<3>& E, int orientation) {
   p.k2 = p.mean - root;
   // (II − k1 I) v = 0: v is orthogonal to the longer row of the singular matrix.
   const double a = l - p.k1 * e, b = m - p.k1 * f, c = n - p.k1 * g;
-  Eigen::Vector2d v = (a * a + b * b >= b * b + c * c) ? Eigen::Vector2d(-b, a) : Eigen::Vector2d(-c, b);
+  Eigen::Vector2d v =
+      (a * a + b * b >= b * b + c * c) ? Eigen::Vector2d(-b, a) : Eigen::Vector2d(-c, b);
   const double scale = std::abs(l) + std::abs(m) + std::abs(n) + std::abs(p.k1) * (e + g);
   if (!(v.norm() > 1e-12 * scale)) v = {1.0, 0.0};  // umbilic: every direction is principal
   p.d1 = (v(0) * Es + v(1) * Et).normalized();

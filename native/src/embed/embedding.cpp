@@ -14,16 +14,19 @@ Embedding::Embedding(std::shared_ptr<const Atlas> atlas,
   const int n = atlas_->chart_count();
   if (static_cast<int>(charts_.size()) != n) {
     throw InputError("an embedding of the " + to_string(atlas_->kind()) + " atlas needs " +
-                     std::to_string(n) + " chart embeddings, got " + std::to_string(charts_.size()));
+                     std::to_string(n) + " chart embeddings, got " +
+                     std::to_string(charts_.size()));
   }
   if (orientation_ != 1 && orientation_ != -1)
-    throw InputError("the orientation of an embedding is +1 or -1, got " + std::to_string(orientation_));
+    throw InputError("the orientation of an embedding is +1 or -1, got " +
+                     std::to_string(orientation_));
   neighbours_.resize(n);
   for (int c = 0; c < n; ++c)
     for (int k = 0; k < n; ++k)
       if (k == c || atlas_->adjacent(c, k)) neighbours_[c].push_back(k);
   const ManifoldKind kind = atlas_->kind();
-  if (kind == ManifoldKind::plane || kind == ManifoldKind::cylinder || kind == ManifoldKind::torus) {
+  if (kind == ManifoldKind::plane || kind == ManifoldKind::cylinder ||
+      kind == ManifoldKind::torus) {
     // Probe a 41 x 41 grid over [-1/2, 3/2]^2 (it covers the unit square and its neighbours);
     // each overlap piece is half a chart wide, so every offset shows up many times.
     translations_ = true;
@@ -50,7 +53,9 @@ Embedding::Embedding(std::shared_ptr<const Atlas> atlas,
               break;
             }
             auto& list = offsets_[c][k];
-            if (std::find_if(list.begin(), list.end(), [&](const Eigen::Vector2d& o) { return (o - offset).norm() < 1e-12; }) == list.end())
+            if (std::find_if(list.begin(), list.end(), [&](const Eigen::Vector2d& o) {
+                  return (o - offset).norm() < 1e-12;
+                }) == list.end())
               list.push_back(offset);
           }
         }
@@ -103,7 +108,8 @@ ChartJet<3> Embedding::jet(int c, const Eigen::Vector2d& st) const {
   // The n-holed torus's atlas has exact transitions of its own; the others compose through
   // the canonical surface, from α_c⁻¹ computed once.
   std::optional<ChartJet<3>> X;
-  if (!translations_ && atlas_->kind() != ManifoldKind::n_torus) X = atlas_->chart_to_canonical(c, st);
+  if (!translations_ && atlas_->kind() != ManifoldKind::n_torus)
+    X = atlas_->chart_to_canonical(c, st);
   for (int k : neighbours_[c]) {
     if (!charts_[k]) continue;
     std::optional<ChartJet<2>> psi;

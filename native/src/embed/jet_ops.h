@@ -29,7 +29,8 @@ void add_product(const ChartJet<1>& b, const ChartJet<N>& e, ChartJet<N>& acc) {
   acc.d += bv * e.d + e.value * b.d;
   for (int m = 0; m < 3; ++m) {
     const int i = kPairs[m][0], j = kPairs[m][1];
-    acc.dd[m] += bv * e.dd[m] + b.dd[m](0) * e.value + b.d(0, i) * e.d.col(j) + b.d(0, j) * e.d.col(i);
+    acc.dd[m] +=
+        bv * e.dd[m] + b.dd[m](0) * e.value + b.d(0, i) * e.d.col(j) + b.d(0, j) * e.d.col(i);
   }
 }
 
@@ -42,7 +43,8 @@ ChartJet<N> divide(const ChartJet<N>& q, const ChartJet<1>& s) {
   for (int a = 0; a < 2; ++a) f.d.col(a) = (q.d.col(a) - f.value * s.d(0, a)) / sv;
   for (int m = 0; m < 3; ++m) {
     const int i = kPairs[m][0], j = kPairs[m][1];
-    f.dd[m] = (q.dd[m] - f.d.col(i) * s.d(0, j) - f.d.col(j) * s.d(0, i) - f.value * s.dd[m](0)) / sv;
+    f.dd[m] =
+        (q.dd[m] - f.d.col(i) * s.d(0, j) - f.d.col(j) * s.d(0, i) - f.value * s.dd[m](0)) / sv;
   }
   return f;
 }

@@ -10,13 +10,15 @@ MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int
                                 const Eigen::Vector3d& bary) {
   const int T = static_cast<int>(map.triangles.size());
   if (triangle < 0 || triangle >= T)
-    throw InputError("triangle " + std::to_string(triangle) + " is out of range: the component has " +
-                     std::to_string(T) + " triangles");
+    throw InputError("triangle " + std::to_string(triangle) +
+                     " is out of range: the component has " + std::to_string(T) + " triangles");
   if (!bary.allFinite())
-    throw InputError("the barycentric coordinates for triangle " + std::to_string(triangle) + " are not finite");
+    throw InputError("the barycentric coordinates for triangle " + std::to_string(triangle) +
+                     " are not finite");
   MeshPointChart p;
   p.chart = map.triangle_chart[triangle];
-  if (p.chart < 0) throw InputError("triangle " + std::to_string(triangle) + " lies in no single chart");
+  if (p.chart < 0)
+    throw InputError("triangle " + std::to_string(triangle) + " lies in no single chart");
   p.corners = map.corner_st[triangle];
   p.st = atlas.triangle_point(p.chart, p.corners, bary);
   if (atlas.in_chart(p.chart, p.st)) return p;

@@ -18,8 +18,9 @@ void require_samples(const ChartSamples& samples) {
                      std::to_string(samples.st.size()) + " samples and " +
                      std::to_string(samples.position.size()) + " positions");
   if (samples.st.size() < 3)
-    throw InputError("an RBF chart embedding needs at least 3 samples (the linear polynomial), got " +
-                     std::to_string(samples.st.size()));
+    throw InputError(
+        "an RBF chart embedding needs at least 3 samples (the linear polynomial), got " +
+        std::to_string(samples.st.size()));
   for (std::size_t i = 0; i < samples.st.size(); ++i)
     if (!samples.st[i].allFinite() || !samples.position[i].allFinite())
       throw InputError("sample " + std::to_string(i) + " of an RBF chart embedding is not finite");
@@ -36,22 +37,28 @@ void require_unisolvent(const Eigen::MatrixXd& P) {
   Eigen::JacobiSVD<Eigen::MatrixXd> svd(P);
   const auto& s = svd.singularValues();
   if (!(s(2) > 1e-10 * s(0)))
-    throw InputError("the samples of an RBF chart embedding are collinear: the linear polynomial of eq. 54 is not determined");
+    throw InputError(
+        "the samples of an RBF chart embedding are collinear: the linear polynomial of eq. 54 is "
+        "not determined");
 }
 
-std::unique_ptr<RbfEmbedding> make(const std::vector<Eigen::Vector2d>& centres, const Eigen::MatrixXd& x) {
+std::unique_ptr<RbfEmbedding> make(const std::vector<Eigen::Vector2d>& centres,
+                                   const Eigen::MatrixXd& x) {
   const std::size_t m = centres.size();
   std::vector<Eigen::Vector3d> weights(m);
   for (std::size_t i = 0; i < m; ++i) weights[i] = x.row(i).transpose();
   std::array<Eigen::Vector3d, 3> a;
   for (int k = 0; k < 3; ++k) a[k] = x.row(m + k).transpose();
-  if (!x.allFinite()) throw InputError("the RBF system of " + std::to_string(m) + " centres is singular (coincident samples?)");
+  if (!x.allFinite())
+    throw InputError("the RBF system of " + std::to_string(m) +
+                     " centres is singular (coincident samples?)");
   return std::make_unique<RbfEmbedding>(centres, std::move(weights), a);
 }
 
 }  // namespace
 
-RbfEmbedding::RbfEmbedding(std::vector<Eigen::Vector2d> centres, std::vector<Eigen::Vector3d> weights,
+RbfEmbedding::RbfEmbedding(std::vector<Eigen::Vector2d> centres,
+                           std::vector<Eigen::Vector3d> weights,
                            std::array<Eigen::Vector3d, 3> polynomial)
     : centres_(std::move(centres)), weights_(std::move(weights)), polynomial_(polynomial) {
   if (centres_.size() != weights_.size())
@@ -86,13 +93,15 @@ std::unique_ptr<RbfEmbedding> fit_rbf_exact(const ChartSamples& samples) {
   const int n = static_cast<int>(samples.st.size());
   if (n > kRbfExactMaxCentres)
     throw InputError("rbf-exact solves a dense system per chart and accepts at most " +
-                     std::to_string(kRbfExactMaxCentres) + " vertices in a chart, this chart holds " +
-                     std::to_string(n) + ": use --method rbf (the scalable variant) or spline");
+                     std::to_string(kRbfExactMaxCentres) +
+                     " vertices in a chart, this chart holds " + std::to_string(n) +
+                     ": use --method rbf (the scalable variant) or spline");
   const Eigen::MatrixXd P = polynomial_rows(samples.st);
   require_unisolvent(P);
   Eigen::MatrixXd K = Eigen::MatrixXd::Zero(n + 3, n + 3);
   for (int i = 0; i < n; ++i)
-    for (int j = 0; j < i; ++j) K(i, j) = K(j, i) = kernel((samples.st[i] - samples.st[j]).squaredNorm());
+    for (int j = 0; j < i; ++j)
+      K(i, j) = K(j, i) = kernel((samples.st[i] - samples.st[j]).squaredNorm());
   K.block(0, n, n, 3) = P;
   K.block(n, 0, 3, n) = P.transpose();
   Eigen::MatrixXd b = Eigen::MatrixXd::Zero(n + 3, 3);
@@ -102,7 +111,8 @@ std::unique_ptr<RbfEmbedding> fit_rbf_exact(const ChartSamples& samples) {
 
 std::unique_ptr<RbfEmbedding> fit_rbf_reduced(const ChartSamples& samples, int centres) {
   require_samples(samples);
-  if (centres < 3) throw InputError("the reduced RBF needs at least 3 centres, got " + std::to_string(centres));
+  if (centres < 3)
+    throw InputError("the reduced RBF needs at least 3 centres, got " + std::to_string(centres));
   const int n = static_cast<int>(samples.st.size());
   if (n <= centres) return fit_rbf_exact(samples);
   // Farthest-point sampling from the sample nearest the centroid; ties to the lower index.

@@ -1,8 +1,8 @@
 #include "manifold_uv/embed/spline_embedding.h"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
-#include <Eigen/CholmodSupport>
 #include <Eigen/SparseCholesky>
 #include <algorithm>
 #include <array>
@@ -40,8 +40,10 @@ std::array<std::vector<std::array<double, 7>>, 3> gram(int n, double h) {
   std::array<std::vector<std::array<double, 7>>, 3> G;
   for (auto& g : G) g.assign(n + 3, std::array<double, 7>{});
   // 4-point Gauss–Legendre on [0,1]: exact for the degree-6 products.
-  const double x[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281, 0.9305681557970263};
-  const double w[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731, 0.1739274225687269};
+  const double x[4] = {0.0694318442029737, 0.3300094782075719, 0.6699905217924281,
+                       0.9305681557970263};
+  const double w[4] = {0.1739274225687269, 0.3260725774312731, 0.3260725774312731,
+                       0.1739274225687269};
   const double scale[3] = {h, 1 / h, 1 / (h * h * h)};
   for (int cell = 0; cell < n; ++cell)
     for (int q = 0; q < 4; ++q) {
@@ -62,7 +64,9 @@ SplineEmbedding::SplineEmbedding(Eigen::Vector2d lo, double side, int intervals,
     : lo_(lo), h_(side / intervals), n_(intervals), control_(std::move(control)) {
   if (intervals < 1 || !(side > 0) ||
       control_.size() != static_cast<std::size_t>((intervals + 3) * (intervals + 3)))
-    throw InputError("a spline chart embedding needs intervals >= 1, a positive side and (intervals+3)^2 control points");
+    throw InputError(
+        "a spline chart embedding needs intervals >= 1, a positive side and (intervals+3)^2 "
+        "control points");
 }
 
 ChartJet<3> SplineEmbedding::evaluate(const Eigen::Vector2d& st) const {
@@ -99,16 +103,19 @@ ChartJet<3> SplineEmbedding::evaluate(const Eigen::Vector2d& st) const {
 
 namespace {
 
-std::unique_ptr<SplineEmbedding> fit_once(const ChartSamples& samples, int intervals, double smoothness) {
+std::unique_ptr<SplineEmbedding> fit_once(const ChartSamples& samples, int intervals,
+                                          double smoothness) {
   const std::size_t count = samples.st.size();
   if (count == 0 || samples.position.size() != count)
-    throw InputError("a spline chart embedding needs at least one sample and one position per sample, got " +
-                     std::to_string(count) + " samples and " + std::to_string(samples.position.size()) +
-                     " positions");
+    throw InputError(
+        "a spline chart embedding needs at least one sample and one position per sample, got " +
+        std::to_string(count) + " samples and " + std::to_string(samples.position.size()) +
+        " positions");
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
   for (std::size_t i = 0; i < count; ++i) {
     if (!samples.st[i].allFinite() || !samples.position[i].allFinite())
-      throw InputError("sample " + std::to_string(i) + " of a spline chart embedding is not finite");
+      throw InputError("sample " + std::to_string(i) +
+                       " of a spline chart embedding is not finite");
     lo = lo.cwiseMin(samples.st[i]);
     hi = hi.cwiseMax(samples.st[i]);
   }
@@ -136,7 +143,8 @@ std::unique_ptr<SplineEmbedding> fit_once(const ChartSamples& samples, int inter
       }
     for (int p = 0; p < 16; ++p) {
       rhs.row(index[p]) += w[p] * samples.position[k].transpose();
-      for (int q = 0; q < 16; ++q) band[index[p]][(q / 4 - p / 4 + 3) * 7 + (q % 4 - p % 4 + 3)] += w[p] * w[q];
+      for (int q = 0; q < 16; ++q)
+        band[index[p]][(q / 4 - p / 4 + 3) * 7 + (q % 4 - p % 4 + 3)] += w[p] * w[q];
     }
   }
   // Thin-plate energy: G2⊗G0 + 2 G1⊗G1 + G0⊗G2.
@@ -157,7 +165,8 @@ std::unique_ptr<SplineEmbedding> fit_once(const ChartSamples& samples, int inter
       for (int di = -3; di <= 3; ++di) {
         const int i2 = i + di, j2 = j + dj;
         if (i2 < 0 || j2 < 0 || i2 >= stride || j2 >= stride) continue;
-        const double energy = G[2][i][di + 3] * G[0][j][dj + 3] + 2 * G[1][i][di + 3] * G[1][j][dj + 3] +
+        const double energy = G[2][i][di + 3] * G[0][j][dj + 3] +
+                              2 * G[1][i][di + 3] * G[1][j][dj + 3] +
                               G[0][i][di + 3] * G[2][j][dj + 3];
         double value = band[I][(dj + 3) * 7 + di + 3] + lambda * energy;
         if (di == 0 && dj == 0) value += ridge;
@@ -178,7 +187,8 @@ std::unique_ptr<SplineEmbedding> fit_once(const ChartSamples& samples, int inter
   } else {
     Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt(M);
     if (ldlt.info() != Eigen::Success)
-      throw InputError("the spline fit of " + std::to_string(count) + " samples has a singular system");
+      throw InputError("the spline fit of " + std::to_string(count) +
+                       " samples has a singular system");
     x = ldlt.solve(rhs);
   }
   std::vector<Eigen::Vector3d> control(N);
@@ -193,8 +203,8 @@ int intervals_for(std::size_t count, double samples_per_cell) {
 // Parameter correction: each sample's (s, t) moves to its foot point on the current fit
 // (Gauss–Newton on |E(st) − v|², three steps), at most one cell of the fine fit from the
 // map's st.
-void correct_parameters(const SplineEmbedding& fit, const ChartSamples& original, ChartSamples& samples,
-                        double cell) {
+void correct_parameters(const SplineEmbedding& fit, const ChartSamples& original,
+                        ChartSamples& samples, double cell) {
   for (std::size_t i = 0; i < samples.st.size(); ++i) {
     Eigen::Vector2d st = samples.st[i];
     for (int step = 0; step < 3; ++step) {
@@ -205,7 +215,9 @@ void correct_parameters(const SplineEmbedding& fit, const ChartSamples& original
     }
     const double limit = cell;
     const Eigen::Vector2d shift = st - original.st[i];
-    if (shift.allFinite()) samples.st[i] = original.st[i] + shift * std::min(1.0, limit / std::max(shift.norm(), 1e-300));
+    if (shift.allFinite())
+      samples.st[i] =
+          original.st[i] + shift * std::min(1.0, limit / std::max(shift.norm(), 1e-300));
   }
 }
 
@@ -224,15 +236,18 @@ double bending(const SplineEmbedding& fit) {
 
 }  // namespace
 
-std::unique_ptr<SplineEmbedding> fit_spline(const ChartSamples& samples, const SplineOptions& options) {
+std::unique_ptr<SplineEmbedding> fit_spline(const ChartSamples& samples,
+                                            const SplineOptions& options) {
   const std::size_t count = samples.st.size();
-  const int n = options.intervals > 0 ? options.intervals : intervals_for(count, options.samples_per_cell);
+  const int n =
+      options.intervals > 0 ? options.intervals : intervals_for(count, options.samples_per_cell);
   if (options.corrections <= 0 || count == 0) return fit_once(samples, n, options.smoothness);
   // A coarse fit first, smooth enough to average out the map's vertex-scale jitter; then the
   // samples' parameters are corrected onto it and the fine fit repeated. Kept only when it
   // bends less than the plain fit: a strongly distorted chart can defeat the coarse fit.
   std::unique_ptr<SplineEmbedding> plain = fit_once(samples, n, options.smoothness);
-  const int coarse = options.intervals > 0 ? std::max(4, n / 3) : intervals_for(count, options.coarse_samples_per_cell);
+  const int coarse = options.intervals > 0 ? std::max(4, n / 3)
+                                           : intervals_for(count, options.coarse_samples_per_cell);
   std::unique_ptr<SplineEmbedding> fit = fit_once(samples, coarse, options.smoothness);
   ChartSamples corrected = samples;
   for (int pass = 0; pass < options.corrections; ++pass) {

@@ -3,13 +3,13 @@
 #include <unordered_map>
 
 #include "manifold_uv/embed/mesh_point.h"
-
 #include "manifold_uv/error.h"
 
 namespace manifold_uv {
 
 Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k) {
-  if (k < 1) throw InputError("a tessellation needs at least 1 segment per edge, got " + std::to_string(k));
+  if (k < 1)
+    throw InputError("a tessellation needs at least 1 segment per edge, got " + std::to_string(k));
   const Atlas& atlas = surface.atlas();
   Tessellation out;
   // Shared points: mesh vertices by id, edge points by (lower id, higher id, steps from the
@@ -21,7 +21,9 @@ Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k
   auto grid = [k](int i, int j) { return j * (k + 1) + i; };
   for (std::size_t t = 0; t < map.triangles.size(); ++t) {
     const int c = map.triangle_chart[t];
-    if (c < 0) throw InputError("triangle " + std::to_string(t) + " lies in no single chart: it cannot be tessellated");
+    if (c < 0)
+      throw InputError("triangle " + std::to_string(t) +
+                       " lies in no single chart: it cannot be tessellated");
     const auto& tri = map.triangles[t];
     for (int j = 0; j <= k; ++j)
       for (int i = 0; i + j <= k; ++i) {
@@ -39,7 +41,8 @@ Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k
         } else if (nonzero == 2) {
           int lo = first, hi = second;
           if (tri[lo] > tri[hi]) std::swap(lo, hi);
-          const long long key = (static_cast<long long>(tri[lo]) * (1LL << 31) + tri[hi]) * (k + 1) + b[lo];
+          const long long key =
+              (static_cast<long long>(tri[lo]) * (1LL << 31) + tri[hi]) * (k + 1) + b[lo];
           auto [it, fresh] = edge_point.try_emplace(key, -1);
           slot = &it->second;
         }
@@ -60,7 +63,8 @@ Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k
       for (int i = 0; i + j < k; ++i) {
         out.triangles.push_back({local[grid(i, j)], local[grid(i + 1, j)], local[grid(i, j + 1)]});
         if (i + j + 1 < k)
-          out.triangles.push_back({local[grid(i + 1, j)], local[grid(i + 1, j + 1)], local[grid(i, j + 1)]});
+          out.triangles.push_back(
+              {local[grid(i + 1, j)], local[grid(i + 1, j + 1)], local[grid(i, j + 1)]});
       }
   }
   return out;

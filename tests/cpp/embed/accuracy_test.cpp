@@ -17,16 +17,20 @@ void expect_accurate(const char* name, const AnalyticSurface& s, const Component
   const LimitSurface limit(s.mesh);
   const Accuracy l = limit_accuracy(e, s, limit);
   const LimitComparison c = compare_component(e, limit, bounding_diagonal(s.mesh));
-  std::printf("[ figures  ] %s %s limit: K rms %.3e, H rms %.3e; spline to limit: distance rms %.3e max %.3e, "
-              "K difference rms %.3e (x diagonal^2)\n",
-              name, c.scheme.c_str(), l.gaussian_rms, l.mean_rms, c.distance_rms, c.distance_max, c.gaussian_rms_difference);
+  std::printf(
+      "[ figures  ] %s %s limit: K rms %.3e, H rms %.3e; spline to limit: distance rms %.3e max "
+      "%.3e, "
+      "K difference rms %.3e (x diagonal^2)\n",
+      name, c.scheme.c_str(), l.gaussian_rms, l.mean_rms, c.distance_rms, c.distance_max,
+      c.gaussian_rms_difference);
   // Both surfaces approximate the same analytic one: they lie within a small fraction of the
   // diagonal of each other.
   EXPECT_LT(c.distance_max, 1e-2);
 }
 
-ComponentEmbedding embed_ideal(const AnalyticSurface& s, ManifoldKind kind,
-                               const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& canonical) {
+ComponentEmbedding embed_ideal(
+    const AnalyticSurface& s, ManifoldKind kind,
+    const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& canonical) {
   return embed_component(s.mesh, ideal_map(s.mesh, kind, canonical), {});
 }
 
@@ -37,7 +41,9 @@ ComponentEmbedding embed_mapped(const AnalyticSurface& s, ManifoldKind kind) {
   return std::move(m.components[0]);
 }
 
-Eigen::Vector3d disk_canonical(const Eigen::Vector3d& p) { return {(p.x() + 1) / 2, (p.y() + 1) / 2, 0}; }
+Eigen::Vector3d disk_canonical(const Eigen::Vector3d& p) {
+  return {(p.x() + 1) / 2, (p.y() + 1) / 2, 0};
+}
 
 TEST(SplineAccuracy, SphereIdealMap) {
   const AnalyticSurface s = sphere_surface(2.0, 5);
@@ -47,7 +53,8 @@ TEST(SplineAccuracy, SphereIdealMap) {
 TEST(SplineAccuracy, TorusIdealMap) {
   const AnalyticSurface s = torus_surface(3.0, 1.0, 144, 70);
   expect_accurate("torus (ideal map)", s,
-                  embed_ideal(s, ManifoldKind::torus, [](const Eigen::Vector3d& p) { return torus_canonical(p, 3.0); }));
+                  embed_ideal(s, ManifoldKind::torus,
+                              [](const Eigen::Vector3d& p) { return torus_canonical(p, 3.0); }));
 }
 
 TEST(SplineAccuracy, ParaboloidDiskIdealMap) {

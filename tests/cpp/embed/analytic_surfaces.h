@@ -24,7 +24,9 @@ struct AnalyticSurface {
 inline AnalyticSurface sphere_surface(double radius, int levels) {
   AnalyticSurface s{icosphere(levels), nullptr, 4 * M_PI * radius * radius};
   for (auto& p : s.mesh.positions) p *= radius;
-  s.curvature = [radius](const Eigen::Vector3d&) { return Curvature{1 / (radius * radius), 1 / radius}; };
+  s.curvature = [radius](const Eigen::Vector3d&) {
+    return Curvature{1 / (radius * radius), 1 / radius};
+  };
   return s;
 }
 
@@ -34,11 +36,13 @@ inline AnalyticSurface torus_surface(double R, double r, int nu, int nv) {
   for (int j = 0; j < nv; ++j)
     for (int i = 0; i < nu; ++i) {
       const double phi = 2 * M_PI * i / nu, th = 2 * M_PI * j / nv;
-      s.mesh.positions.push_back({(R + r * std::cos(th)) * std::cos(phi), (R + r * std::cos(th)) * std::sin(phi), r * std::sin(th)});
+      s.mesh.positions.push_back({(R + r * std::cos(th)) * std::cos(phi),
+                                  (R + r * std::cos(th)) * std::sin(phi), r * std::sin(th)});
     }
   auto id = [&](int i, int j) { return (j % nv) * nu + (i % nu); };
   for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) s.mesh.add_face({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
+    for (int i = 0; i < nu; ++i)
+      s.mesh.add_face({id(i, j), id(i + 1, j), id(i + 1, j + 1), id(i, j + 1)});
   s.curvature = [R, r](const Eigen::Vector3d& p) {
     const double c = std::cos(std::atan2(p.z(), std::hypot(p.x(), p.y()) - R));
     return Curvature{c / (r * (R + r * c)), (R + 2 * r * c) / (2 * r * (R + r * c))};
@@ -56,7 +60,8 @@ inline AnalyticSurface cylinder_surface(double r, double height, int nu, int nv)
     }
   auto id = [&](int i, int j) { return j * nu + (i % nu); };
   for (int j = 0; j < nv; ++j)
-    for (int i = 0; i < nu; ++i) s.mesh.add_face({id(i, j), id(i, j + 1), id(i + 1, j + 1), id(i + 1, j)});
+    for (int i = 0; i < nu; ++i)
+      s.mesh.add_face({id(i, j), id(i, j + 1), id(i + 1, j + 1), id(i + 1, j)});
   s.curvature = [r](const Eigen::Vector3d&) { return Curvature{0.0, 1 / (2 * r)}; };
   return s;
 }

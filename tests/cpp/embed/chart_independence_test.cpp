@@ -41,10 +41,18 @@ void expect_chart_independent(const PolygonMesh& mesh, EmbedMethod method) {
   EXPECT_GT(compared, 200);
 }
 
-TEST(ChartIndependence, SphereSpline) { expect_chart_independent(icosphere(3), EmbedMethod::spline); }
-TEST(ChartIndependence, TorusSpline) { expect_chart_independent(torus_surface(3.0, 1.0, 48, 24).mesh, EmbedMethod::spline); }
-TEST(ChartIndependence, CylinderRbf) { expect_chart_independent(cylinder_surface(1.0, 1.0, 32, 8).mesh, EmbedMethod::rbf); }
-TEST(ChartIndependence, SphereRbfExact) { expect_chart_independent(icosphere(2), EmbedMethod::rbf_exact); }
+TEST(ChartIndependence, SphereSpline) {
+  expect_chart_independent(icosphere(3), EmbedMethod::spline);
+}
+TEST(ChartIndependence, TorusSpline) {
+  expect_chart_independent(torus_surface(3.0, 1.0, 48, 24).mesh, EmbedMethod::spline);
+}
+TEST(ChartIndependence, CylinderRbf) {
+  expect_chart_independent(cylinder_surface(1.0, 1.0, 32, 8).mesh, EmbedMethod::rbf);
+}
+TEST(ChartIndependence, SphereRbfExact) {
+  expect_chart_independent(icosphere(2), EmbedMethod::rbf_exact);
+}
 
 }  // namespace
 }  // namespace manifold_uv::testing

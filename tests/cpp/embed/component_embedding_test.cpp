@@ -11,14 +11,17 @@ TEST(Embed, NormalsFollowTheWinding) {
   const AnalyticSurface s = torus_surface(3.0, 1.0, 48, 24);
   PolygonMesh inward = s.mesh;
   for (int f = 0; f < inward.face_count(); ++f)
-    std::reverse(inward.corner_vertex.begin() + inward.face_start[f], inward.corner_vertex.begin() + inward.face_start[f + 1]);
+    std::reverse(inward.corner_vertex.begin() + inward.face_start[f],
+                 inward.corner_vertex.begin() + inward.face_start[f + 1]);
   for (bool flip : {false, true}) {
-    const ComponentEmbedding e = embed_with(flip ? inward : s.mesh, EmbedMethod::spline).components.at(0);
+    const ComponentEmbedding e =
+        embed_with(flip ? inward : s.mesh, EmbedMethod::spline).components.at(0);
     ASSERT_TRUE(e.surface);
     const double sign = flip ? -1 : 1;
     for (int t = 0; t < static_cast<int>(e.map.triangles.size()); t += 5) {
       const SurfacePoint p = e.evaluate(t, {0.2, 0.3, 0.5});
-      const Eigen::Vector3d ring = 3.0 * Eigen::Vector3d(p.position.x(), p.position.y(), 0).normalized();
+      const Eigen::Vector3d ring =
+          3.0 * Eigen::Vector3d(p.position.x(), p.position.y(), 0).normalized();
       EXPECT_GT(sign * p.normal.dot((p.position - ring).normalized()), 0.95);
       EXPECT_NEAR(sign * p.mean, s.curvature(p.position).mean, 0.05);
     }
@@ -45,7 +48,8 @@ TEST(Embed, RbfVariantsOnTheIdealSphere) {
     EmbedOptions o;
     o.method = method;
     o.rbf_centres = 100;
-    const ComponentEmbedding e = embed_component(s.mesh, ideal_map(s.mesh, ManifoldKind::sphere, sphere_canonical), o);
+    const ComponentEmbedding e =
+        embed_component(s.mesh, ideal_map(s.mesh, ManifoldKind::sphere, sphere_canonical), o);
     ASSERT_TRUE(e.surface);
     const Accuracy a = measure(e, s);
     print("sphere 642 (ideal map)", to_string(method).c_str(), a, e);
@@ -93,9 +97,12 @@ TEST(Embed, InputChecks) {
   EXPECT_THROW(e.surface->point(17, {0.5, 0.5}), InputError);
   std::vector<std::unique_ptr<ChartEmbedding>> two(2);
   EXPECT_THROW(Embedding(make_atlas(ManifoldKind::sphere), std::move(two), 1), InputError);
-  EXPECT_THROW(Embedding(make_atlas(ManifoldKind::plane), std::vector<std::unique_ptr<ChartEmbedding>>(1), 0), InputError);
+  EXPECT_THROW(Embedding(make_atlas(ManifoldKind::plane),
+                         std::vector<std::unique_ptr<ChartEmbedding>>(1), 0),
+               InputError);
   // No chart fitted: no point is covered.
-  const Embedding empty(make_atlas(ManifoldKind::plane), std::vector<std::unique_ptr<ChartEmbedding>>(1), 1);
+  const Embedding empty(make_atlas(ManifoldKind::plane),
+                        std::vector<std::unique_ptr<ChartEmbedding>>(1), 1);
   EXPECT_THROW(empty.point(0, {0.5, 0.5}), InputError);
   // Maps that do not fit the mesh.
   ComponentMap broken = e.map;

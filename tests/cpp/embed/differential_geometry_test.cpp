@@ -1,10 +1,10 @@
 // surface_point() against surfaces whose curvature is known in closed form.
+#include "manifold_uv/embed/differential_geometry.h"
+
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
-
-#include "manifold_uv/embed/differential_geometry.h"
 
 namespace manifold_uv {
 namespace {

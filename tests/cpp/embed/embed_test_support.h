@@ -23,7 +23,8 @@ struct Accuracy {
 inline Accuracy measure(const ComponentEmbedding& e, const AnalyticSurface& s) {
   double dk = 0, dh = 0, tk = 0, th = 0;
   int n = 0;
-  const Eigen::Vector3d points[4] = {{1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
+  const Eigen::Vector3d points[4] = {
+      {1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
   for (int t = 0; t < static_cast<int>(e.map.triangles.size()); ++t)
     for (const auto& b : points) {
       const SurfacePoint p = e.evaluate(t, b);
@@ -45,7 +46,8 @@ inline Accuracy measure(const ComponentEmbedding& e, const AnalyticSurface& s) {
 
 /// The OpenSubdiv limit surface of the same mesh against the same truth, at the feet of the
 /// embedding's triangle centroids (issue #6, item 4: both surfaces side by side).
-inline Accuracy limit_accuracy(const ComponentEmbedding& e, const AnalyticSurface& s, const LimitSurface& limit) {
+inline Accuracy limit_accuracy(const ComponentEmbedding& e, const AnalyticSurface& s,
+                               const LimitSurface& limit) {
   std::vector<Eigen::Vector3d> samples;
   for (int t = 0; t < static_cast<int>(e.map.triangles.size()); ++t)
     samples.push_back(e.evaluate(t, Eigen::Vector3d::Constant(1.0 / 3)).position);
@@ -65,16 +67,21 @@ inline Accuracy limit_accuracy(const ComponentEmbedding& e, const AnalyticSurfac
   return a;
 }
 
-inline void print(const char* name, const char* method, const Accuracy& a, const ComponentEmbedding& e) {
-  std::printf("[ figures  ] %s %s: K rms %.3e, H rms %.3e, area %.3e, vertex max %.3e (%d samples, %.2f s)\n",
-              name, method, a.gaussian_rms, a.mean_rms, a.area_error, a.vertex_error_max, a.samples, e.seconds);
+inline void print(const char* name, const char* method, const Accuracy& a,
+                  const ComponentEmbedding& e) {
+  std::printf(
+      "[ figures  ] %s %s: K rms %.3e, H rms %.3e, area %.3e, vertex max %.3e (%d samples, %.2f "
+      "s)\n",
+      name, method, a.gaussian_rms, a.mean_rms, a.area_error, a.vertex_error_max, a.samples,
+      e.seconds);
 }
 
 /// A map built by hand from each vertex's exact canonical point (the sphere's radial
 /// projection, the torus's and cylinder's angles, the disk's (x, y)), to measure the embedding
 /// apart from the map builders' distortion.
-inline ComponentMap ideal_map(const PolygonMesh& mesh, ManifoldKind kind,
-                              const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& canonical) {
+inline ComponentMap ideal_map(
+    const PolygonMesh& mesh, ManifoldKind kind,
+    const std::function<Eigen::Vector3d(const Eigen::Vector3d&)>& canonical) {
   ComponentMap m;
   m.manifold = kind;
   m.genus = kind == ManifoldKind::torus ? 1 : 0;

@@ -21,7 +21,8 @@ ChartSamples scattered(int n, unsigned seed, bool linear = false) {
   for (int i = 0; i < n; ++i) {
     const Eigen::Vector2d p(unit(random), unit(random));
     samples.st.push_back(p);
-    samples.position.push_back(linear ? Eigen::Vector3d(1 + 2 * p.x(), p.y() - p.x(), 3.0) : smooth(p));
+    samples.position.push_back(linear ? Eigen::Vector3d(1 + 2 * p.x(), p.y() - p.x(), 3.0)
+                                      : smooth(p));
   }
   return samples;
 }
@@ -30,7 +31,8 @@ TEST(Rbf, ExactInterpolates) {
   const ChartSamples s = scattered(400, 1);
   const auto fit = fit_rbf_exact(s);
   double worst = 0;
-  for (std::size_t i = 0; i < s.st.size(); ++i) worst = std::max(worst, (fit->evaluate(s.st[i]).value - s.position[i]).norm());
+  for (std::size_t i = 0; i < s.st.size(); ++i)
+    worst = std::max(worst, (fit->evaluate(s.st[i]).value - s.position[i]).norm());
   EXPECT_LT(worst, 1e-8);
   EXPECT_LT((fit->evaluate({0.5, 0.5}).value - smooth({0.5, 0.5})).norm(), 1e-3);
 }
@@ -47,10 +49,18 @@ TEST(Rbf, DerivativesMatchFiniteDifferences) {
   const auto fit = fit_rbf_exact(scattered(100, 3));
   const Eigen::Vector2d p(0.431, 0.617), es(1e-5, 0), et(0, 1e-5);
   const ChartJet<3> E = fit->evaluate(p);
-  EXPECT_LT((E.d.col(0) - (fit->evaluate(p + es).value - fit->evaluate(p - es).value) / 2e-5).norm(), 1e-6);
-  EXPECT_LT((E.dd[0] - (fit->evaluate(p + es).d.col(0) - fit->evaluate(p - es).d.col(0)) / 2e-5).norm(), 1e-4);
-  EXPECT_LT((E.dd[1] - (fit->evaluate(p + et).d.col(0) - fit->evaluate(p - et).d.col(0)) / 2e-5).norm(), 1e-4);
-  EXPECT_LT((E.dd[2] - (fit->evaluate(p + et).d.col(1) - fit->evaluate(p - et).d.col(1)) / 2e-5).norm(), 1e-4);
+  EXPECT_LT(
+      (E.d.col(0) - (fit->evaluate(p + es).value - fit->evaluate(p - es).value) / 2e-5).norm(),
+      1e-6);
+  EXPECT_LT(
+      (E.dd[0] - (fit->evaluate(p + es).d.col(0) - fit->evaluate(p - es).d.col(0)) / 2e-5).norm(),
+      1e-4);
+  EXPECT_LT(
+      (E.dd[1] - (fit->evaluate(p + et).d.col(0) - fit->evaluate(p - et).d.col(0)) / 2e-5).norm(),
+      1e-4);
+  EXPECT_LT(
+      (E.dd[2] - (fit->evaluate(p + et).d.col(1) - fit->evaluate(p - et).d.col(1)) / 2e-5).norm(),
+      1e-4);
 }
 
 TEST(Rbf, ReducedStaysCloseAndEqualsExactWhenSmall) {
@@ -58,7 +68,8 @@ TEST(Rbf, ReducedStaysCloseAndEqualsExactWhenSmall) {
   const auto reduced = fit_rbf_reduced(s, 200);
   EXPECT_EQ(reduced->centre_count(), 200);
   double worst = 0;
-  for (std::size_t i = 0; i < s.st.size(); ++i) worst = std::max(worst, (reduced->evaluate(s.st[i]).value - s.position[i]).norm());
+  for (std::size_t i = 0; i < s.st.size(); ++i)
+    worst = std::max(worst, (reduced->evaluate(s.st[i]).value - s.position[i]).norm());
   EXPECT_LT(worst, 2e-2);  // measured 6.6e-3, at the square's border
   const ChartSamples small = scattered(100, 5);
   const auto a = fit_rbf_reduced(small, 200), b = fit_rbf_exact(small);

@@ -39,7 +39,8 @@ TEST(Spline, ReproducesBicubicsWithoutSmoothing) {
   o.intervals = 6;
   const auto fit = fit_spline(scattered(2000, 1), o);
   for (double s : {0.1, 0.37, 0.8})
-    for (double t : {0.05, 0.5, 0.93}) EXPECT_LT((fit->evaluate({s, t}).value - cubic({s, t})).norm(), 1e-9);
+    for (double t : {0.05, 0.5, 0.93})
+      EXPECT_LT((fit->evaluate({s, t}).value - cubic({s, t})).norm(), 1e-9);
 }
 
 TEST(Spline, DerivativesMatchFiniteDifferences) {
@@ -48,11 +49,21 @@ TEST(Spline, DerivativesMatchFiniteDifferences) {
   const double h = 1e-5;
   const ChartJet<3> E = fit->evaluate(p);
   const Eigen::Vector2d es(h, 0), et(0, h);
-  EXPECT_LT((E.d.col(0) - (fit->evaluate(p + es).value - fit->evaluate(p - es).value) / (2 * h)).norm(), 1e-7);
-  EXPECT_LT((E.d.col(1) - (fit->evaluate(p + et).value - fit->evaluate(p - et).value) / (2 * h)).norm(), 1e-7);
-  EXPECT_LT((E.dd[0] - (fit->evaluate(p + es).d.col(0) - fit->evaluate(p - es).d.col(0)) / (2 * h)).norm(), 1e-6);
-  EXPECT_LT((E.dd[1] - (fit->evaluate(p + et).d.col(0) - fit->evaluate(p - et).d.col(0)) / (2 * h)).norm(), 1e-6);
-  EXPECT_LT((E.dd[2] - (fit->evaluate(p + et).d.col(1) - fit->evaluate(p - et).d.col(1)) / (2 * h)).norm(), 1e-6);
+  EXPECT_LT(
+      (E.d.col(0) - (fit->evaluate(p + es).value - fit->evaluate(p - es).value) / (2 * h)).norm(),
+      1e-7);
+  EXPECT_LT(
+      (E.d.col(1) - (fit->evaluate(p + et).value - fit->evaluate(p - et).value) / (2 * h)).norm(),
+      1e-7);
+  EXPECT_LT((E.dd[0] - (fit->evaluate(p + es).d.col(0) - fit->evaluate(p - es).d.col(0)) / (2 * h))
+                .norm(),
+            1e-6);
+  EXPECT_LT((E.dd[1] - (fit->evaluate(p + et).d.col(0) - fit->evaluate(p - et).d.col(0)) / (2 * h))
+                .norm(),
+            1e-6);
+  EXPECT_LT((E.dd[2] - (fit->evaluate(p + et).d.col(1) - fit->evaluate(p - et).d.col(1)) / (2 * h))
+                .norm(),
+            1e-6);
 }
 
 TEST(Spline, SmoothnessFillsCellsWithoutSamples) {

@@ -1,11 +1,12 @@
 // The tessellation of the smooth surface: closed where the mesh is, wound like it, and its
 // area converging to the quadrature area.
+#include "manifold_uv/embed/tessellation.h"
+
 #include <Eigen/Geometry>
 #include <map>
 
 #include "embed_test_support.h"
 #include "manifold_uv/embed/surface_area.h"
-#include "manifold_uv/embed/tessellation.h"
 #include "manifold_uv/error.h"
 
 namespace manifold_uv::testing {
@@ -32,7 +33,9 @@ EdgeCount count_edges(const Tessellation& t) {
 double area(const Tessellation& t) {
   double a = 0;
   for (const auto& f : t.triangles)
-    a += 0.5 * (t.positions[f[1]] - t.positions[f[0]]).cross(t.positions[f[2]] - t.positions[f[0]]).norm();
+    a +=
+        0.5 *
+        (t.positions[f[1]] - t.positions[f[0]]).cross(t.positions[f[2]] - t.positions[f[0]]).norm();
   return a;
 }
 
@@ -49,7 +52,8 @@ TEST(Tessellation, ClosedSurfacesStayClosedAndConverge) {
       EXPECT_EQ(c.same_direction, 0);
       EXPECT_EQ(t.triangles.size(), e.map.triangles.size() * k * k);
       // Euler characteristic of the refined mesh equals the mesh's.
-      const long long chi = static_cast<long long>(t.positions.size()) - c.interior + static_cast<long long>(t.triangles.size());
+      const long long chi = static_cast<long long>(t.positions.size()) - c.interior +
+                            static_cast<long long>(t.triangles.size());
       EXPECT_EQ(chi, e.map.genus == 1 ? 0 : 2);
       const double gap = std::abs(area(t) - e.area) / e.area;
       // The torus's map is smooth enough for second-order convergence; the sphere builder's map
@@ -61,7 +65,8 @@ TEST(Tessellation, ClosedSurfacesStayClosedAndConverge) {
         EXPECT_LT(gap, 1e-2);
       }
       previous = gap;
-      std::printf("[ figures  ] %s k=%d: %zu triangles, area gap %.3e\n", to_string(e.map.manifold).c_str(), k, t.triangles.size(), gap);
+      std::printf("[ figures  ] %s k=%d: %zu triangles, area gap %.3e\n",
+                  to_string(e.map.manifold).c_str(), k, t.triangles.size(), gap);
     }
   }
 }

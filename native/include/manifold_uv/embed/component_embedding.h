@@ -67,11 +67,13 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
 
 /// Embeds one mapped component of `mesh`: fit, vertex errors, area (no OpenSubdiv comparison,
 /// which needs the whole mesh). A map that is not bijective gives no surface and its failure.
-ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map, const EmbedOptions& options);
+ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
+                                   const EmbedOptions& options);
 
 /// The `opensubdiv` fields of one embedded component: its surface at every triangle's centroid
 /// against the limit surface of the whole input mesh.
-LimitComparison compare_component(const ComponentEmbedding& e, const LimitSurface& limit, double diagonal);
+LimitComparison compare_component(const ComponentEmbedding& e, const LimitSurface& limit,
+                                  double diagonal);
 
 /// Maps and embeds every component. Components whose map is not bijective carry no surface
 /// and their `failure` (the CLI exits 3 for them).

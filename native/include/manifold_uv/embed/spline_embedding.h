@@ -29,7 +29,8 @@ class SplineEmbedding : public ChartEmbedding {
  public:
   /// lo, hi  the square's corners; intervals  knot intervals per side (n ≥ 1);
   /// control  (n+3)² control points, row t-major (index j·(n+3) + i for B_i(s) B_j(t)).
-  SplineEmbedding(Eigen::Vector2d lo, double side, int intervals, std::vector<Eigen::Vector3d> control);
+  SplineEmbedding(Eigen::Vector2d lo, double side, int intervals,
+                  std::vector<Eigen::Vector3d> control);
   /// Cost: 16 control points per call. Outside the square the border cells extrapolate.
   ChartJet<3> evaluate(const Eigen::Vector2d& st) const override;
   int intervals() const { return n_; }
