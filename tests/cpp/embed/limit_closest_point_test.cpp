@@ -68,9 +68,9 @@ void expect_offsets_recovered(const PolygonMesh& mesh, const std::vector<double>
   const double seconds =
       std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   std::cout << name << " (" << limit.scheme() << ", " << mesh.face_count()
-            << " faces): max distance error " << distance_error << ", max foot error "
-            << foot_error << " (relative to the diagonal), " << queries << " queries in "
-            << seconds << " s including the index\n";
+            << " faces): max distance error " << distance_error << ", max foot error " << foot_error
+            << " (relative to the diagonal), " << queries << " queries in " << seconds
+            << " s including the index\n";
 }
 
 TEST(LimitClosestPoint, PointsOnTheSurfaceHaveDistanceZero) {
@@ -113,7 +113,8 @@ TEST(LimitClosestPoint, FarPointsFindTheGlobalMinimum) {
   const int n = 10;
   for (int f = 0; f < mesh.face_count(); ++f)
     for (int j = 0; j <= n; ++j)
-      for (int i = 0; i + j <= n; ++i) dense.push_back(limit.evaluate(f, double(i) / n, double(j) / n).position);
+      for (int i = 0; i + j <= n; ++i)
+        dense.push_back(limit.evaluate(f, double(i) / n, double(j) / n).position);
   std::mt19937 rng(5);
   std::normal_distribution<double> gauss;
   std::vector<Eigen::Vector3d> points;
@@ -129,6 +130,19 @@ TEST(LimitClosestPoint, FarPointsFindTheGlobalMinimum) {
     // At an interior minimum the offset is along the normal.
     EXPECT_GT((points[i] - foot.position).normalized().dot(foot.normal), 1 - 1e-9);
   }
+}
+
+TEST(LimitClosestPoint, CollapsedPatchesGiveTheDistanceToTheirPoint) {
+  // Every vertex at one point: the limit is that point, its derivatives vanish.
+  PolygonMesh mesh = quad_grid(2, 2, false, false);
+  for (auto& p : mesh.positions) p = Eigen::Vector3d(1, 1, 1);
+  const LimitSurface limit(mesh);
+  const auto feet = limit.closest_points({{0, 0, 0}, {1, 1, 3}});
+  EXPECT_NEAR(feet[0].distance, std::sqrt(3.0), 1e-12);
+  EXPECT_NEAR(feet[1].distance, 2, 1e-12);
+  const LimitPoint p = limit.evaluate(feet[0].face, feet[0].u, feet[0].v);
+  EXPECT_EQ(p.normal, Eigen::Vector3d::Zero());
+  EXPECT_EQ(p.gaussian, 0);
 }
 
 TEST(LimitClosestPoint, IsDeterministic) {
