@@ -341,19 +341,20 @@ class ParameterizeTest(LayerChecks, unittest.TestCase):
         self.assert_same(before, full_snapshot(fan.data))
         self.assertEqual(len(bpy.context.scene.manifold_uv.maps), 0)
 
-    def test_genus_2_mesh_is_left_untouched(self):
-        eight = load_cgal("eight.off")
-        eight.data.uv_layers.new(name="Mine")
-        before = full_snapshot(eight.data)
+    def test_unverified_map_leaves_the_mesh_untouched(self):
+        # femur (genus 2) still folds after the n-torus relaxation (docs/n_torus_map.md).
+        femur = load_cgal("femur.off")
+        femur.data.uv_layers.new(name="Mine")
+        before = full_snapshot(femur.data)
         fake = helpers.Reports()
         self.assertEqual(operators.MANIFOLD_UV_OT_parameterize.execute(fake, bpy.context),
                          {'CANCELLED'})
         self.assertEqual(len(fake.reports), 1)
         kind, message = fake.reports[0]
         self.assertEqual(kind, {'ERROR'})
-        self.assertTrue(message.startswith("eight: component 0 (genus 2 n_torus) has no "
+        self.assertTrue(message.startswith("femur: component 0 (genus 2 n_torus) has no "
                                            "bijective map"), message)
-        self.assert_same(before, full_snapshot(eight.data))
+        self.assert_same(before, full_snapshot(femur.data))
 
     def test_a_bad_object_cancels_the_good_ones(self):
         bpy.ops.mesh.primitive_torus_add(major_segments=24, minor_segments=8)

@@ -119,15 +119,13 @@ def test_cli_map_json_and_obj(cli, tmp_path):
     assert text.count("\nvt ") == len(F[0])  # one vt per corner
 
 
-def test_cli_map_exits_3_when_no_map_is_verified(cli, tmp_path):
-    V, (loops, sizes) = meshgen.holed_slab(2)
-    lines = [f"OFF\n{len(V)} {len(sizes)} 0"] + ["%r %r %r" % tuple(p) for p in V]
-    for face in np.split(loops, np.cumsum(sizes)[:-1]):
-        lines.append(f"{len(face)} " + " ".join(map(str, face)))
-    (tmp_path / "g2.off").write_text("\n".join(lines) + "\n")
-    p = subprocess.run([cli, "map", str(tmp_path / "g2.off"), "--json"], capture_output=True, text=True)
+def test_cli_map_exits_3_when_no_map_is_verified(cli):
+    # femur (genus 2) still folds after the n-torus relaxation (docs/n_torus_map.md).
+    p = subprocess.run([cli, "map", str(cgal_data.mesh_path("femur.off")), "--json"],
+                       capture_output=True, text=True)
     assert p.returncode == 3
-    assert json.loads(p.stdout)["components"][0]["bijective"] is False
+    component = json.loads(p.stdout)["components"][0]
+    assert component["bijective"] is False and component["flipped_faces"] > 0
 
 
 def test_non_orientable_is_refused():
