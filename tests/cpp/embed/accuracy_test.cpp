@@ -72,19 +72,20 @@ TEST(SplineAccuracy, CylinderMapped) {
   expect_accurate("cylinder (mapped)", s, embed_mapped(s, ManifoldKind::cylinder));
 }
 
-// The sphere builder's and the disk-to-square map's distortion (area_max in the hundreds,
-// conformal corners) limits what any chart fit can recover: the figures are printed, and the
-// surface must still pass near every vertex (5% of the diagonal for the sphere, whose map has
-// area_max near 1000, 1% for the disk) and keep the disk's area.
-TEST(SplineAccuracy, SphereAndParaboloidMapped) {
-  const AnalyticSurface sphere = sphere_surface(2.0, 5), disk = paraboloid_surface(0.5, 57);
-  const ComponentEmbedding a = embed_mapped(sphere, ManifoldKind::sphere);
+TEST(SplineAccuracy, SphereMapped) {
+  const AnalyticSurface s = sphere_surface(2.0, 5);
+  expect_accurate("sphere (mapped)", s, embed_mapped(s, ManifoldKind::sphere));
+}
+
+// The disk's map onto the unit square has conformal corners, which no chart fit can undo: the
+// curvature figures are printed, and the surface must still pass within 1% of the diagonal of
+// every vertex and keep the disk's area.
+TEST(SplineAccuracy, ParaboloidMapped) {
+  const AnalyticSurface disk = paraboloid_surface(0.5, 57);
   const ComponentEmbedding b = embed_mapped(disk, ManifoldKind::plane);
-  ASSERT_TRUE(a.surface && b.surface);
-  print("sphere (mapped)", "spline", measure(a, sphere), a);
+  ASSERT_TRUE(b.surface);
   const Accuracy d = measure(b, disk);
   print("paraboloid (mapped)", "spline", d, b);
-  EXPECT_LT(a.vertex_error_max, 0.05);
   EXPECT_LT(b.vertex_error_max, 0.01);
   EXPECT_LT(d.area_error, 1e-3);
 }
