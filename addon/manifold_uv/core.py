@@ -210,3 +210,83 @@ def parameterize(V, F, cap_holes="auto", texture_size=1024, padding=4):
     for name, value in arrays.items():
         setattr(result, name, value)
     return result
+
+
+# ---- §7: algorithms on the embedded manifold (README "Algorithms on the manifold").
+
+SURFACE_METHODS = ("spline", "rbf", "rbf-exact")
+
+
+def _surface_args(V, F, method, cap_holes):
+    if method not in SURFACE_METHODS:
+        raise ValueError(f"method should be one of {SURFACE_METHODS}; got {method!r}")
+    V = _positions(V)
+    loops, sizes = _faces(F, V.shape[0])
+    return V, loops, sizes, _cap_holes(cap_holes)
+
+
+def _spacing(spacing, name="spacing"):
+    if isinstance(spacing, bool) or not isinstance(spacing, (int, float, np.integer, np.floating)):
+        raise ValueError(f"{name} should be a number; got {spacing!r}")
+    if not np.isfinite(spacing) or spacing <= 0:
+        raise ValueError(f"{name} should be positive (relative to the bounding-box diagonal); got {spacing!r}")
+    return float(spacing)
+
+
+def points(V, F, spacing=0.05, method="spline", cap_holes="auto"):
+    """§7.2: points spread over the smooth surface, ``spacing`` apart (relative to the
+    bounding-box diagonal), as ``manifold-uv points --json`` reports them.
+
+    The result carries ``positions`` (N, 3) float64 and ``component`` (N,) int arrays.
+    """
+    V, loops, sizes, cap = _surface_args(V, F, method, cap_holes)
+    text, positions, component = _load_native().points(V, loops, sizes, _spacing(spacing), method, cap)
+    result = Result(json.loads(text))
+    result.positions, result.component = positions, component
+    return result
+
+
+def regions(V, F, spacing=0.1, method="spline", cap_holes="auto"):
+    """§7.3: roughly circular regions of similar area, ``spacing`` across (relative to the
+    bounding-box diagonal), as ``manifold-uv regions --json`` reports them.
+
+    The result carries ``face_region`` (F,) int (one id per input polygon) and ``area`` (R,).
+    """
+    V, loops, sizes, cap = _surface_args(V, F, method, cap_holes)
+    text, face_region, area = _load_native().regions(V, loops, sizes, _spacing(spacing), method, cap)
+    result = Result(json.loads(text))
+    result.face_region, result.area = face_region, area
+    return result
+
+
+def lines(V, F, spacing=0.05, method="spline", cap_holes="auto"):
+    """§7.4: lines along the principal curvature directions, lines of one family ``spacing``
+    apart (relative to the bounding-box diagonal), as ``manifold-uv lines --json`` reports them.
+
+    The result carries ``polylines`` (a list of (K, 3) float64 arrays), ``family`` (L,) int
+    (1: along the larger principal curvature, 2: the smaller) and ``closed`` (L,) bool.
+    """
+    V, loops, sizes, cap = _surface_args(V, F, method, cap_holes)
+    text, polylines, family, closed = _load_native().lines(V, loops, sizes, _spacing(spacing), method, cap)
+    result = Result(json.loads(text))
+    result.polylines, result.family, result.closed = list(polylines), family, closed.astype(bool)
+    return result
+
+
+def segment(V, F, classes=4, min_area=0.01, method="spline", cap_holes="auto"):
+    """Segmentation by Gaussian curvature: connected regions of similar K, as
+    ``manifold-uv segment --json`` reports them.
+
+    The result carries ``face_segment`` (F,) int and ``face_gaussian`` (F,) float64.
+    """
+    if isinstance(classes, bool) or not isinstance(classes, (int, np.integer)) or classes < 1:
+        raise ValueError(f"classes should be an int >= 1; got {classes!r}")
+    if isinstance(min_area, bool) or not isinstance(min_area, (int, float, np.integer, np.floating)) \
+            or not 0 <= min_area < 1:
+        raise ValueError(f"min_area should be a fraction in [0, 1); got {min_area!r}")
+    V, loops, sizes, cap = _surface_args(V, F, method, cap_holes)
+    text, face_segment, face_gaussian = _load_native().segment(V, loops, sizes, int(classes), float(min_area),
+                                                               method, cap)
+    result = Result(json.loads(text))
+    result.face_segment, result.face_gaussian = face_segment, face_gaussian
+    return result

@@ -10,5 +10,9 @@ using Action = std::function<int()>;
 
 Action add_analyze(CLI::App& app);
 Action add_map(CLI::App& app);
+Action add_points(CLI::App& app);
+Action add_regions(CLI::App& app);
+Action add_lines(CLI::App& app);
+Action add_segment(CLI::App& app);
 
 }  // namespace manifold_uv::cli

@@ -12,7 +12,9 @@ int main(int argc, char** argv) {
   CLI::App app{"manifold_uv: parameterization of meshes of any topology by manifolds"};
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, manifold_uv::cli::Action>> commands;
-  for (auto add : {manifold_uv::cli::add_analyze, manifold_uv::cli::add_map}) {
+  namespace cli = manifold_uv::cli;
+  for (auto add : {cli::add_analyze, cli::add_map, cli::add_points, cli::add_regions, cli::add_lines,
+                   cli::add_segment}) {
     auto action = add(app);
     commands.emplace_back(app.get_subcommands({}).back(), action);
   }

@@ -8,5 +8,6 @@ void bind_topology(pybind11::module_& m);
 void bind_io(pybind11::module_& m);
 void bind_atlas(pybind11::module_& m);
 void bind_map(pybind11::module_& m);
+void bind_surface(pybind11::module_& m);
 
 }  // namespace manifold_uv::python

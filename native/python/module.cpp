@@ -9,4 +9,5 @@ PYBIND11_MODULE(_native, m) {
   manifold_uv::python::bind_io(m);
   manifold_uv::python::bind_atlas(m);
   manifold_uv::python::bind_map(m);
+  manifold_uv::python::bind_surface(m);
 }
