@@ -1,5 +1,6 @@
 #include "manifold_uv/surface/curvature_lines.h"
 
+#include <Eigen/Dense>
 #include <algorithm>
 #include <cmath>
 #include <optional>
@@ -20,37 +21,50 @@ struct Tracer {
   detail::PointGrid finished;
   int finished_count = 0;
 
-  // The unit principal direction at s, signed to agree with `previous` (zero: as it comes);
-  // nothing at an umbilic or where the surface cannot be evaluated.
-  std::optional<Eigen::Vector3d> direction(const SurfaceSample& s, const Eigen::Vector3d& previous) const {
-    SurfacePoint p;
+  struct Velocity {
+    Eigen::Vector2d st;   // parameter velocity of unit surface speed
+    Eigen::Vector3d dir;  // the principal direction it maps to
+  };
+
+  // The principal direction at (c, st) as a parameter velocity of chart c, signed to agree
+  // with `previous` (zero: as it comes); nothing outside the chart, at an umbilic, or where
+  // the surface cannot be evaluated.
+  std::optional<Velocity> velocity(int c, const Eigen::Vector2d& st, const Eigen::Vector3d& previous) const {
+    if (!surface.atlas().in_chart(c, st)) return std::nullopt;
+    ChartJet<3> jet;
     try {
-      p = surface.point(s.home.chart, s.home.st);
+      jet = surface.jet(c, st);
     } catch (const InputError&) {
       return std::nullopt;
     }
+    const SurfacePoint p = surface_point(jet, surface.orientation());
     if (!std::isfinite(p.k1) || !std::isfinite(p.k2)) return std::nullopt;
     const double split = std::abs(p.k1 - p.k2), size = std::abs(p.k1) + std::abs(p.k2);
     if (size < 1e-12 || split <= o.umbilic * size) return std::nullopt;
     Eigen::Vector3d v = family == 1 ? p.d1 : p.d2;
     if (v.dot(previous) < 0) v = -v;
-    return v;
+    const Eigen::Matrix2d first = jet.d.transpose() * jet.d;
+    Eigen::Vector2d w = first.ldlt().solve(jet.d.transpose() * v);
+    const double speed = (jet.d * w).norm();
+    if (!(speed > 0)) return std::nullopt;
+    return Velocity{w / speed, v};
   }
 
-  // One midpoint-rule step of surface length h, or nothing where the line must stop.
+  // One midpoint-rule step of surface length h in the sample's home chart (both velocities
+  // in the same chart, so the step follows the parameter-space field), or nothing where the
+  // line must stop.
   std::optional<std::pair<SurfaceSample, Eigen::Vector3d>> step(const SurfaceSample& s,
                                                                 const Eigen::Vector3d& previous,
                                                                 double h) const {
-    const auto v1 = direction(s, previous);
-    if (!v1) return std::nullopt;
+    const int c = s.home.chart;
+    const auto a = velocity(c, s.home.st, previous);
+    if (!a) return std::nullopt;
+    const auto b = velocity(c, s.home.st + 0.5 * h * a->st, a->dir);
+    if (!b) return std::nullopt;
+    const Eigen::Vector2d st = s.home.st + h * b->st;
+    if (!surface.atlas().in_chart(c, st)) return std::nullopt;
     try {
-      const SurfaceSample mid = moved(surface, s, 0.5 * h * *v1);
-      const auto v2 = direction(mid, *v1);
-      if (!v2) return std::nullopt;
-      SurfaceSample next = moved(surface, s, h * *v2);
-      // The step was cut short: the surface (or its chart) ends here.
-      if ((next.position - s.position).norm() < 0.25 * h) return std::nullopt;
-      return std::make_pair(std::move(next), *v2);
+      return std::make_pair(surface_sample(surface, {c, st}), b->dir);
     } catch (const InputError&) {
       return std::nullopt;
     }
@@ -75,9 +89,9 @@ struct Tracer {
       return std::abs(arc) > exclude && (seed.position - s.position).norm() < reach;
     };
     for (int sense : {1, -1}) {
-      auto first = direction(seed, Eigen::Vector3d::Zero());
+      const auto first = velocity(seed.home.chart, seed.home.st, Eigen::Vector3d::Zero());
       if (!first) break;
-      Eigen::Vector3d previous = sense * *first;
+      Eigen::Vector3d previous = sense * first->dir;
       SurfaceSample s = seed;
       auto& out = sense > 0 ? ahead : behind;
       for (int k = 1; k <= o.max_steps; ++k) {

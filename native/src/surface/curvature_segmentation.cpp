@@ -133,7 +133,9 @@ Segmentation segment_by_curvature(const PolygonMesh& mesh, const std::vector<dou
       for (int h : adj[f]) {
         const int r = root(region[h]);
         if (r == small) continue;
-        const double diff = std::abs((ra[r] > 0 ? rk[r] / ra[r] : 0) - mean);
+        const double other = ra[r] > 0 ? rk[r] / ra[r] : 0;
+        // Never across K = 0 while a neighbour of the same sign exists.
+        const double diff = std::abs(other - mean) + ((other > 0) != (mean > 0) ? 1e150 : 0.0);
         if (target < 0 || diff < best || (diff == best && r < target)) {
           target = r;
           best = diff;

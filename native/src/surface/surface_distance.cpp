@@ -1,5 +1,6 @@
 #include "manifold_uv/surface/surface_distance.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <limits>
@@ -37,11 +38,14 @@ double segment_length(const Embedding& surface, int c, const Eigen::Vector2d& a,
   const Eigen::Vector2d delta = b - a;
   if (delta.squaredNorm() == 0.0) return 0.0;
   const Rule& r = rule(nodes);
+  // Long segments (waypoint legs) in pieces of at most a tenth of a chart.
+  const int pieces = std::max(1, static_cast<int>(std::ceil(delta.norm() / 0.1)));
   double length = 0;
-  for (int k = 0; k < nodes; ++k) {
-    const ChartJet<3> jet = surface.jet(c, a + r.x[k] * delta);
-    length += r.w[k] * (jet.d * delta).norm();
-  }
+  for (int piece = 0; piece < pieces; ++piece)
+    for (int k = 0; k < nodes; ++k) {
+      const ChartJet<3> jet = surface.jet(c, a + (piece + r.x[k]) / pieces * delta);
+      length += r.w[k] * (jet.d * delta).norm() / pieces;
+    }
   return length;
 }
 

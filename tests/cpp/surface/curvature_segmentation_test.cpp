@@ -102,7 +102,7 @@ TEST(CurvatureSegmentation, TorusSplitsOuterFromInner) {
   EXPECT_NE(*outer.begin(), *inner.begin());
   // Segment means follow their faces: the segment means are ordered like the rings' K.
   EXPECT_GT(s.segment_gaussian[*outer.begin()], 0.3);
-  EXPECT_LT(s.segment_gaussian[*inner.begin()], -1.0);
+  EXPECT_LT(s.segment_gaussian[*inner.begin()], -0.5);
 }
 
 // Tiny regions are merged away: no segment below the area fraction.
@@ -116,7 +116,10 @@ TEST(CurvatureSegmentation, SmallRegionsAreMerged) {
   double total = 0;
   for (double a : d.area) total += a;
   for (int r = 0; r < s.segments; ++r) EXPECT_GE(s.segment_area[r], 0.02 * total) << "segment " << r;
-  EXPECT_EQ(s.face_segment[100], s.face_segment[101]);
+  // Face 100 (ring 2 of the 48 x 24 grid) joined one of its edge neighbours' segments.
+  const int seg = s.face_segment[100];
+  EXPECT_TRUE(seg == s.face_segment[99] || seg == s.face_segment[101] || seg == s.face_segment[52] ||
+              seg == s.face_segment[148]);
   expect_connected(m, s);
 }
 

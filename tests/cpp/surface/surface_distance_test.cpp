@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstdio>
 
 #include "manifold_uv/error.h"
 #include "surface/canonical_surface.h"
@@ -45,17 +46,30 @@ TEST(SurfaceDistance, SphereDistanceIsNearTheGreatCircle) {
   EXPECT_LT(worst, 0.08);
 }
 
-// The two poles on ±y share no chart: the distance goes through an intermediate chart.
-TEST(SurfaceDistance, PolesGoThroughAnIntermediateChart) {
+// Antipodal points that share no chart: the distance goes through an intermediate chart's
+// waypoint, so it is at least the great-circle distance π and not much longer.
+TEST(SurfaceDistance, PointsWithoutASharedChartGoThroughAnIntermediateChart) {
   auto sphere = canonical_embedding(ManifoldKind::sphere);
-  const SurfaceSample north = surface_sample(*sphere, {0, {0.5, 0.5}});
-  const SurfaceSample south = surface_sample(*sphere, {1, {0.5, 0.5}});
-  int shared = 0;
-  for (const auto& p : north.charts) shared += coordinates_in(south, p.chart) != nullptr;
-  ASSERT_EQ(shared, 0);
-  const double l = SurfaceDistance(*sphere)(north, south);
-  EXPECT_GE(l, M_PI * (1 - 1e-9));
-  EXPECT_LT(l, 1.15 * M_PI);
+  const SurfaceDistance distance(*sphere);
+  int pairs = 0;
+  double worst = 0;
+  for (int c = 0; c < 6; ++c)
+    for (double s : {0.1, 0.3, 0.5, 0.7, 0.9})
+      for (double t : {0.1, 0.3, 0.5, 0.7, 0.9}) {
+        const SurfaceSample a = surface_sample(*sphere, {c, {s, t}});
+        const Eigen::Vector3d minus = -a.canonical;
+        const SurfaceSample b = surface_sample(*sphere, sphere->atlas().manifold_point(minus).front());
+        bool shared = false;
+        for (const auto& p : a.charts) shared |= coordinates_in(b, p.chart) != nullptr;
+        if (shared) continue;
+        ++pairs;
+        const double l = distance(a, b);
+        EXPECT_GE(l, M_PI * (1 - 1e-9));
+        worst = std::max(worst, l / M_PI - 1);
+      }
+  std::printf("%d antipodal pairs without a shared chart, longest %.3f x pi\n", pairs, 1 + worst);
+  EXPECT_GT(pairs, 0);
+  EXPECT_LT(worst, 0.25);
 }
 
 TEST(SurfaceDistance, RejectsBadArguments) {

@@ -11,7 +11,8 @@
 namespace manifold_uv {
 
 /// Length of the image of the parameter segment a → b in chart c (both inside it; charts are
-/// convex, so the whole segment is). Cost: `nodes` surface jets (Gauss–Legendre, 2 ≤ nodes ≤ 5).
+/// convex, so the whole segment is). Cost: `nodes` surface jets (Gauss–Legendre, 2 ≤ nodes ≤ 5)
+/// per piece, in pieces of at most 0.1 in parameter length.
 double segment_length(const Embedding& surface, int c, const Eigen::Vector2d& a,
                       const Eigen::Vector2d& b, int nodes = 3);
 
