@@ -69,6 +69,24 @@ int middle(const std::vector<PartitionCell>& cells, const std::vector<int>& memb
   return best;
 }
 
+// Greedy seeds: cells in order, each a centre unless one lies within `spacing` (by surface
+// distance over the links), so that disks of radius spacing/2 around them touch but do not
+// overlap, and every cell is within `spacing` of a centre.
+std::vector<int> spaced_seeds(const std::vector<std::vector<Link>>& links, double spacing) {
+  const int n = static_cast<int>(links.size());
+  std::vector<char> is_centre(n, 0);
+  std::vector<int> centres;
+  for (int c = 0; c < n; ++c) {
+    const std::vector<int> owner = grow(links, {c}, spacing);
+    bool near = false;
+    for (int x = 0; x < n && !near; ++x) near = owner[x] == 0 && is_centre[x];
+    if (near) continue;
+    is_centre[c] = 1;
+    centres.push_back(c);
+  }
+  return centres;
+}
+
 }  // namespace
 
 AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
@@ -104,33 +122,8 @@ AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
     }
   }
 
-  // Greedy cover: disks of radius d/2 over unclaimed cells, each started where the claimed
-  // part touches the rest.
-  std::vector<int> centres;
-  std::vector<char> open(n, 1);
-  std::set<int> touching;
-  for (int next = 0;;) {
-    int seed = -1;
-    while (!touching.empty() && seed < 0) {
-      const int c = *touching.begin();
-      touching.erase(touching.begin());
-      if (open[c]) seed = c;
-    }
-    while (seed < 0 && next < n) {
-      if (open[next]) seed = next;
-      ++next;
-    }
-    if (seed < 0) break;
-    const std::vector<int> owner = grow(links, {seed}, radius, &open);
-    std::vector<int> members;
-    for (int c = 0; c < n; ++c)
-      if (owner[c] == 0) members.push_back(c);
-    for (int c : members) open[c] = 0;
-    for (int c : members)
-      for (const Link& l : links[c])
-        if (open[l.cell]) touching.insert(l.cell);
-    centres.push_back(middle(r.cells, members));
-  }
+  // Seeds d apart: disks of radius d/2 around them just touch.
+  std::vector<int> centres = spaced_seeds(links, d);
 
   for (int iter = 0; iter < o.iterations; ++iter) {
     const std::vector<int> owner = grow(links, centres, radius);
@@ -144,13 +137,15 @@ AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
     std::vector<int> moved_centres;
     for (std::size_t k = 0; k < centres.size(); ++k)
       if (area[k] >= o.drop_fraction * disk) moved_centres.push_back(middle(r.cells, members[k]));
-    // Unclaimed pieces big enough for a region of their own.
+    // Unclaimed pieces big enough for a region get covered afresh (a large one by several).
     std::vector<char> unclaimed(n);
     for (int c = 0; c < n; ++c) unclaimed[c] = owner[c] < 0;
     for (int c = 0; c < n; ++c) {
       if (!unclaimed[c]) continue;
-      std::vector<int> piece{c}, stack{c};
+      std::vector<char> piece(n, 0);
+      std::vector<int> stack{c};
       unclaimed[c] = 0;
+      piece[c] = 1;
       double piece_area = 0;
       while (!stack.empty()) {
         const int x = stack.back();
@@ -159,11 +154,16 @@ AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
         for (const Link& l : links[x])
           if (unclaimed[l.cell]) {
             unclaimed[l.cell] = 0;
-            piece.push_back(l.cell);
+            piece[l.cell] = 1;
             stack.push_back(l.cell);
           }
       }
-      if (piece_area >= o.new_fraction * disk) moved_centres.push_back(middle(r.cells, piece));
+      if (piece_area >= o.new_fraction * disk) {
+        std::vector<int> members;
+        for (int x = 0; x < n; ++x)
+          if (piece[x]) members.push_back(x);
+        moved_centres.push_back(middle(r.cells, members));
+      }
     }
     std::sort(moved_centres.begin(), moved_centres.end());
     moved_centres.erase(std::unique(moved_centres.begin(), moved_centres.end()), moved_centres.end());

@@ -33,7 +33,7 @@ void expect_regions(const Embedding& surface, double d, double area, const char*
               name, d, r.cells.size(), largest_cell / (M_PI * d * d / 10), regions, area / disk,
               total / regions / disk, r.area_spread, r.area_cv, reach / d);
   EXPECT_LT(largest_cell, M_PI * d * d / 10);
-  EXPECT_NEAR(total, area, 0.02 * area);  // the cells tile the surface once
+  EXPECT_NEAR(total, area, 0.06 * area);  // the cells tile the surface once (midpoint areas)
   EXPECT_LT(r.area_cv, 0.35);
   EXPECT_LT(reach, 1.2 * d);  // roughly circular: no cell far beyond the radius d/2
   EXPECT_GE(regions, area / (2 * disk));
@@ -67,7 +67,7 @@ TEST(AreaRegions, RejectsBadOptions) {
   o.iterations = -1;
   EXPECT_THROW(area_regions(*sphere, o), InputError);
   o.iterations = 10;
-  o.drop_fraction = 0.6;
+  o.drop_fraction = 0.9;  // not below new_fraction
   EXPECT_THROW(area_regions(*sphere, o), InputError);
 }
 

@@ -18,7 +18,7 @@ struct RegionOptions {
   int iterations = 10;
   /// Unclaimed pieces of at least new_fraction · π(d/2)² get a centre; regions below
   /// drop_fraction · π(d/2)² are dropped (0 ≤ drop < new).
-  double new_fraction = 0.5, drop_fraction = 0.25;
+  double new_fraction = 0.8, drop_fraction = 0.4;
 };
 
 struct AreaRegions {
