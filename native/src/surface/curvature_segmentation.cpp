@@ -51,6 +51,8 @@ Segmentation segment_by_curvature(const PolygonMesh& mesh, const std::vector<dou
                      " faces, got " + std::to_string(K.size()) + " curvatures and " +
                      std::to_string(area.size()) + " areas");
   if (o.classes < 1) throw InputError("segmentation needs at least 1 class, got " + std::to_string(o.classes));
+  if (!(o.contrast >= 0))
+    throw InputError("the segmentation contrast must not be negative, got " + std::to_string(o.contrast));
   if (!(o.min_area_fraction >= 0 && o.min_area_fraction < 1))
     throw InputError("the smallest segment's area fraction must lie in [0, 1), got " +
                      std::to_string(o.min_area_fraction));
@@ -69,14 +71,23 @@ Segmentation segment_by_curvature(const PolygonMesh& mesh, const std::vector<dou
   std::vector<int> order(nf);
   std::iota(order.begin(), order.end(), 0);
   std::sort(order.begin(), order.end(), [&](int a, int b) { return std::tie(K[a], a) < std::tie(K[b], b); });
-  double running = 0;
-  int next = 1;
-  for (int f : order) {
-    running += area[f];
-    while (next < o.classes && running >= total * next / o.classes) {
-      s.thresholds.push_back(K[f]);
-      ++next;
+  auto quantile = [&](double q) {
+    double running = 0;
+    for (int f : order) {
+      running += area[f];
+      if (running >= q * total) return K[f];
     }
+    return K[order.back()];
+  };
+  double mean_abs = 0;
+  for (int f = 0; f < nf; ++f) mean_abs += area[f] * std::abs(K[f]);
+  const double gap = o.contrast * mean_abs / total, low = quantile(0.05), high = quantile(0.95);
+  double last = low;
+  for (int k = 1; k < o.classes; ++k) {
+    const double t = quantile(static_cast<double>(k) / o.classes);
+    if (t - last < gap || high - t < gap) continue;
+    s.thresholds.push_back(t);
+    last = t;
   }
   if (K[order.front()] < 0 && K[order.back()] > 0) s.thresholds.push_back(0.0);
   std::sort(s.thresholds.begin(), s.thresholds.end());

@@ -132,7 +132,7 @@ PointDistribution distribute_points(const Embedding& surface, const PointOptions
         ++result.added;
         ++edits;
       }
-      if (edits == 0 && largest_move < 0.01 * d) break;
+      if (edits == 0 && largest_move < 0.05 * d) break;
     }
   }
 

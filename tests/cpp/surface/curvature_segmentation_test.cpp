@@ -123,6 +123,21 @@ TEST(CurvatureSegmentation, SmallRegionsAreMerged) {
   expect_connected(m, s);
 }
 
+// Noise on a constant K makes one segment: the unit sphere's K = 1 with ±2% noise.
+TEST(CurvatureSegmentation, NoiseOnConstantCurvatureIsOneSegment) {
+  const PolygonMesh m = testing::icosphere(3);
+  std::vector<double> K, area;
+  for (int f = 0; f < m.face_count(); ++f) {
+    K.push_back(1 + 0.02 * std::sin(37.0 * f));
+    const auto& p = m.positions;
+    const int* v = &m.corner_vertex[m.face_start[f]];
+    area.push_back(0.5 * (p[v[1]] - p[v[0]]).cross(p[v[2]] - p[v[0]]).norm());
+  }
+  const Segmentation s = segment_by_curvature(m, K, area);
+  EXPECT_EQ(s.segments, 1);
+  EXPECT_TRUE(s.thresholds.empty());
+}
+
 TEST(CurvatureSegmentation, RejectsBadInput) {
   const PolygonMesh m = testing::quad_grid(8, 4, true, true);
   FaceData d = torus_faces(m);
@@ -138,6 +153,9 @@ TEST(CurvatureSegmentation, RejectsBadInput) {
   o.classes = 0;
   EXPECT_THROW(segment_by_curvature(m, d.K, d.area, o), InputError);
   o.classes = 4;
+  o.contrast = -1;
+  EXPECT_THROW(segment_by_curvature(m, d.K, d.area, o), InputError);
+  o.contrast = 0.25;
   o.min_area_fraction = 1;
   EXPECT_THROW(segment_by_curvature(m, d.K, d.area, o), InputError);
 }

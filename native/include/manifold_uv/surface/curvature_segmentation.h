@@ -16,6 +16,10 @@ struct SegmentOptions {
   int classes = 4;
   /// Regions below this share of the total area are merged into a neighbour (0 ≤ · < 1).
   double min_area_fraction = 0.01;
+  /// "Similar" curvature: a quantile threshold is kept only when it lies at least
+  /// contrast · (area-weighted mean |K|) from the last kept one and from the 5% and 95%
+  /// quantiles, so that noise on a surface of near-constant K makes no segments (≥ 0).
+  double contrast = 0.25;
 };
 
 struct Segmentation {
