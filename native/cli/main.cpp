@@ -13,8 +13,8 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
   std::vector<std::pair<CLI::App*, manifold_uv::cli::Action>> commands;
   namespace cli = manifold_uv::cli;
-  for (auto add : {cli::add_analyze, cli::add_map, cli::add_points, cli::add_regions, cli::add_lines,
-                   cli::add_segment}) {
+  for (auto add : {cli::add_analyze, cli::add_map, cli::add_embed, cli::add_points, cli::add_regions,
+                   cli::add_lines, cli::add_segment}) {
     auto action = add(app);
     commands.emplace_back(app.get_subcommands({}).back(), action);
   }

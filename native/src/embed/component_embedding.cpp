@@ -4,6 +4,7 @@
 #include <cmath>
 #include <thread>
 
+#include "manifold_uv/embed/mesh_point.h"
 #include "manifold_uv/embed/rbf_embedding.h"
 #include "manifold_uv/embed/surface_area.h"
 #include "manifold_uv/error.h"
@@ -31,14 +32,14 @@ int chart_orientation(const ComponentMap& map) {
 }
 
 std::unique_ptr<ChartEmbedding> fit_chart(const ChartSamples& samples, EmbedMethod method,
-                                          const SplineOptions& spline) {
+                                          const SplineOptions& spline, int rbf_centres) {
   switch (method) {
     case EmbedMethod::spline:
       if (samples.st.empty()) return nullptr;
       return fit_spline(samples, spline);
     case EmbedMethod::rbf:
       if (samples.st.size() < 3) return nullptr;
-      return fit_rbf_reduced(samples);
+      return fit_rbf_reduced(samples, rbf_centres);
     case EmbedMethod::rbf_exact:
       if (samples.st.size() < 3) return nullptr;
       return fit_rbf_exact(samples);
@@ -68,7 +69,8 @@ EmbedMethod embed_method_from_string(const std::string& word) {
 
 std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
                                                const std::vector<Eigen::Vector3d>& positions,
-                                               EmbedMethod method, const SplineOptions& spline) {
+                                               EmbedMethod method, const SplineOptions& spline,
+                                               int rbf_centres) {
   if (map.vertex_ids.size() != map.vertex_canonical.size())
     throw InputError("the component map has " + std::to_string(map.vertex_ids.size()) + " vertex ids but " +
                      std::to_string(map.vertex_canonical.size()) + " canonical points");
@@ -106,7 +108,7 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
   auto work = [&](int first) {
     for (int c = first; c < charts; c += 2) {
       try {
-        fitted[c] = fit_chart(samples[c], method, spline);
+        fitted[c] = fit_chart(samples[c], method, spline, rbf_centres);
       } catch (...) {
         errors[c] = std::current_exception();
       }
@@ -121,14 +123,9 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
 }
 
 ChartPoint ComponentEmbedding::chart_point(int triangle, const Eigen::Vector3d& bary) const {
-  if (triangle < 0 || triangle >= static_cast<int>(map.triangles.size()))
-    throw InputError("triangle " + std::to_string(triangle) + " is out of range: the component has " +
-                     std::to_string(map.triangles.size()) + " triangles");
   if (!surface) throw InputError("the component has no smooth surface: " + failure);
-  const int c = map.triangle_chart[triangle];
-  if (c < 0) throw InputError("triangle " + std::to_string(triangle) + " lies in no single chart");
-  if (!bary.allFinite()) throw InputError("the barycentric coordinates for triangle " + std::to_string(triangle) + " are not finite");
-  return {c, surface->atlas().triangle_point(c, map.corner_st[triangle], bary)};
+  const MeshPointChart p = mesh_point_chart(surface->atlas(), map, triangle, bary);
+  return {p.chart, p.st};
 }
 
 SurfacePoint ComponentEmbedding::evaluate(int triangle, const Eigen::Vector3d& bary) const {
@@ -145,29 +142,56 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map, co
     e.failure = e.map.failure.empty() ? "the map is not bijective" : e.map.failure;
     return e;
   }
-  e.surface = fit_embedding(e.map, mesh.positions, options.method, options.spline);
-  const double diagonal = bounding_diagonal(mesh);
-  // Each vertex once, through the first triangle that has it.
-  std::vector<char> seen(mesh.vertex_count(), 0);
-  double sum = 0;
-  long long count = 0;
-  for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
-    if (e.map.triangle_chart[t] < 0) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int v = e.map.triangles[t][k];
-      if (seen[v]) continue;
-      seen[v] = 1;
-      const Eigen::Vector3d p = e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
-      const double d = (p - mesh.positions[v]).norm() / diagonal;
-      e.vertex_error_max = std::max(e.vertex_error_max, d);
-      sum += d * d;
-      ++count;
-    }
+  if (e.map.faces_without_chart > 0) {
+    e.failure = std::to_string(e.map.faces_without_chart) +
+                " faces lie in no single chart: the smooth surface cannot be evaluated on them";
+    return e;
   }
-  e.vertex_error_rms = count ? std::sqrt(sum / count) : 0.0;
-  e.area = surface_area(*e.surface, e.map);
+  e.surface = fit_embedding(e.map, mesh.positions, options.method, options.spline, options.rbf_centres);
+  // A mesh of a few huge triangles can have triangles whose image leaves every chart that
+  // holds their corners (a 12-triangle cube on the sphere): the component is then reported
+  // without a surface, like an unverified map.
+  try {
+    const double diagonal = bounding_diagonal(mesh);
+    // Each vertex once, through the first triangle that has it.
+    std::vector<char> seen(mesh.vertex_count(), 0);
+    double sum = 0;
+    long long count = 0;
+    for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
+      if (e.map.triangle_chart[t] < 0) continue;
+      for (int k = 0; k < 3; ++k) {
+        const int v = e.map.triangles[t][k];
+        if (seen[v]) continue;
+        seen[v] = 1;
+        const Eigen::Vector3d p = e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
+        const double d = (p - mesh.positions[v]).norm() / diagonal;
+        e.vertex_error_max = std::max(e.vertex_error_max, d);
+        sum += d * d;
+        ++count;
+      }
+    }
+    e.vertex_error_rms = count ? std::sqrt(sum / count) : 0.0;
+    e.area = surface_area(*e.surface, e.map);
+  } catch (const InputError& error) {
+    e.surface = nullptr;
+    e.failure = error.what();
+  }
   e.seconds = seconds_since(start) + e.map.seconds;
   return e;
+}
+
+LimitComparison compare_component(const ComponentEmbedding& e, const LimitSurface& limit, double diagonal) {
+  std::vector<Eigen::Vector3d> samples;
+  std::vector<double> gaussian;
+  const Eigen::Vector3d centroid = Eigen::Vector3d::Constant(1.0 / 3);
+  for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
+    if (e.map.triangle_chart[t] < 0) continue;
+    const SurfacePoint p = e.evaluate(static_cast<int>(t), centroid);
+    if (!std::isfinite(p.gaussian) || !p.position.allFinite()) continue;
+    samples.push_back(p.position);
+    gaussian.push_back(p.gaussian);
+  }
+  return compare_with_limit(limit, diagonal, samples, gaussian);
 }
 
 MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
@@ -175,6 +199,18 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
   Parameterization p = parameterize(mesh, options.map);
   MeshEmbedding result;
   for (ComponentMap& map : p.components) result.components.push_back(embed_component(mesh, std::move(map), options));
+  if (options.compare_limit) {
+    const auto limit_start = std::chrono::steady_clock::now();
+    const LimitSurface limit(mesh);
+    const double diagonal = bounding_diagonal(mesh);
+    const double share = seconds_since(limit_start) / std::max<std::size_t>(result.components.size(), 1);
+    for (ComponentEmbedding& e : result.components) {
+      if (!e.surface) continue;
+      const auto component_start = std::chrono::steady_clock::now();
+      e.opensubdiv = compare_component(e, limit, diagonal);
+      e.seconds += share + seconds_since(component_start);
+    }
+  }
   result.seconds = seconds_since(start);
   return result;
 }
