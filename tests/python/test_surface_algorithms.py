@@ -39,7 +39,7 @@ def test_points_are_spread_on_the_torus(torus):
 
 def test_regions_give_every_face_an_id(torus):
     V, F = torus
-    r = core.regions(V, F, spacing=0.25)
+    r = core.regions(V, F, spacing=0.1)
     assert r.face_region.shape == (len(F[1]) if isinstance(F, tuple) else len(F),)
     assert r.face_region.min() >= 0 and r.face_region.max() < r.regions
     assert r.area.shape == (r.regions,)
