@@ -9,7 +9,8 @@ namespace manifold_uv::cli {
 
 Action add_lines(CLI::App& app) {
   auto o = std::make_shared<SurfaceCommandOptions>();
-  CLI::App* sub = app.add_subcommand("lines", "Lines along the principal curvature directions (§7.4)");
+  CLI::App* sub =
+      app.add_subcommand("lines", "Lines along the principal curvature directions (§7.4)");
   add_surface_options(sub, *o, "Distance between lines of one family");
   return [o]() {
     const PolygonMesh mesh = read_mesh(o->mesh);
@@ -23,9 +24,11 @@ Action add_lines(CLI::App& app) {
     obj << "# manifold-uv lines: " << l.polylines.size() << " principal curvature lines\n";
     long next = 1;
     for (std::size_t k = 0; k < l.polylines.size(); ++k) {
-      for (const auto& x : l.polylines[k]) obj << "v " << x.x() << " " << x.y() << " " << x.z() << "\n";
+      for (const auto& x : l.polylines[k])
+        obj << "v " << x.x() << " " << x.y() << " " << x.z() << "\n";
       obj << "g " << (l.family[k] == 1 ? "max" : "min") << "_curvature_" << k << "\nl";
-      for (std::size_t i = 0; i < l.polylines[k].size(); ++i) obj << " " << next + static_cast<long>(i);
+      for (std::size_t i = 0; i < l.polylines[k].size(); ++i)
+        obj << " " << next + static_cast<long>(i);
       obj << "\n";
       next += static_cast<long>(l.polylines[k].size());
     }

@@ -9,7 +9,8 @@ namespace manifold_uv::cli {
 
 Action add_points(CLI::App& app) {
   auto o = std::make_shared<SurfaceCommandOptions>();
-  CLI::App* sub = app.add_subcommand("points", "Points spread over the smooth surface with a given spacing (§7.2)");
+  CLI::App* sub = app.add_subcommand(
+      "points", "Points spread over the smooth surface with a given spacing (§7.2)");
   add_surface_options(sub, *o, "Distance between points");
   return [o]() {
     const PolygonMesh mesh = read_mesh(o->mesh);
@@ -20,7 +21,8 @@ Action add_points(CLI::App& app) {
     const MeshPoints p = mesh_points(mesh, e, options);
     std::ostringstream obj;
     obj.precision(17);
-    obj << "# manifold-uv points: " << p.positions.size() << " points, spacing " << p.spacing << " of the diagonal\n";
+    obj << "# manifold-uv points: " << p.positions.size() << " points, spacing " << p.spacing
+        << " of the diagonal\n";
     for (const auto& x : p.positions) obj << "v " << x.x() << " " << x.y() << " " << x.z() << "\n";
     write_text(o->out + ".obj", obj.str());
     print_summary(to_json(p), *o);

@@ -17,7 +17,9 @@ Action add_regions(CLI::App& app) {
     RegionOptions options;
     options.spacing = o->spacing;
     const MeshRegions r = mesh_regions(mesh, e, options);
-    write_text(o->out + ".json", nlohmann::ordered_json{{"face_region", r.face_region}, {"area", r.area}}.dump() + "\n");
+    write_text(
+        o->out + ".json",
+        nlohmann::ordered_json{{"face_region", r.face_region}, {"area", r.area}}.dump() + "\n");
     print_summary(to_json(r), *o);
     return 0;
   };

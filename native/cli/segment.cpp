@@ -12,7 +12,8 @@ Action add_segment(CLI::App& app) {
   CLI::App* sub = app.add_subcommand("segment", "Connected regions of similar Gaussian curvature");
   add_surface_options(sub, *o, "");
   sub->add_option("--classes", *classes, "Quantile classes of K")->check(CLI::PositiveNumber);
-  sub->add_option("--min-area", *fraction, "Smallest segment, as a fraction of the area")->check(CLI::Range(0.0, 0.999));
+  sub->add_option("--min-area", *fraction, "Smallest segment, as a fraction of the area")
+      ->check(CLI::Range(0.0, 0.999));
   return [o, classes, fraction]() {
     const PolygonMesh mesh = read_mesh(o->mesh);
     const MeshEmbedding e = embed_for_surface(mesh, *o);
@@ -21,10 +22,11 @@ Action add_segment(CLI::App& app) {
     options.classes = *classes;
     options.min_area_fraction = *fraction;
     const MeshSegmentation s = mesh_segmentation(mesh, e, options);
-    write_text(o->out + ".json", nlohmann::ordered_json{{"face_segment", s.segmentation.face_segment},
-                                                         {"face_gaussian", s.face_gaussian}}
-                                         .dump() +
-                                     "\n");
+    write_text(o->out + ".json",
+               nlohmann::ordered_json{{"face_segment", s.segmentation.face_segment},
+                                      {"face_gaussian", s.face_gaussian}}
+                       .dump() +
+                   "\n");
     print_summary(to_json(s), *o);
     return 0;
   };

@@ -22,12 +22,14 @@ struct SurfaceCommandOptions {
 
 /// Adds the shared options to `sub`; spacing_help says what the spacing is for this command
 /// (empty: no --spacing).
-inline void add_surface_options(CLI::App* sub, SurfaceCommandOptions& o, const std::string& spacing_help) {
+inline void add_surface_options(CLI::App* sub, SurfaceCommandOptions& o,
+                                const std::string& spacing_help) {
   sub->add_option("mesh", o.mesh, "OBJ, OFF or PLY file")->required();
   sub->add_flag("--json", o.json, "Print one JSON object");
   sub->add_option("--out", o.out, "Output prefix (PREFIX.obj or PREFIX.json)")->required();
   if (!spacing_help.empty())
-    sub->add_option("--spacing", o.spacing, spacing_help + ", relative to the bounding-box diagonal")
+    sub->add_option("--spacing", o.spacing,
+                    spacing_help + ", relative to the bounding-box diagonal")
         ->check(CLI::PositiveNumber);
   sub->add_option("--cap-holes", o.cap_holes, "Which boundary loops to cap virtually")
       ->check(CLI::IsMember({"auto", "all"}));
@@ -48,13 +50,15 @@ inline MeshEmbedding embed_for_surface(const PolygonMesh& mesh, const SurfaceCom
 inline bool report_missing_surfaces(const MeshEmbedding& e, const SurfaceCommandOptions& o) {
   nlohmann::ordered_json failed = nlohmann::ordered_json::array();
   for (std::size_t c = 0; c < e.components.size(); ++c)
-    if (!e.components[c].surface) failed.push_back({{"component", c}, {"failure", e.components[c].failure}});
+    if (!e.components[c].surface)
+      failed.push_back({{"component", c}, {"failure", e.components[c].failure}});
   if (failed.empty()) return false;
   if (o.json)
     std::cout << nlohmann::ordered_json{{"failed_components", failed}}.dump() << "\n";
   else
     for (const auto& f : failed)
-      std::cout << "component " << f["component"] << " has no smooth surface: " << f["failure"].get<std::string>() << "\n";
+      std::cout << "component " << f["component"]
+                << " has no smooth surface: " << f["failure"].get<std::string>() << "\n";
   return true;
 }
 

@@ -25,7 +25,8 @@ py::array_t<double> values(const std::vector<double>& v) {
   return out;
 }
 
-MeshEmbedding embedding_of(const PolygonMesh& mesh, const std::string& method, const std::string& cap_holes) {
+MeshEmbedding embedding_of(const PolygonMesh& mesh, const std::string& method,
+                           const std::string& cap_holes) {
   EmbedOptions options;
   options.method = embed_method_from_string(method);
   options.map.cap_holes = cap_holes_from_string(cap_holes);
@@ -92,8 +93,8 @@ void bind_surface(py::module_& m) {
       "§7.4 lines: (report json text, [polyline (K,3)], family (L,), closed (L,)).");
   m.def(
       "segment",
-      [](const Positions& V, const Indices& loops, const Indices& sizes, int classes, double min_area,
-         const std::string& method, const std::string& cap_holes) {
+      [](const Positions& V, const Indices& loops, const Indices& sizes, int classes,
+         double min_area, const std::string& method, const std::string& cap_holes) {
         const PolygonMesh mesh = to_polygon_mesh(V, loops, sizes);
         MeshSegmentation s;
         {
@@ -103,11 +104,13 @@ void bind_surface(py::module_& m) {
           o.min_area_fraction = min_area;
           s = mesh_segmentation(mesh, embedding_of(mesh, method, cap_holes), o);
         }
-        return py::make_tuple(to_json(s).dump(), to_numpy(s.segmentation.face_segment), values(s.face_gaussian));
+        return py::make_tuple(to_json(s).dump(), to_numpy(s.segmentation.face_segment),
+                              values(s.face_gaussian));
       },
       py::arg("V"), py::arg("loop_vertices"), py::arg("face_sizes"), py::arg("classes") = 4,
       py::arg("min_area") = 0.01, py::arg("method") = "spline", py::arg("cap_holes") = "auto",
-      "Segmentation by Gaussian curvature: (report json text, face_segment (F,), face_gaussian (F,)).");
+      "Segmentation by Gaussian curvature: (report json text, face_segment (F,), face_gaussian "
+      "(F,)).");
 }
 
 }  // namespace manifold_uv::python

@@ -60,7 +60,8 @@ int middle(const std::vector<PartitionCell>& cells, const std::vector<int>& memb
     sum += cells[c].area * cells[c].centre.position;
     area += cells[c].area;
   }
-  const Eigen::Vector3d centroid = area > 0 ? Eigen::Vector3d(sum / area) : cells[members[0]].centre.position;
+  const Eigen::Vector3d centroid =
+      area > 0 ? Eigen::Vector3d(sum / area) : cells[members[0]].centre.position;
   int best = members[0];
   for (int c : members)
     if ((cells[c].centre.position - centroid).squaredNorm() <
@@ -94,12 +95,13 @@ AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
     throw InputError("the region diameter must be positive, got " + std::to_string(o.spacing));
   if (o.iterations < 0) throw InputError("the region iteration count must not be negative");
   if (!(o.drop_fraction >= 0 && o.drop_fraction < o.new_fraction))
-    throw InputError("regions need 0 <= drop_fraction < new_fraction, got " + std::to_string(o.drop_fraction) +
-                     " and " + std::to_string(o.new_fraction));
+    throw InputError("regions need 0 <= drop_fraction < new_fraction, got " +
+                     std::to_string(o.drop_fraction) + " and " + std::to_string(o.new_fraction));
   const double d = o.spacing, radius = d / 2, disk = M_PI * radius * radius;
   AreaRegions r;
   // Cells below π d² / 10: a side of 0.9 · d √(π/10) leaves room for the area element's spread.
-  r.cells = partition_grid(surface, partition_resolution(surface, 0.9 * d * std::sqrt(M_PI / 10), 600));
+  r.cells =
+      partition_grid(surface, partition_resolution(surface, 0.9 * d * std::sqrt(M_PI / 10), 600));
   const int n = static_cast<int>(r.cells.size());
 
   // Neighbours: cells whose centres lie within 1.5 cell sides (the eight directions of the
@@ -166,7 +168,8 @@ AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
       }
     }
     std::sort(moved_centres.begin(), moved_centres.end());
-    moved_centres.erase(std::unique(moved_centres.begin(), moved_centres.end()), moved_centres.end());
+    moved_centres.erase(std::unique(moved_centres.begin(), moved_centres.end()),
+                        moved_centres.end());
     std::vector<int> previous = centres;
     std::sort(previous.begin(), previous.end());
     centres = moved_centres;
@@ -200,7 +203,8 @@ std::vector<int> region_of(const AreaRegions& regions, const std::vector<Eigen::
   double widest = 0;
   for (const auto& c : regions.cells) widest = std::max(widest, std::sqrt(c.area));
   detail::PointGrid grid(std::max(widest, 1e-12));
-  for (int i = 0; i < static_cast<int>(regions.cells.size()); ++i) grid.insert(i, regions.cells[i].centre.position);
+  for (int i = 0; i < static_cast<int>(regions.cells.size()); ++i)
+    grid.insert(i, regions.cells[i].centre.position);
   std::vector<int> out;
   out.reserve(points.size());
   for (const Eigen::Vector3d& p : points) {

@@ -29,7 +29,8 @@ struct Tracer {
   // The principal direction at (c, st) as a parameter velocity of chart c, signed to agree
   // with `previous` (zero: as it comes); nothing outside the chart, at an umbilic, or where
   // the surface cannot be evaluated.
-  std::optional<Velocity> velocity(int c, const Eigen::Vector2d& st, const Eigen::Vector3d& previous) const {
+  std::optional<Velocity> velocity(int c, const Eigen::Vector2d& st,
+                                   const Eigen::Vector3d& previous) const {
     if (!surface.atlas().in_chart(c, st)) return std::nullopt;
     ChartJet<3> jet;
     try {
@@ -135,19 +136,22 @@ struct Tracer {
 
 std::vector<CurvatureLine> trace_curvature_lines(const Embedding& surface, const LineOptions& o) {
   if (!(o.spacing > 0))
-    throw InputError("the curvature line spacing must be positive, got " + std::to_string(o.spacing));
+    throw InputError("the curvature line spacing must be positive, got " +
+                     std::to_string(o.spacing));
   if (!(o.step > 0 && o.step <= 1))
     throw InputError("the curvature line step is a fraction of the spacing in (0, 1], got " +
                      std::to_string(o.step));
   if (!(o.stop > 0 && o.stop < 1))
-    throw InputError("the curvature line stop distance is a fraction of the spacing in (0, 1), got " +
-                     std::to_string(o.stop));
+    throw InputError(
+        "the curvature line stop distance is a fraction of the spacing in (0, 1), got " +
+        std::to_string(o.stop));
   if (!(o.umbilic >= 0)) throw InputError("the umbilic tolerance must not be negative");
   if (o.max_steps < 1) throw InputError("a curvature line needs at least 1 step per direction");
   std::vector<CurvatureLine> lines;
   Tracer tracers[2] = {{surface, o, 1, detail::PointGrid(o.spacing)},
                        {surface, o, 2, detail::PointGrid(o.spacing)}};
-  for (const PartitionCell& cell : partition_grid(surface, partition_resolution(surface, 0.5 * o.spacing)))
+  for (const PartitionCell& cell :
+       partition_grid(surface, partition_resolution(surface, 0.5 * o.spacing)))
     for (Tracer& tracer : tracers) {
       if (tracer.near_finished(cell.centre.position, o.spacing)) continue;
       CurvatureLine line = tracer.trace(cell.centre);

@@ -47,19 +47,22 @@ Segmentation segment_by_curvature(const PolygonMesh& mesh, const std::vector<dou
                                   const std::vector<double>& area, const SegmentOptions& o) {
   const int nf = mesh.face_count();
   if (static_cast<int>(K.size()) != nf || static_cast<int>(area.size()) != nf)
-    throw InputError("segmentation needs one curvature and one area per face: " + std::to_string(nf) +
-                     " faces, got " + std::to_string(K.size()) + " curvatures and " +
-                     std::to_string(area.size()) + " areas");
-  if (o.classes < 1) throw InputError("segmentation needs at least 1 class, got " + std::to_string(o.classes));
+    throw InputError("segmentation needs one curvature and one area per face: " +
+                     std::to_string(nf) + " faces, got " + std::to_string(K.size()) +
+                     " curvatures and " + std::to_string(area.size()) + " areas");
+  if (o.classes < 1)
+    throw InputError("segmentation needs at least 1 class, got " + std::to_string(o.classes));
   if (!(o.contrast >= 0))
-    throw InputError("the segmentation contrast must not be negative, got " + std::to_string(o.contrast));
+    throw InputError("the segmentation contrast must not be negative, got " +
+                     std::to_string(o.contrast));
   if (!(o.min_area_fraction >= 0 && o.min_area_fraction < 1))
     throw InputError("the smallest segment's area fraction must lie in [0, 1), got " +
                      std::to_string(o.min_area_fraction));
   double total = 0;
   for (int f = 0; f < nf; ++f) {
     if (!std::isfinite(K[f]))
-      throw InputError("face " + std::to_string(f) + " has a Gaussian curvature that is not finite");
+      throw InputError("face " + std::to_string(f) +
+                       " has a Gaussian curvature that is not finite");
     if (!(area[f] >= 0) || !std::isfinite(area[f]))
       throw InputError("face " + std::to_string(f) + " has an area that is negative or not finite");
     total += area[f];
@@ -70,7 +73,8 @@ Segmentation segment_by_curvature(const PolygonMesh& mesh, const std::vector<dou
   // Area-weighted quantiles.
   std::vector<int> order(nf);
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return std::tie(K[a], a) < std::tie(K[b], b); });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return std::tie(K[a], a) < std::tie(K[b], b); });
   auto quantile = [&](double q) {
     double running = 0;
     for (int f : order) {
@@ -133,7 +137,8 @@ Segmentation segment_by_curvature(const PolygonMesh& mesh, const std::vector<dou
     }
     int small = -1;
     for (int r = 0; r < regions; ++r)
-      if (root(r) == r && !isolated[r] && ra[r] < o.min_area_fraction * total && (small < 0 || ra[r] < ra[small]))
+      if (root(r) == r && !isolated[r] && ra[r] < o.min_area_fraction * total &&
+          (small < 0 || ra[r] < ra[small]))
         small = r;
     if (small < 0) break;
     const double mean = ra[small] > 0 ? rk[small] / ra[small] : 0;

@@ -17,7 +17,8 @@ double since(std::chrono::steady_clock::time_point start) {
 
 void require_positive(double spacing, const char* what) {
   if (!(spacing > 0))
-    throw InputError(std::string("the ") + what + " spacing (relative to the bounding diagonal) must be positive, got " +
+    throw InputError(std::string("the ") + what +
+                     " spacing (relative to the bounding diagonal) must be positive, got " +
                      std::to_string(spacing));
 }
 
@@ -26,8 +27,8 @@ void require_positive(double spacing, const char* what) {
 void require_surfaces(const MeshEmbedding& embedding) {
   for (std::size_t c = 0; c < embedding.components.size(); ++c)
     if (!embedding.components[c].surface)
-      throw InputError("component " + std::to_string(c) + " has no smooth surface: " +
-                       embedding.components[c].failure);
+      throw InputError("component " + std::to_string(c) +
+                       " has no smooth surface: " + embedding.components[c].failure);
 }
 
 MeshPoints mesh_points(const PolygonMesh& mesh, const MeshEmbedding& embedding, PointOptions o) {
@@ -71,7 +72,8 @@ MeshRegions mesh_regions(const PolygonMesh& mesh, const MeshEmbedding& embedding
       const int f = e.map.triangle_face[t];
       if (r.face_region[f] != -1 || e.map.triangle_chart[t] < 0) continue;
       r.face_region[f] = -2;  // taken by this triangle
-      points.push_back(e.evaluate(static_cast<int>(t), Eigen::Vector3d::Constant(1.0 / 3)).position);
+      points.push_back(
+          e.evaluate(static_cast<int>(t), Eigen::Vector3d::Constant(1.0 / 3)).position);
       faces.push_back(f);
     }
     const std::vector<int> ids = region_of(a, points);
@@ -129,8 +131,11 @@ nlohmann::ordered_json to_json(const MeshPoints& p) {
 }
 
 nlohmann::ordered_json to_json(const MeshRegions& r) {
-  return {{"regions", r.area.size()},   {"spacing", r.spacing}, {"area_spread", r.area_spread},
-          {"area_cv", r.area_cv},       {"seconds", r.seconds}};
+  return {{"regions", r.area.size()},
+          {"spacing", r.spacing},
+          {"area_spread", r.area_spread},
+          {"area_cv", r.area_cv},
+          {"seconds", r.seconds}};
 }
 
 nlohmann::ordered_json to_json(const MeshLines& l) {
@@ -141,8 +146,8 @@ nlohmann::ordered_json to_json(const MeshLines& l) {
     closed += l.closed[k];
     vertices += l.polylines[k].size();
   }
-  return {{"lines", l.polylines.size()}, {"spacing", l.spacing},     {"max_lines", families[0]},
-          {"min_lines", families[1]},    {"closed", closed},         {"vertices", vertices},
+  return {{"lines", l.polylines.size()}, {"spacing", l.spacing}, {"max_lines", families[0]},
+          {"min_lines", families[1]},    {"closed", closed},     {"vertices", vertices},
           {"seconds", l.seconds}};
 }
 

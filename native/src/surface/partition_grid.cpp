@@ -13,7 +13,9 @@ double domain_low(const Atlas& atlas) { return atlas.kind() == ManifoldKind::n_t
 }  // namespace
 
 std::vector<PartitionCell> partition_grid(const Embedding& surface, int n) {
-  if (n < 1) throw InputError("a partition grid needs n >= 1 cells per chart side, got " + std::to_string(n));
+  if (n < 1)
+    throw InputError("a partition grid needs n >= 1 cells per chart side, got " +
+                     std::to_string(n));
   const Atlas& atlas = surface.atlas();
   const double lo = domain_low(atlas), h = 1.0 / n;
   std::vector<PartitionCell> cells;
@@ -33,7 +35,8 @@ std::vector<PartitionCell> partition_grid(const Embedding& surface, int n) {
 }
 
 int partition_resolution(const Embedding& surface, double side, int max_n) {
-  if (!(side > 0)) throw InputError("a partition cell side must be positive, got " + std::to_string(side));
+  if (!(side > 0))
+    throw InputError("a partition cell side must be positive, got " + std::to_string(side));
   const Atlas& atlas = surface.atlas();
   const double lo = domain_low(atlas);
   double longest = 0;

@@ -39,7 +39,8 @@ PointDistribution distribute_points(const Embedding& surface, const PointOptions
     throw InputError("points are added and deleted every n-th iteration with n >= 1, got " +
                      std::to_string(o.add_delete_every));
   if (o.max_iterations < 0)
-    throw InputError("the iteration count must not be negative, got " + std::to_string(o.max_iterations));
+    throw InputError("the iteration count must not be negative, got " +
+                     std::to_string(o.max_iterations));
   const double d = o.spacing;
   const SurfaceDistance distance(surface);
 
@@ -98,7 +99,8 @@ PointDistribution distribute_points(const Embedding& surface, const PointOptions
       std::sort(angles.begin(), angles.end());
       double gap = 2 * M_PI, middle = 0;
       for (std::size_t k = 0; k < angles.size(); ++k) {
-        const double a = angles[k], b = k + 1 < angles.size() ? angles[k + 1] : angles[0] + 2 * M_PI;
+        const double a = angles[k],
+                     b = k + 1 < angles.size() ? angles[k + 1] : angles[0] + 2 * M_PI;
         if (k == 0 || b - a > gap) {
           gap = b - a;
           middle = 0.5 * (a + b);

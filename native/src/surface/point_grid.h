@@ -18,7 +18,8 @@ class PointGrid {
 
   void insert(int id, const Eigen::Vector3d& p) {
     buckets_[key(cell_of(p))].push_back(id);
-    if (id >= static_cast<int>(where_.size())) where_.resize(id + 1, Eigen::Vector3d::Constant(NAN));
+    if (id >= static_cast<int>(where_.size()))
+      where_.resize(id + 1, Eigen::Vector3d::Constant(NAN));
     where_[id] = p;
   }
   void erase(int id) {
@@ -50,12 +51,14 @@ class PointGrid {
 
  private:
   Eigen::Vector3i cell_of(const Eigen::Vector3d& p) const {
-    return {static_cast<int>(std::floor(p.x() / cell_)), static_cast<int>(std::floor(p.y() / cell_)),
+    return {static_cast<int>(std::floor(p.x() / cell_)),
+            static_cast<int>(std::floor(p.y() / cell_)),
             static_cast<int>(std::floor(p.z() / cell_))};
   }
   static std::int64_t key(const Eigen::Vector3i& c) {
     return (static_cast<std::int64_t>(c.x() & 0x1FFFFF) << 42) |
-           (static_cast<std::int64_t>(c.y() & 0x1FFFFF) << 21) | static_cast<std::int64_t>(c.z() & 0x1FFFFF);
+           (static_cast<std::int64_t>(c.y() & 0x1FFFFF) << 21) |
+           static_cast<std::int64_t>(c.z() & 0x1FFFFF);
   }
 
   double cell_;

@@ -28,10 +28,11 @@ void expect_regions(const Embedding& surface, double d, double area, const char*
     reach = std::max(reach, (r.cells[c].centre.position - centre).norm());
   }
   const double disk = M_PI * d * d / 4;
-  std::printf("%s: d %.2f, %zu cells (largest %.3f of pi d^2/10), %d regions (area / disk %.1f), "
-              "area mean %.3f disk, spread (max-min)/mean %.2f, cv %.2f, farthest cell %.2f d\n",
-              name, d, r.cells.size(), largest_cell / (M_PI * d * d / 10), regions, area / disk,
-              total / regions / disk, r.area_spread, r.area_cv, reach / d);
+  std::printf(
+      "%s: d %.2f, %zu cells (largest %.3f of pi d^2/10), %d regions (area / disk %.1f), "
+      "area mean %.3f disk, spread (max-min)/mean %.2f, cv %.2f, farthest cell %.2f d\n",
+      name, d, r.cells.size(), largest_cell / (M_PI * d * d / 10), regions, area / disk,
+      total / regions / disk, r.area_spread, r.area_cv, reach / d);
   EXPECT_LT(largest_cell, M_PI * d * d / 10);
   EXPECT_NEAR(total, area, 0.06 * area);  // the cells tile the surface once (midpoint areas)
   EXPECT_LT(r.area_cv, 0.35);

@@ -24,8 +24,10 @@ class CanonicalChart : public ChartEmbedding {
 inline std::shared_ptr<const Embedding> canonical_embedding(ManifoldKind kind) {
   std::shared_ptr<const Atlas> atlas = make_atlas(kind);
   std::vector<std::unique_ptr<ChartEmbedding>> charts;
-  for (int c = 0; c < atlas->chart_count(); ++c) charts.push_back(std::make_unique<CanonicalChart>(atlas, c));
-  return std::make_shared<Embedding>(atlas, std::move(charts), kind == ManifoldKind::sphere ? 1 : -1);
+  for (int c = 0; c < atlas->chart_count(); ++c)
+    charts.push_back(std::make_unique<CanonicalChart>(atlas, c));
+  return std::make_shared<Embedding>(atlas, std::move(charts),
+                                     kind == ManifoldKind::sphere ? 1 : -1);
 }
 
 /// Tube angle θ and axis angle φ of a point of the canonical torus.

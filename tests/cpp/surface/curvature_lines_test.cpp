@@ -29,8 +29,8 @@ TEST(CurvatureLines, TorusLinesAreMeridiansAndParallels) {
       const Eigen::Vector3d chord = line.points[k + 1] - line.points[k];
       const Eigen::Vector3d mid = 0.5 * (line.points[k + 1] + line.points[k]);
       const auto [theta, phi] = testing::torus_angles(mid);
-      const Eigen::Vector3d meridian(-std::sin(theta) * std::cos(phi), -std::sin(theta) * std::sin(phi),
-                                     std::cos(theta));
+      const Eigen::Vector3d meridian(-std::sin(theta) * std::cos(phi),
+                                     -std::sin(theta) * std::sin(phi), std::cos(theta));
       const Eigen::Vector3d parallel(-std::sin(phi), std::cos(phi), 0);
       const Eigen::Vector3d& expected = line.family == 1 ? meridian : parallel;
       const double angle = std::acos(std::min(1.0, std::abs(chord.normalized().dot(expected))));
@@ -39,11 +39,13 @@ TEST(CurvatureLines, TorusLinesAreMeridiansAndParallels) {
       ++chords;
       length += chord.norm();
     }
-    if (line.closed && line.family == 1) length_error = std::max(length_error, std::abs(length / (2 * M_PI) - 1));
+    if (line.closed && line.family == 1)
+      length_error = std::max(length_error, std::abs(length / (2 * M_PI) - 1));
   }
-  std::printf("torus: %d meridians, %d parallels, %d closed; chord angle error max %.2e rad, "
-              "mean %.2e rad over %ld chords; closed meridian length error %.2e\n",
-              counts[0], counts[1], closed, worst, sum / chords, chords, length_error);
+  std::printf(
+      "torus: %d meridians, %d parallels, %d closed; chord angle error max %.2e rad, "
+      "mean %.2e rad over %ld chords; closed meridian length error %.2e\n",
+      counts[0], counts[1], closed, worst, sum / chords, chords, length_error);
   EXPECT_LT(worst, 1e-3);
   // Meridians 0.5 apart on the outer equator (radius 2.5): about 2π·2.5/0.5 of them, fewer
   // where they crowd on the inner side and stop; at least the inner circle's 2π·0.5/0.5.

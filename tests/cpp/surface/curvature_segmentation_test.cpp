@@ -24,7 +24,8 @@ FaceData torus_faces(const PolygonMesh& m) {
   FaceData d;
   for (int f = 0; f < m.face_count(); ++f) {
     Eigen::Vector3d c = Eigen::Vector3d::Zero();
-    for (int k = m.face_start[f]; k < m.face_start[f + 1]; ++k) c += m.positions[m.corner_vertex[k]];
+    for (int k = m.face_start[f]; k < m.face_start[f + 1]; ++k)
+      c += m.positions[m.corner_vertex[k]];
     c /= m.face_size(f);
     const double cos_theta = std::cos(std::atan2(c.z(), std::hypot(c.x(), c.y()) - 1.5));
     d.K.push_back(cos_theta / (1.5 + cos_theta));
@@ -115,11 +116,12 @@ TEST(CurvatureSegmentation, SmallRegionsAreMerged) {
   const Segmentation s = segment_by_curvature(m, d.K, d.area, o);
   double total = 0;
   for (double a : d.area) total += a;
-  for (int r = 0; r < s.segments; ++r) EXPECT_GE(s.segment_area[r], 0.02 * total) << "segment " << r;
+  for (int r = 0; r < s.segments; ++r)
+    EXPECT_GE(s.segment_area[r], 0.02 * total) << "segment " << r;
   // Face 100 (ring 2 of the 48 x 24 grid) joined one of its edge neighbours' segments.
   const int seg = s.face_segment[100];
-  EXPECT_TRUE(seg == s.face_segment[99] || seg == s.face_segment[101] || seg == s.face_segment[52] ||
-              seg == s.face_segment[148]);
+  EXPECT_TRUE(seg == s.face_segment[99] || seg == s.face_segment[101] ||
+              seg == s.face_segment[52] || seg == s.face_segment[148]);
   expect_connected(m, s);
 }
 

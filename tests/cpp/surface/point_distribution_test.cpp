@@ -20,12 +20,14 @@ void expect_spread(const Embedding& surface, double d, double area, const char* 
   o.spacing = d;
   const auto start = std::chrono::steady_clock::now();
   const PointDistribution r = distribute_points(surface, o);
-  const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  const double seconds =
+      std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
   const testing::Spread s = testing::spread(surface, r.points, d);
-  std::printf("%s: d %.3f, %zu points (area / (sqrt(3)/2 d^2) = %.0f), %d iterations, %d added, "
-              "%d deleted, closest %.3f d, coverage %.3f d, %.2f s\n",
-              name, d, r.points.size(), area / (0.866 * d * d), r.iterations, r.added, r.deleted,
-              s.closest, s.coverage, seconds);
+  std::printf(
+      "%s: d %.3f, %zu points (area / (sqrt(3)/2 d^2) = %.0f), %d iterations, %d added, "
+      "%d deleted, closest %.3f d, coverage %.3f d, %.2f s\n",
+      name, d, r.points.size(), area / (0.866 * d * d), r.iterations, r.added, r.deleted, s.closest,
+      s.coverage, seconds);
   EXPECT_GE(s.closest, 0.8);
   EXPECT_LE(s.coverage, 1.1);
   EXPECT_NEAR(r.closest, s.closest, 1e-9);

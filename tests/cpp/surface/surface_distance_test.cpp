@@ -58,7 +58,8 @@ TEST(SurfaceDistance, PointsWithoutASharedChartGoThroughAnIntermediateChart) {
       for (double t : {0.1, 0.3, 0.5, 0.7, 0.9}) {
         const SurfaceSample a = surface_sample(*sphere, {c, {s, t}});
         const Eigen::Vector3d minus = -a.canonical;
-        const SurfaceSample b = surface_sample(*sphere, sphere->atlas().manifold_point(minus).front());
+        const SurfaceSample b =
+            surface_sample(*sphere, sphere->atlas().manifold_point(minus).front());
         bool shared = false;
         for (const auto& p : a.charts) shared |= coordinates_in(b, p.chart) != nullptr;
         if (shared) continue;

@@ -37,6 +37,7 @@ struct CurvatureLine {
 /// Lines of both families seeded at partition cells half a spacing across, in cell order,
 /// wherever no line of the family passes within a spacing. Throws InputError for options out
 /// of range. Cost: two surface jets per step (midpoint rule).
-std::vector<CurvatureLine> trace_curvature_lines(const Embedding& surface, const LineOptions& options);
+std::vector<CurvatureLine> trace_curvature_lines(const Embedding& surface,
+                                                 const LineOptions& options);
 
 }  // namespace manifold_uv

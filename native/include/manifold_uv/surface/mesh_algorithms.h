@@ -26,7 +26,8 @@ struct MeshPoints {
   double closest = 0, spacing = 0, seconds = 0;
 };
 /// options.spacing is relative to the bounding diagonal of `mesh`.
-MeshPoints mesh_points(const PolygonMesh& mesh, const MeshEmbedding& embedding, PointOptions options);
+MeshPoints mesh_points(const PolygonMesh& mesh, const MeshEmbedding& embedding,
+                       PointOptions options);
 
 struct MeshRegions {
   /// #F region of each input face (ids numbered over all components).
@@ -35,7 +36,8 @@ struct MeshRegions {
   std::vector<double> area;
   double area_spread = 0, area_cv = 0, spacing = 0, seconds = 0;
 };
-MeshRegions mesh_regions(const PolygonMesh& mesh, const MeshEmbedding& embedding, RegionOptions options);
+MeshRegions mesh_regions(const PolygonMesh& mesh, const MeshEmbedding& embedding,
+                         RegionOptions options);
 
 struct MeshLines {
   std::vector<std::vector<Eigen::Vector3d>> polylines;
