@@ -1,0 +1,62 @@
+"""The map benchmark's n-holed torus row (issue #5, item 5): CGAL's genus-3 refined_elephant
+(~90k faces) end to end through `manifold-uv map`, under /usr/bin/time -v.
+
+    PYTHONPATH=addon /usr/bin/python3 bench/n_torus_map.py [--mesh refined_elephant.off]
+
+Prints one row: triangles, the map's own seconds, wall seconds, peak MB, bijective, flipped
+faces, loops' length and the hyperbolic distortion figures. It is not a test.
+"""
+import argparse
+import json
+import os
+import subprocess
+import sys
+import tempfile
+import time
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+ROOT = os.path.dirname(HERE)
+sys.path.insert(0, HERE)
+sys.path.insert(0, os.path.join(ROOT, "tests"))
+import cgal_data  # noqa: E402
+
+
+def run(cmd, timeout=3600):
+    """(stdout, wall seconds, peak MB); exit status 3 (a map not verified bijective) is a
+    result here, not an error."""
+    with tempfile.NamedTemporaryFile("r", suffix=".time") as log:
+        start = time.perf_counter()
+        proc = subprocess.run(["/usr/bin/time", "-v", "-o", log.name] + cmd, capture_output=True,
+                              text=True, timeout=timeout)
+        wall = time.perf_counter() - start
+        rss_kb = next((int(line.split(":")[1]) for line in log.read().splitlines()
+                       if "Maximum resident set size" in line), 0)
+    if proc.returncode not in (0, 3):
+        raise RuntimeError(f"{' '.join(cmd)} exited with {proc.returncode}:\n{proc.stderr[-2000:]}")
+    return proc.stdout, wall, rss_kb / 1024
+
+
+def main():
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--mesh", default="refined_elephant.off")
+    parser.add_argument("--binary", default=os.path.join(ROOT, "build", "bin", "manifold-uv"))
+    args = parser.parse_args()
+    path = cgal_data.mesh_path(args.mesh)
+    stdout, wall, mb = run([args.binary, "map", path, "--json"])
+    report = json.loads(stdout)
+    triangles = cgal_data.census()[args.mesh]["triangles"]
+    def f(x):
+        return "-" if x is None else f"{x:.3f}"
+
+    for c in report["components"]:
+        d = c["distortion"]
+        print(f"{args.mesh}\ttriangles {triangles}\tgenus {c['genus']}\tseconds {report['seconds']:.2f}"
+              f"\twall {wall:.2f}\tpeak_mb {mb:.0f}\tbijective {c['bijective']}"
+              f"\tflipped {c['flipped_faces']}\twithout_chart {c['faces_without_chart']}"
+              f"\tloops_length {f(c.get('loops_length'))}\tarea_rms {f(d['area_rms'])}"
+              f"\tconformal_mean {f(d['conformal_mean'])}\tstretch_l2 {f(d['stretch_l2'])}"
+              f"\tfailure {c.get('failure', '')}")
+
+
+if __name__ == "__main__":
+    main()
