@@ -11,4 +11,5 @@ PYBIND11_MODULE(_native, m) {
   manifold_uv::python::bind_map(m);
   manifold_uv::python::bind_embed(m);
   manifold_uv::python::bind_limit(m);
+  manifold_uv::python::bind_surface(m);
 }
