@@ -108,10 +108,10 @@ class SmoothSurfaceTest(unittest.TestCase):
         self.assertEqual((entry.object_name, entry.method, entry.points), ("Icosphere", "spline",
                                                                             len(P)))
 
-    # The embedding of issue 6 (branch embed at 4b2168b) bulges on the sphere atlas's charts
-    # 1, 3 and 5 (centred on -y, -x, -z): 60 of the 1442 points are up to 0.8 off the
-    # radius-2 sphere, though the vertices are within 0.03. This test turns into an unexpected
-    # success, which run.py counts as a failure, once the embedding is right there.
+    # Issue 6 is open here: on this coarse 320-face icosphere the spline surface strays up to
+    # 0.055 from the radius-2 sphere (2.7%; 0.0008 on 1280 faces) and its curvature is off by
+    # more than the bounds below. run.py counts an unexpected success as a failure, so this
+    # test says when the embedding gets there.
     @unittest.expectedFailure
     def test_sphere_curvature(self):
         add_sphere()
