@@ -153,19 +153,42 @@ def test_cgal_meshes_report_finite_fields(name):
         assert np.isfinite([d["opensubdiv"][k] for k in OSD_FIELDS - {"scheme"}]).all()
 
 
-def test_components_without_a_map_exit_3_or_embed(cli, tmp_path):
-    # The genus-2 slab: its n_torus map may not be bijective yet; embed then reports the
-    # component as map does, with exit status 3, and embeds it once it is.
+def test_faces_in_no_chart_exit_3(cli, tmp_path):
+    # The coarse genus-2 slab maps bijectively, but some of its stretched faces lie in no
+    # single chart of the n-torus atlas, so no smooth surface can be evaluated on them.
     V, F = meshgen.holed_slab(2)
     path = str(tmp_path / "slab.obj")
     write_obj(path, V, F)
-    mapped = json.loads(run(cli, "map", path, "--json").stdout)["components"][0]["bijective"]
+    mapped = json.loads(run(cli, "map", path, "--json").stdout)["components"][0]
+    assert mapped["bijective"] and mapped["faces_without_chart"] > 0
     p = run(cli, "embed", path, "--json")
     c = json.loads(p.stdout)["components"][0]
-    if mapped:
-        assert p.returncode == 0 and c["area"] > 0
-    else:
-        assert p.returncode == 3 and c["failure"] and c["area"] is None
+    assert p.returncode == 3 and "no single chart" in c["failure"] and c["area"] is None
+
+
+def mesh_area(V, loops, sizes):
+    total = 0.0
+    for face in np.split(loops, np.cumsum(sizes)[:-1]):
+        a, b, c = V[face[0]], V[face[1:-1]], V[face[2:]]
+        total += 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1).sum()
+    return total
+
+
+def test_n_torus_components_embed(cli):
+    path = cgal_data.mesh_path("eight.off")
+    p = run(cli, "embed", path, "--json")
+    (c,) = json.loads(p.stdout)["components"]
+    assert p.returncode == 0 and c["manifold"] == "n_torus" and c["genus"] == 2
+    assert np.isfinite([c["area"], c["vertex_error_max"]]).all() and c["area"] > 0
+    assert c["opensubdiv"]["scheme"] == "loop"
+
+
+@pytest.mark.xfail(strict=True, reason="issue 6: the n-torus spline surface is 29% larger than "
+                   "the mesh on eight.off (vertex error 0.1 of the diagonal)")
+def test_n_torus_surface_area_is_the_meshs():
+    V, loops, sizes = _native.read_mesh(cgal_data.mesh_path("eight.off"))
+    (c,) = core.embed(V, (loops, sizes)).components
+    assert abs(c.area / mesh_area(V, loops, sizes) - 1) < 0.05
 
 
 def test_a_component_without_surface_refuses_evaluation(cli):
