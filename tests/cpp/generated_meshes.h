@@ -1,11 +1,14 @@
 #pragma once
 // Meshes generated for the tests, with known topology.
+#include <array>
 #include <cmath>
 #include <map>
 #include <utility>
+#include <vector>
 
 #include "manifold_uv/mesh/polygon_mesh.h"
 #include "manifold_uv/mesh/triangulation.h"
+#include "manifold_uv/topology/topology.h"
 
 namespace manifold_uv::testing {
 
@@ -108,6 +111,48 @@ inline PolygonMesh triangulated(const PolygonMesh& m) {
   out.positions = m.positions;
   for (const auto& tri : t.triangles) out.add_face({tri[0], tri[1], tri[2]});
   return out;
+}
+
+/// The triangles of an all-triangle mesh, as index triples.
+inline std::vector<std::array<int, 3>> triangle_list(const PolygonMesh& m) {
+  std::vector<std::array<int, 3>> t;
+  for (int f = 0; f < m.face_count(); ++f)
+    t.push_back({m.corner_vertex[3 * f], m.corner_vertex[3 * f + 1], m.corner_vertex[3 * f + 2]});
+  return t;
+}
+
+/// holed_slab(genus) as consistently oriented triangles, subdivided `levels` times
+/// (midpoints, 1 -> 4).
+inline PolygonMesh subdivided_slab(int genus, int levels) {
+  const PolygonMesh quads = holed_slab(genus);
+  const Topology topo = analyze(quads);
+  const Triangulation tri = triangulate(quads);
+  PolygonMesh m;
+  m.positions = quads.positions;
+  std::vector<std::array<int, 3>> t;
+  for (std::size_t i = 0; i < tri.triangles.size(); ++i) {
+    auto x = tri.triangles[i];
+    if (topo.flipped[tri.triangle_face[i]]) std::swap(x[1], x[2]);
+    t.push_back(x);
+  }
+  for (int l = 0; l < levels; ++l) {
+    std::map<std::pair<int, int>, int> mid;
+    auto midpoint = [&](int a, int b) {
+      const auto k = std::minmax(a, b);
+      const auto it = mid.find(k);
+      if (it != mid.end()) return it->second;
+      m.positions.push_back(0.5 * (m.positions[a] + m.positions[b]));
+      return mid[k] = m.vertex_count() - 1;
+    };
+    std::vector<std::array<int, 3>> u;
+    for (const auto& [a, b, c] : t) {
+      const int ab = midpoint(a, b), bc = midpoint(b, c), ca = midpoint(c, a);
+      u.insert(u.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
+    }
+    t = u;
+  }
+  for (const auto& x : t) m.add_face({x[0], x[1], x[2]});
+  return m;
 }
 
 }  // namespace manifold_uv::testing

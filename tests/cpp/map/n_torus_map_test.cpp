@@ -4,7 +4,6 @@
 
 #include <chrono>
 #include <cmath>
-#include <map>
 
 #include "generated_meshes.h"
 #include "manifold_uv/atlas/fundamental_polygon.h"
@@ -17,45 +16,7 @@
 namespace manifold_uv {
 namespace {
 
-// holed_slab(genus) subdivided `levels` times (midpoints, 1 -> 4), as oriented triangles.
-PolygonMesh slab(int genus, int levels) {
-  const PolygonMesh quads = testing::holed_slab(genus);
-  const Topology topo = analyze(quads);
-  const Triangulation tri = triangulate(quads);
-  PolygonMesh m;
-  m.positions = quads.positions;
-  std::vector<std::array<int, 3>> t;
-  for (std::size_t i = 0; i < tri.triangles.size(); ++i) {
-    auto x = tri.triangles[i];
-    if (topo.flipped[tri.triangle_face[i]]) std::swap(x[1], x[2]);
-    t.push_back(x);
-  }
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    auto md = [&](int a, int b) {
-      const auto k = std::minmax(a, b);
-      const auto it = mid.find(k);
-      if (it != mid.end()) return it->second;
-      m.positions.push_back(0.5 * (m.positions[a] + m.positions[b]));
-      return mid[k] = m.vertex_count() - 1;
-    };
-    std::vector<std::array<int, 3>> u;
-    for (const auto& [a, b, c] : t) {
-      const int ab = md(a, b), bc = md(b, c), ca = md(c, a);
-      u.insert(u.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
-    }
-    t = u;
-  }
-  for (const auto& x : t) m.add_face({x[0], x[1], x[2]});
-  return m;
-}
-
-std::vector<std::array<int, 3>> triangles_of(const PolygonMesh& m) {
-  std::vector<std::array<int, 3>> t;
-  for (int f = 0; f < m.face_count(); ++f)
-    t.push_back({m.corner_vertex[3 * f], m.corner_vertex[3 * f + 1], m.corner_vertex[3 * f + 2]});
-  return t;
-}
+using testing::triangle_list;
 
 TEST(HyperbolicTriangle, AreaAndOrientation) {
   // The triangle of three corners of the regular 4n-gon round its centre... simpler: an
@@ -76,9 +37,9 @@ TEST(HyperbolicTriangle, AreaAndOrientation) {
 
 TEST(NTorusMap, GeneratedGenus2To6) {
   for (int genus = 2; genus <= 6; ++genus) {
-    const PolygonMesh m = slab(genus, 2);
+    const PolygonMesh m = testing::subdivided_slab(genus, 2);
     const auto t0 = std::chrono::steady_clock::now();
-    const NTorusMap map = n_torus_map(m.positions, triangles_of(m));
+    const NTorusMap map = n_torus_map(m.positions, triangle_list(m));
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const FundamentalPolygon polygon(genus);
@@ -109,11 +70,11 @@ TEST(NTorusMap, GeneratedGenus2To6) {
 
 TEST(NTorusMap, RejectsGenusBelowTwo) {
   const PolygonMesh torus = testing::triangulated(testing::quad_grid(8, 6, true, true));
-  EXPECT_THROW(n_torus_map(torus.positions, triangles_of(torus)), InputError);
+  EXPECT_THROW(n_torus_map(torus.positions, triangle_list(torus)), InputError);
 }
 
 TEST(NTorusParameterize, Genus2EndToEnd) {
-  const PolygonMesh m = slab(2, 2);
+  const PolygonMesh m = testing::subdivided_slab(2, 2);
   const Parameterization r = parameterize(m);
   ASSERT_EQ(r.components.size(), 1u);
   const ComponentMap& c = r.components[0];

@@ -16,33 +16,8 @@ namespace {
 // A closed genus-n triangle surface, subdivided `levels` times (midpoints, 1 -> 4).
 std::pair<std::vector<Eigen::Vector3d>, std::vector<std::array<int, 3>>> surface(int genus,
                                                                                  int levels) {
-  const PolygonMesh slab = testing::holed_slab(genus);
-  const Topology topo = analyze(slab);
-  const Triangulation tri = triangulate(slab);
-  std::vector<Eigen::Vector3d> p = slab.positions;
-  std::vector<std::array<int, 3>> t;
-  for (std::size_t i = 0; i < tri.triangles.size(); ++i) {
-    auto x = tri.triangles[i];
-    if (topo.flipped[tri.triangle_face[i]]) std::swap(x[1], x[2]);
-    t.push_back(x);
-  }
-  for (int l = 0; l < levels; ++l) {
-    std::map<std::pair<int, int>, int> mid;
-    auto m = [&](int a, int b) {
-      const auto k = std::minmax(a, b);
-      const auto it = mid.find(k);
-      if (it != mid.end()) return it->second;
-      p.push_back(0.5 * (p[a] + p[b]));
-      return mid[k] = static_cast<int>(p.size()) - 1;
-    };
-    std::vector<std::array<int, 3>> u;
-    for (const auto& [a, b, c] : t) {
-      const int ab = m(a, b), bc = m(b, c), ca = m(c, a);
-      u.insert(u.end(), {{a, ab, ca}, {b, bc, ab}, {c, ca, bc}, {ab, bc, ca}});
-    }
-    t = u;
-  }
-  return {p, t};
+  const PolygonMesh m = testing::subdivided_slab(genus, levels);
+  return {m.positions, testing::triangle_list(m)};
 }
 
 // The properties of a canonical system, read back from the refined surface alone.
