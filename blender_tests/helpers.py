@@ -53,3 +53,24 @@ class Reports:
 
     def report(self, kind, message):
         self.reports.append((set(kind), message))
+
+
+def texels_inside(uv, triangles_loops, size, margin):
+    """For each triangle t (its loops' uv), the texels (x, y) of a size² grid whose centre lies
+    inside it by more than `margin` in barycentric terms: yields (t, x, y)."""
+    for t, loops in enumerate(triangles_loops):
+        p = uv[loops] * size - 0.5  # texel (i, j) has its centre at (i, j) in these units
+        lo = np.maximum(np.floor(p.min(axis=0)).astype(int), 0)
+        hi = np.minimum(np.ceil(p.max(axis=0)).astype(int), size - 1)
+        if np.any(hi < lo):
+            continue
+        x, y = np.meshgrid(np.arange(lo[0], hi[0] + 1), np.arange(lo[1], hi[1] + 1),
+                           indexing="ij")
+        (x0, y0), (x1, y1), (x2, y2) = p
+        det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
+        if abs(det) < 1e-18:
+            continue
+        b1 = ((x - x0) * (y2 - y0) - (x2 - x0) * (y - y0)) / det
+        b2 = ((x1 - x0) * (y - y0) - (x - x0) * (y1 - y0)) / det
+        inside = (b1 > margin) & (b2 > margin) & (1 - b1 - b2 > margin)
+        yield t, x[inside], y[inside]

@@ -79,22 +79,7 @@ def overlapping_cells(uv, triangles_loops, labels, size=512):
     """Cells of a size² grid whose centre lies inside triangles of two different islands."""
     owner = np.full((size, size), -1, dtype=np.int64)
     clashes = 0
-    for t, loops in enumerate(triangles_loops):
-        p = uv[loops] * size - 0.5  # cell (i, j) has its centre at (i, j) in these units
-        lo = np.maximum(np.floor(p.min(axis=0)).astype(int), 0)
-        hi = np.minimum(np.ceil(p.max(axis=0)).astype(int), size - 1)
-        if np.any(hi < lo):
-            continue
-        x, y = np.meshgrid(np.arange(lo[0], hi[0] + 1), np.arange(lo[1], hi[1] + 1),
-                           indexing="ij")
-        (x0, y0), (x1, y1), (x2, y2) = p
-        det = (x1 - x0) * (y2 - y0) - (x2 - x0) * (y1 - y0)
-        if abs(det) < 1e-18:
-            continue
-        b1 = ((x - x0) * (y2 - y0) - (x2 - x0) * (y - y0)) / det
-        b2 = ((x1 - x0) * (y - y0) - (x - x0) * (y1 - y0)) / det
-        inside = (b1 > 1e-9) & (b2 > 1e-9) & (1 - b1 - b2 > 1e-9)
-        cx, cy = x[inside], y[inside]
+    for t, cx, cy in helpers.texels_inside(uv, triangles_loops, size, 1e-9):
         current = owner[cx, cy]
         clashes += int(np.count_nonzero((current >= 0) & (current != labels[t])))
         owner[cx, cy] = labels[t]
