@@ -56,8 +56,10 @@ void assign_sphere_charts(const Atlas& atlas, ComponentImage& b);
 ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int component,
                            const Triangulation& triangulation, const LocalSurface& s,
                            const MapOptions& options);
-ComponentImage build_cylinder(const LocalSurface& s, const Atlas& atlas);
-ComponentImage build_torus(const LocalSurface& s, const Atlas& atlas, double diagonal);
+ComponentImage build_cylinder(const LocalSurface& s, const Atlas& atlas, double diagonal,
+                              const MapOptions& options);
+ComponentImage build_torus(const LocalSurface& s, const Atlas& atlas, double diagonal,
+                           const MapOptions& options);
 ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas, const MapOptions& options);
 // The n-holed torus through a canonical loop system and Tutte in the Klein model; corners are
 // Poincaré points (x, y, 0) of one connected copy per triangle.

@@ -24,6 +24,9 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
     throw InputError("relax needs non-negative re-projections and sweeps, got " +
                      std::to_string(options.relax_resolves) + " and " +
                      std::to_string(options.relax_sweeps));
+  if (options.periodic_relax_rounds < 0)
+    throw InputError("the torus and cylinder relax needs non-negative rounds, got " +
+                     std::to_string(options.periodic_relax_rounds));
   const Topology topo = analyze(mesh, options.cap_holes);
   for (std::size_t c = 0; c < topo.components.size(); ++c)
     if (!topo.components[c].orientable)
@@ -54,11 +57,11 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
     if (cm.manifold == ManifoldKind::plane) {
       b = build_plane(mesh, topo, static_cast<int>(ci), triangulation, s, options);
     } else if (cm.manifold == ManifoldKind::torus) {
-      b = build_torus(s, *atlas, diagonal);
+      b = build_torus(s, *atlas, diagonal, options);
     } else if (cm.manifold == ManifoldKind::sphere) {
       b = build_sphere(s, *atlas, options);
     } else if (cm.manifold == ManifoldKind::cylinder) {
-      b = build_cylinder(s, *atlas);
+      b = build_cylinder(s, *atlas, diagonal, options);
     } else {
       b = build_n_torus(s, *atlas, diagonal);
     }

@@ -7,8 +7,23 @@
 
 namespace manifold_uv {
 
+namespace {
+
+std::vector<char> free_vertices(const HalfedgeMesh& m, const HomologyBasis& basis) {
+  std::vector<char> free(m.vertex_count(), 1);
+  free[basis.base_vertex] = 0;
+  return free;
+}
+
+}  // namespace
+
+std::unique_ptr<CentroidSystem> periodic_harmonic_system(const HalfedgeMesh& m,
+                                                         const HomologyBasis& basis) {
+  return std::make_unique<CentroidSystem>(m, free_vertices(m, basis));
+}
+
 PeriodicMap periodic_harmonic_map(const HalfedgeMesh& m, const HomologyBasis& basis,
-                                  const std::vector<double>& weights) {
+                                  const std::vector<double>& weights, CentroidSystem* system) {
   if (basis.loops.size() != 2)
     throw InputError("a periodic map needs a surface of genus 1; the homology basis has " +
                      std::to_string(basis.loops.size()) + " loops");
@@ -23,12 +38,12 @@ PeriodicMap periodic_harmonic_map(const HalfedgeMesh& m, const HomologyBasis& ba
 
   // The base vertex is pinned at 0 (the map is defined up to a translation); with symmetric
   // weights its own equation then holds too.
-  std::vector<char> free(nv, 1);
-  free[basis.base_vertex] = 0;
   std::vector<Eigen::Vector2d> offsets(nh);
   for (int h = 0; h < nh; ++h) offsets[h] = map.shift[h].cast<double>();
   Eigen::MatrixX2d x = Eigen::MatrixX2d::Zero(nv, 2);
-  solve_centroid_system(m, weights, free, &offsets, true, x);
+  std::unique_ptr<CentroidSystem> own;
+  if (!system) own = periodic_harmonic_system(m, basis), system = own.get();
+  system->solve(weights, &offsets, true, x);
 
   // The degree of the map is the sign of the total signed area in the cover; flip it by
   // exchanging the loops' roles.

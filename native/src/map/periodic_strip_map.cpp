@@ -39,8 +39,16 @@ std::vector<int> same_rim_edges(const HalfedgeMesh& m) {
   return out;
 }
 
+std::unique_ptr<CentroidSystem> periodic_strip_system(const HalfedgeMesh& m) {
+  std::vector<std::vector<int>> loops;
+  const std::vector<int> rim = rim_of_vertex(m, loops);
+  std::vector<char> free(m.vertex_count());
+  for (int v = 0; v < m.vertex_count(); ++v) free[v] = rim[v] < 0;
+  return std::make_unique<CentroidSystem>(m, free);
+}
+
 PeriodicMap periodic_strip_map(const HalfedgeMesh& m, const std::vector<Eigen::Vector3d>& positions,
-                               const std::vector<double>& weights) {
+                               const std::vector<double>& weights, CentroidSystem* system) {
   std::vector<std::vector<int>> loops;
   const std::vector<int> rim = rim_of_vertex(m, loops);
   if (loops.size() != 2)
@@ -114,11 +122,13 @@ PeriodicMap periodic_strip_map(const HalfedgeMesh& m, const std::vector<Eigen::V
     }
   }
 
-  std::vector<char> free(nv);
   std::vector<Eigen::Vector2d> offsets(nh);
-  for (int v = 0; v < nv; ++v) free[v] = rim[v] < 0;
   for (int h = 0; h < nh; ++h) offsets[h] = {theta[h], 0};
-  solve_centroid_system(m, weights, free, &offsets, false, x);
+  bool symmetric = true;
+  for (int h = 0; h < nh && symmetric; ++h) symmetric = weights[h] == weights[m.twin(h)];
+  std::unique_ptr<CentroidSystem> own;
+  if (!system) own = periodic_strip_system(m), system = own.get();
+  system->solve(weights, &offsets, symmetric, x);
 
   PeriodicMap map;
   map.position.resize(nv);

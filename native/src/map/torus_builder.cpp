@@ -3,6 +3,7 @@
 
 #include "component_builders.h"
 #include "manifold_uv/map/periodic_harmonic_map.h"
+#include "manifold_uv/map/periodic_relax.h"
 #include "manifold_uv/map/repair.h"
 #include "manifold_uv/map/symmetric_weights.h"
 #include "manifold_uv/topology/homology_basis.h"
@@ -18,11 +19,23 @@ Eigen::Vector3d torus_point(double u, double v) {
 }  // namespace
 
 // The torus without a cut: the periodic harmonic map over a tree-cotree homology basis.
-ComponentImage build_torus(const LocalSurface& s, const Atlas& atlas, double diagonal) {
+ComponentImage build_torus(const LocalSurface& s, const Atlas& atlas, double diagonal,
+                           const MapOptions& options) {
   ComponentImage b;
   const HalfedgeMesh he = oriented_halfedges(s.mesh);
   const HomologyBasis basis = homology_basis(he, s.mesh.positions);
-  PeriodicMap map = periodic_harmonic_map(he, basis, symmetric_mean_value_weights(he, s.mesh.positions));
+  const std::unique_ptr<CentroidSystem> system = periodic_harmonic_system(he, basis);
+  std::vector<double> weights = symmetric_mean_value_weights(he, s.mesh.positions);
+  PeriodicMap map = periodic_harmonic_map(he, basis, weights, system.get());
+  // Any positive symmetric weights keep the guarantee, so the area re-weighting is safe.
+  if (options.periodic_relax_rounds > 0 && periodic_map_valid(he, map)) {
+    PeriodicRelaxOptions relax;
+    relax.rounds = options.periodic_relax_rounds;
+    relax_periodic_map(
+        he, s.mesh.positions, kZeroAreaTolerance * diagonal * diagonal,
+        [&](const std::vector<double>& w) { return periodic_harmonic_map(he, basis, w, system.get()); },
+        relax, weights, map, [](const Eigen::Vector2d& p) { return torus_point(p.x(), p.y()); });
+  }
   // Valid by Gortler-Gotsman-Thurston; should doubles fold a face, repair it before checking.
   for (int f = 0; f < he.face_count(); ++f) b.repaired += !(signed_area(cover_triangle(he, map, f)) > 0);
   if (b.repaired > 0) repair_periodic_map(he, s.mesh.positions, map, true);

@@ -6,8 +6,10 @@
 /// weights, Floater's among them, admit no non-degenerate periodic solution in general: the
 /// vertex equations then only balance for one cohomology class.)
 #include <array>
+#include <memory>
 #include <vector>
 
+#include "manifold_uv/map/centroid_system.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
 #include "manifold_uv/topology/homology_basis.h"
 
@@ -26,9 +28,16 @@ struct PeriodicMap {
 
 /// Harmonic map of a closed genus-1 triangle mesh. weights: #H, weight[h] > 0 is the weight
 /// of edge h, the same for both halfedges of an edge (std::invalid_argument otherwise). The basis
-/// must have exactly two loops. Cost: one sparse LU factorisation, two solves.
+/// must have exactly two loops. system: nullptr, or the CentroidSystem of periodic_harmonic_system
+/// for this mesh and basis, kept across calls with new weights so that its symbolic
+/// factorisation is reused. Cost: one sparse Cholesky factorisation (CHOLMOD), two solves.
 PeriodicMap periodic_harmonic_map(const HalfedgeMesh& mesh, const HomologyBasis& basis,
-                                  const std::vector<double>& weights);
+                                  const std::vector<double>& weights,
+                                  CentroidSystem* system = nullptr);
+
+/// The centroid system periodic_harmonic_map solves: every vertex free but the base vertex.
+std::unique_ptr<CentroidSystem> periodic_harmonic_system(const HalfedgeMesh& mesh,
+                                                         const HomologyBasis& basis);
 
 /// Image of face f in the universal cover: its corners starting at face_halfedge(f), the
 /// first at its position in [0,1)², the others reached along the face's edges.

@@ -1,0 +1,65 @@
+#pragma once
+/// \file Area-distortion relaxation of the torus and cylinder maps. A periodic harmonic map
+/// (periodic_harmonic_map.h) or periodic strip map (periodic_strip_map.h) is a bijection for
+/// ANY positive symmetric edge weights (Gortler, Gotsman & Thurston 2006; Tutte in the strip),
+/// so the weights may be changed freely without losing the guarantee. The relaxation re-weights
+/// in the manner of Yoshizawa, Belyaev & Seidel (2004) and Sander et al. (2001): in a spring
+/// network a region whose springs are softened expands, so each edge's weight is multiplied by
+/// a power of the area ratio r (image share of the area over mesh share) round its two ends:
+///   w_ij ← w_ij · exp(γ (log r_i + log r_j) / 2),
+/// squeezed regions (r < 1) softening and swollen ones stiffening. Each round re-solves with
+/// the same sparsity (the symbolic factorisation kept) and is kept only if every cover
+/// triangle is still positive and both the area RMS and the L2 stretch went down.
+#include <Eigen/Core>
+#include <functional>
+#include <vector>
+
+#include "manifold_uv/map/distortion.h"
+#include "manifold_uv/map/periodic_harmonic_map.h"
+
+namespace manifold_uv {
+
+struct PeriodicRelaxOptions {
+  /// Re-weighting rounds tried at most (each one factorisation and solve).
+  int rounds = 10;
+  /// γ above; 0.5 is the 1-D spring's exact step (length ratio = sqrt of area ratio).
+  double exponent = 0.5;
+  /// Bound on |log| of one round's factor per edge, so that a nearly flat image triangle
+  /// cannot push the weights over many orders of magnitude in one step.
+  double max_log_step = 4;
+};
+
+struct PeriodicRelaxStats {
+  /// Distortion (periodic_distortion) before and after.
+  Distortion before, after;
+  int rounds_tried = 0, rounds_kept = 0;
+};
+
+/// Where a point of the cover lands on the canonical surface (the torus of revolution, the
+/// round cylinder), for measuring distortion as the report does; empty: the flat (x, y, 0).
+using CoverToCanonical = std::function<Eigen::Vector3d(const Eigen::Vector2d&)>;
+
+/// Distortion of a periodic map: each face's image triangle (its cover corners through
+/// canonical) against its mesh triangle (positions  #V by 3). Zero-area faces are those below
+/// zero_area. Cost O(#F).
+Distortion periodic_distortion(const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>& positions,
+                               const PeriodicMap& map, double zero_area,
+                               const CoverToCanonical& canonical = {});
+
+/// Every cover triangle positive (strictly) and the total cover area 1 to 1e-9: the torus's
+/// and the cylinder's bijectivity check. Cost O(#F).
+bool periodic_map_valid(const HalfedgeMesh& mesh, const PeriodicMap& map);
+
+/// Relaxes map in place. weights: #H positive symmetric, those map was solved with; they are
+/// rewritten with the weights of the kept map. solve(w) returns the periodic map for weights
+/// w (reusing a CentroidSystem). Area ratios and the acceptance test use the distortion
+/// measured through canonical (see periodic_distortion). Throws InputError for sizes that do
+/// not match or bad options. Cost per round O(#H) plus one solve; a rejected round halves γ
+/// (twice at most) and counts as a round.
+PeriodicRelaxStats relax_periodic_map(
+    const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>& positions, double zero_area,
+    const std::function<PeriodicMap(const std::vector<double>&)>& solve,
+    const PeriodicRelaxOptions& options, std::vector<double>& weights, PeriodicMap& map,
+    const CoverToCanonical& canonical = {});
+
+}  // namespace manifold_uv
