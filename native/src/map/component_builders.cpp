@@ -28,6 +28,15 @@ bool periodic_chart(const std::array<Eigen::Vector3d, 3>& cover, int c, bool wra
 
 }  // namespace
 
+bool periodic_chart_may_hold(const std::array<Eigen::Vector3d, 3>& cover, int c, bool wrap_t) {
+  double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+  for (const auto& p : cover) umin = std::min(umin, p.x()), umax = std::max(umax, p.x()), vmin = std::min(vmin, p.y()), vmax = std::max(vmax, p.y());
+  if (umax - umin >= 1.0 / 3 || (wrap_t && vmax - vmin >= 1.0 / 3)) return true;
+  std::array<Eigen::Vector2d, 3> st;
+  double margin;
+  periodic_chart(cover, c, wrap_t, st, margin);
+  return margin >= -1e-9;
+}
 
 double signed_area(const std::array<Eigen::Vector2d, 3>& t) {
   const Eigen::Vector2d a = t[1] - t[0], b = t[2] - t[0];

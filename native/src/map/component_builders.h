@@ -50,6 +50,10 @@ struct ComponentImage {
 double signed_area(const std::array<Eigen::Vector2d, 3>& t);
 // Charts for cover triangles of the torus (wrap_t) or the cylinder; the most central wins.
 void assign_periodic_charts(const Atlas& atlas, bool wrap_t, ComponentImage& b);
+// Whether chart c of the torus (wrap_t) or cylinder atlas may hold a connected cover triangle:
+// false only where its copy in the chart's window leaves the chart by more than rounding and
+// the triangle is small enough (under 1/3 across) for no other copy to fit.
+bool periodic_chart_may_hold(const std::array<Eigen::Vector3d, 3>& cover, int c, bool wrap_t);
 // Charts for sphere triangles through the atlas; the most central wins.
 void assign_sphere_charts(const Atlas& atlas, ComponentImage& b);
 

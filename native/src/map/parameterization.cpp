@@ -82,12 +82,18 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       // The n-holed torus gives one connected copy, which may reach past the polygon.
       if (cm.manifold == ManifoldKind::n_torus) canonical = b.corners[t];
       cm.corner_canonical.push_back(canonical);
+      // Torus and cylinder: a transition (trigonometry per corner) only into the charts whose
+      // window can hold the triangle; the others cannot hold all three corners.
+      std::vector<char> may_hold(C, 1);
+      if (cm.manifold == ManifoldKind::torus || cm.manifold == ManifoldKind::cylinder)
+        for (int c = 0; c < C; ++c)
+          may_hold[c] = periodic_chart_may_hold(b.corners[t], c, cm.manifold == ManifoldKind::torus);
       for (int k = 0; k < 3; ++k)
         for (int c = 0; c < C; ++c) {
           std::optional<Eigen::Vector2d> st;
           if (c == b.triangle_chart[t]) {
             st = b.corner_st[t][k];
-          } else if (b.triangle_chart[t] >= 0) {
+          } else if (b.triangle_chart[t] >= 0 && may_hold[c]) {
             const auto psi = atlas->transition(b.triangle_chart[t], c, b.corner_st[t][k]);
             if (psi) st = psi->value;
           }

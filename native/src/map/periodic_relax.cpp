@@ -96,9 +96,9 @@ PeriodicRelaxStats relax_periodic_map(
     const bool valid = periodic_map_valid(m, trial);
     if (valid) d = periodic_distortion(m, positions, trial, zero_area, canonical);
     if (!valid || !improves(d, stats.after)) {
-      // A step too long for the stretch: halve it, twice at most.
+      // A step too long for the stretch: halve it once; a second rejection ends the relax.
       exponent *= 0.5;
-      if (exponent < 0.25 * options.exponent) break;
+      if (exponent < 0.5 * options.exponent) break;
       continue;
     }
     map = std::move(trial);

@@ -55,7 +55,7 @@ bool periodic_map_valid(const HalfedgeMesh& mesh, const PeriodicMap& map);
 /// w (reusing a CentroidSystem). Area ratios and the acceptance test use the distortion
 /// measured through canonical (see periodic_distortion). Throws InputError for sizes that do
 /// not match or bad options. Cost per round O(#H) plus one solve; a rejected round halves γ
-/// (twice at most) and counts as a round.
+/// once (a second rejection ends the relax) and counts as a round.
 PeriodicRelaxStats relax_periodic_map(
     const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>& positions, double zero_area,
     const std::function<PeriodicMap(const std::vector<double>&)>& solve,
