@@ -17,16 +17,18 @@ bl_info = {
 
 
 def register():
-    from . import operators, panels, properties
+    from . import operators, panels, properties, surface_ops
 
     properties.register()
     operators.register()
+    surface_ops.register()
     panels.register()
 
 
 def unregister():
-    from . import operators, panels, properties
+    from . import operators, panels, properties, surface_ops
 
     panels.unregister()
+    surface_ops.unregister()
     operators.unregister()
     properties.unregister()

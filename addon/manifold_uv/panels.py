@@ -6,6 +6,8 @@ from .operators import (MANIFOLD_UV_OT_analyze, MANIFOLD_UV_OT_bake_atlas,
                         MANIFOLD_UV_OT_compare_opensubdiv, MANIFOLD_UV_OT_export_game,
                         MANIFOLD_UV_OT_parameterize, MANIFOLD_UV_OT_preview_charts,
                         MANIFOLD_UV_OT_smooth_surface)
+from .surface_ops import (MANIFOLD_UV_OT_curvature_lines, MANIFOLD_UV_OT_curvature_segments,
+                          MANIFOLD_UV_OT_distribute_points, MANIFOLD_UV_OT_equal_area_regions)
 
 
 def component_lines(entry):
@@ -101,6 +103,32 @@ def draw_smooth(layout, settings):
                 column.label(text=text)
 
 
+def draw_surface(layout, settings):
+    """Draws the options and buttons of the §7 operators (surface_ops.py) and their stored
+    summaries; the method and Cap Holes are the smooth surface's and the analysis'."""
+    layout.prop(settings, "smooth_method")
+    for operator, icon, options in (
+            (MANIFOLD_UV_OT_distribute_points, 'OUTLINER_DATA_POINTCLOUD', ("points_spacing",)),
+            (MANIFOLD_UV_OT_equal_area_regions, 'MOD_TRIANGULATE', ("regions_spacing",)),
+            (MANIFOLD_UV_OT_curvature_lines, 'CURVE_DATA', ("lines_spacing",)),
+            (MANIFOLD_UV_OT_curvature_segments, 'MOD_EXPLODE',
+             ("segment_classes", "segment_min_area"))):
+        column = layout.column(align=True)
+        for name in options:
+            column.prop(settings, name)
+        column.operator(operator.bl_idname, icon=icon)
+    if not len(settings.surface):
+        layout.label(text="No surface algorithm run yet")
+        return
+    for name in settings.objects_in_surface():
+        box = layout.box()
+        box.label(text=name, icon='OBJECT_DATA')
+        column = box.column(align=True)
+        for entry in settings.surface:
+            if entry.object_name == name:
+                column.label(text=entry.summary.split(": ", 1)[-1])
+
+
 def draw_settings(layout, settings):
     """Draws the options, the Analyze button and the stored results into `layout`."""
     layout.prop(settings, "cap_holes")
@@ -168,8 +196,20 @@ class MANIFOLD_UV_PT_view3d_smooth(bpy.types.Panel):
         draw_smooth(self.layout, context.scene.manifold_uv)
 
 
+class MANIFOLD_UV_PT_view3d_surface(bpy.types.Panel):
+    bl_idname = "MANIFOLD_UV_PT_view3d_surface"
+    bl_label = "Manifold UV Surface Algorithms"
+    bl_space_type = 'VIEW_3D'
+    bl_region_type = 'UI'
+    bl_category = "Manifold UV"
+
+    def draw(self, context):
+        draw_surface(self.layout, context.scene.manifold_uv)
+
+
 CLASSES = (MANIFOLD_UV_PT_view3d, MANIFOLD_UV_PT_image_editor, MANIFOLD_UV_PT_view3d_map,
-           MANIFOLD_UV_PT_image_editor_map, MANIFOLD_UV_PT_view3d_smooth)
+           MANIFOLD_UV_PT_image_editor_map, MANIFOLD_UV_PT_view3d_smooth,
+           MANIFOLD_UV_PT_view3d_surface)
 
 
 def register():

@@ -99,6 +99,14 @@ class MANIFOLD_UV_PG_smooth(bpy.types.PropertyGroup):
     point_distance_max: FloatProperty(name="Point Distance Max")
 
 
+class MANIFOLD_UV_PG_surface(bpy.types.PropertyGroup):
+    """What one §7 operator (surface_ops.py) reported for one object: its summary line."""
+    object_name: StringProperty(name="Object")
+    kind: StringProperty(name="Operator", description="distribute_points, equal_area_regions, "
+                         "curvature_lines or curvature_segments")
+    summary: StringProperty(name="Summary")
+
+
 SMOOTH_FIELDS = ("vertex_error_max", "vertex_error_rms", "area")
 OPENSUBDIV_FIELDS = ("distance_rms", "distance_max", "gaussian_rms_difference")
 
@@ -121,10 +129,34 @@ class MANIFOLD_UV_PG_settings(bpy.types.PropertyGroup):
                                 description="Segments per mesh edge of the smooth surface's "
                                 "tessellation (each mesh triangle becomes density² triangles)")
     smooth: CollectionProperty(type=MANIFOLD_UV_PG_smooth, name="Smooth Surfaces")
+    # The §7 operators (surface_ops.py); spacings are relative to the bounding diagonal.
+    points_spacing: FloatProperty(name="Spacing", default=0.05, min=0.005, max=1.0,
+                                  soft_min=0.01, soft_max=0.2, precision=3,
+                                  description="Distance d between points, measured on the "
+                                  "smooth surface, relative to the bounding-box diagonal")
+    regions_spacing: FloatProperty(name="Diameter", default=0.1, min=0.01, max=1.0,
+                                   soft_max=0.3, precision=3,
+                                   description="Diameter of the regions, relative to the "
+                                   "bounding-box diagonal")
+    lines_spacing: FloatProperty(name="Spacing", default=0.05, min=0.005, max=1.0,
+                                 soft_min=0.01, soft_max=0.2, precision=3,
+                                 description="Distance between lines of one family, relative "
+                                 "to the bounding-box diagonal")
+    segment_classes: IntProperty(name="Classes", default=4, min=1, soft_max=8, max=32,
+                                 description="Most curvature classes the segments are cut into")
+    segment_min_area: FloatProperty(name="Min Area", default=0.01, min=0.0, max=0.99,
+                                    subtype='FACTOR', precision=3,
+                                    description="Segments under this fraction of the area are "
+                                    "merged into a neighbour")
+    surface: CollectionProperty(type=MANIFOLD_UV_PG_surface, name="Surface Algorithms")
 
     def objects_in_results(self):
         """Names of the analysed objects, in the order they were stored."""
         return _object_names(self.results)
+
+    def objects_in_surface(self):
+        """Names of the objects a §7 operator ran on, in the order they were stored."""
+        return _object_names(self.surface)
 
     def objects_in_smooth(self):
         """Names of the objects with a smooth surface, in the order they were stored."""
@@ -144,7 +176,7 @@ def _object_names(entries):
 
 
 CLASSES = (MANIFOLD_UV_PG_component, MANIFOLD_UV_PG_map, MANIFOLD_UV_PG_smooth,
-           MANIFOLD_UV_PG_settings)
+           MANIFOLD_UV_PG_surface, MANIFOLD_UV_PG_settings)
 
 
 def _finite(value):
@@ -173,6 +205,17 @@ def store_smooth(settings, object_name, result, surface):
             entry.scheme = fields.scheme
             for field in OPENSUBDIV_FIELDS:
                 setattr(entry, field, _finite(getattr(fields, field)))
+
+
+def store_surface(settings, object_name, kind, summary):
+    """Replaces the entry of operator `kind` on `object_name` by one holding `summary`."""
+    for index in reversed(range(len(settings.surface))):
+        entry = settings.surface[index]
+        if entry.object_name == object_name and entry.kind == kind:
+            settings.surface.remove(index)
+    entry = settings.surface.add()
+    entry.object_name, entry.kind, entry.summary = object_name, kind, summary
+    return entry
 
 
 def store_comparison(settings, object_name, component, distances):
