@@ -7,8 +7,9 @@ import subprocess
 import numpy as np
 import pytest
 
+import cgal_data
 import meshgen
-from manifold_uv import core
+from manifold_uv import _native, core
 
 
 @pytest.fixture(scope="module")
@@ -128,3 +129,41 @@ def test_cli_rejects_bad_spacing(cli, torus, tmp_path):
     p = subprocess.run([cli, "points", str(mesh), "--json", "--out", str(tmp_path / "p"), "--spacing", "-1"],
                        capture_output=True, text=True)
     assert p.returncode == 2 and p.stderr.startswith("error:")
+
+
+@pytest.fixture(scope="module")
+def eight_points():
+    # CGAL's eight.off, genus 2: it maps onto the n-holed torus and embeds (the coarse
+    # generated slab has faces in no chart). d = 0.1 of the diagonal; about 2 to 4 minutes.
+    V, loops, sizes = _native.read_mesh(cgal_data.mesh_path("eight.off"))
+    return V, (loops, sizes), core.points(V, (loops, sizes), spacing=0.1)
+
+
+def test_points_cover_the_genus_2_surface(eight_points):
+    V, F, r = eight_points
+    d = 0.1 * diagonal(V)
+    assert r.points > 0 and set(r.component.tolist()) == {0}
+    # Dense samples of the same smooth surface: every one within 1.1 d of a point (chords are
+    # no longer than surface distances, so this is at least as strict as on the surface).
+    (component,) = core.embed(V, F).components
+    samples, _, _ = component.tessellate(2)
+    nearest = np.min(np.linalg.norm(samples[:, None] - r.positions[None], axis=2), axis=1)
+    print(f"eight.off: {r.points} points, coverage {nearest.max() / d:.3f} d, closest "
+          f"{r.closest:.3f} d, {r.iterations} iterations, {r.seconds:.0f} s")
+    assert nearest.max() < 1.1 * d
+
+
+def test_points_keep_the_spacing_on_the_genus_2_surface(eight_points):
+    # The native tests' bound on the surface distance of the closest pair. Measured: 0.84 d.
+    assert eight_points[2].closest >= 0.8
+
+
+@pytest.mark.xfail(strict=True, reason="issue 6: eight.off's n-torus surface strays from the mesh "
+                   "(vertex error 0.11 of the diagonal, area 29% above the mesh's) and folds: 58 "
+                   "pairs of points lie under 0.7 d apart in space, down to 0.06 d, where their "
+                   "distance on the surface is at least 0.84 d")
+def test_points_are_apart_in_space_on_the_genus_2_surface(eight_points):
+    V, F, r = eight_points
+    chords = np.linalg.norm(r.positions[:, None] - r.positions[None], axis=2)
+    np.fill_diagonal(chords, np.inf)
+    assert chords.min() > 0.7 * 0.1 * diagonal(V)
