@@ -88,6 +88,55 @@ std::vector<int> spaced_seeds(const std::vector<std::vector<Link>>& links, doubl
   return centres;
 }
 
+// §7.3's first step: grow a disk of radius `radius` from a start cell over the cells no region
+// holds yet, put the region's centre in the middle of what it reached and grow the disk again
+// from there; the next start is the first free cell that touches a region (the first free
+// cell at all when the rest is cut off), until every cell is held. Cost: two bounded flood
+// fills per region and a scan for the next start.
+std::vector<int> grown_seeds(const std::vector<PartitionCell>& cells,
+                             const std::vector<std::vector<Link>>& links, double radius) {
+  const int n = static_cast<int>(links.size());
+  std::vector<char> free(n, 1);
+  std::vector<int> centres;
+  int left = n;
+  auto reached = [&](int source, double reach) {
+    std::vector<int> members;
+    const std::vector<int> owner = grow(links, {source}, reach, &free);
+    for (int c = 0; c < n; ++c)
+      if (owner[c] == 0) members.push_back(c);
+    return members;
+  };
+  std::vector<int> last;  // the cells of the region grown last
+  while (left > 0) {
+    // The paper starts the next region at a point touching the one just grown; when that one
+    // has no free neighbour left, at one touching any region, else anywhere free.
+    int start = -1;
+    for (int c : last)
+      for (const Link& l : links[c])
+        if (free[l.cell] && (start < 0 || l.cell < start)) start = l.cell;
+    for (int c = 0; c < n && start < 0; ++c) {
+      if (!free[c]) continue;
+      for (const Link& l : links[c])
+        if (!free[l.cell]) {
+          start = c;
+          break;
+        }
+    }
+    if (start < 0) start = static_cast<int>(std::find(free.begin(), free.end(), 1) - free.begin());
+    // The start lies on the regions' border, so the free cells within a diameter of it have
+    // their middle about a radius inside: the centre of a disk that just touches the border.
+    const int centre = middle(cells, reached(start, 2 * radius));
+    std::vector<int> members = reached(centre, radius);
+    if (std::find(members.begin(), members.end(), start) == members.end())
+      members.push_back(start);  // so that every round frees the start and the loop ends
+    for (int c : members) free[c] = 0;
+    left -= static_cast<int>(members.size());
+    centres.push_back(centre);
+    last = std::move(members);
+  }
+  return centres;
+}
+
 }  // namespace
 
 AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
@@ -124,8 +173,10 @@ AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
     }
   }
 
-  // Seeds d apart: disks of radius d/2 around them just touch.
-  std::vector<int> centres = spaced_seeds(links, d);
+  // Seeds d apart, whose disks of radius d/2 just touch, or the paper's greedy growth.
+  std::vector<int> centres = o.seeding == RegionSeeding::spaced
+                                 ? spaced_seeds(links, d)
+                                 : grown_seeds(r.cells, links, radius);
 
   for (int iter = 0; iter < o.iterations; ++iter) {
     const std::vector<int> owner = grow(links, centres, radius);

@@ -12,6 +12,14 @@
 
 namespace manifold_uv {
 
+/// Where the first regions come from. spaced: cells in order, each a centre unless one lies
+/// within d (one flood fill per cell). grown: §7.3's greedy step as the paper words it: a disk
+/// of radius d/2 over the free cells, the next one started at a free cell touching the last
+/// (re-centred a radius inside), until every cell is held; cheaper, and more even areas (cv
+/// 0.18 against 0.33 on the canonical torus), but its leftover pieces survive the relaxation
+/// as regions of about 0.65 of a disk (181 regions where spaced makes 140 of 0.84).
+enum class RegionSeeding { spaced, grown };
+
 struct RegionOptions {
   /// d: the requested region diameter (radius d/2), in the embedding's length units (> 0).
   double spacing = 0;
@@ -19,6 +27,7 @@ struct RegionOptions {
   /// Unclaimed pieces of at least new_fraction · π(d/2)² get a centre; regions below
   /// drop_fraction · π(d/2)² are dropped (0 ≤ drop < new).
   double new_fraction = 0.8, drop_fraction = 0.4;
+  RegionSeeding seeding = RegionSeeding::spaced;
 };
 
 struct AreaRegions {
