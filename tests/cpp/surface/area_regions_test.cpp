@@ -34,7 +34,8 @@ void expect_regions(const Embedding& surface, double d, double area, const char*
   const double disk = M_PI * d * d / 4;
   std::printf(
       "%s (%s seeds): d %.2f, %zu cells (largest %.3f of pi d^2/10), %d regions "
-      "(area / disk %.1f), area mean %.3f disk, spread (max-min)/mean %.2f, cv %.2f, farthest cell %.2f d\n",
+      "(area / disk %.1f), area mean %.3f disk, spread (max-min)/mean %.2f, cv %.2f, "
+      "farthest cell %.2f d\n",
       name, seeding == RegionSeeding::grown ? "grown" : "spaced", d, r.cells.size(),
       largest_cell / (M_PI * d * d / 10), regions, area / disk, total / regions / disk,
       r.area_spread, r.area_cv, reach / d);
