@@ -135,6 +135,25 @@ class PointsTest(unittest.TestCase):
         self.assertTrue(np.all(component == 0))
         # On the surface: the spline fit strays from the analytic torus by under 1% of r.
         self.assertLess(tube_distance(P).max(), 0.01 * TORUS_r)
+        # The surface's normal and curvature there, against the analytic torus's: the outward
+        # tube direction, K = cos v / (r (R + r cos v)), H = (R + 2 r cos v) / (2 r (R + r cos v)).
+        N = np.empty(3 * len(P), dtype=np.float32)
+        mesh.attributes[surface_ops.NORMAL].data.foreach_get("vector", N)
+        K, H = (np.empty(len(P), dtype=np.float32) for _ in range(2))
+        mesh.attributes[surface_ops.GAUSSIAN].data.foreach_get("value", K)
+        mesh.attributes[surface_ops.MEAN].data.foreach_get("value", H)
+        rho = np.hypot(P[:, 0], P[:, 1])
+        tube = np.stack([P[:, 0] / rho * (rho - TORUS_R), P[:, 1] / rho * (rho - TORUS_R),
+                         P[:, 2]], 1)
+        tube /= np.linalg.norm(tube, axis=1)[:, None]
+        angle = np.arccos(np.clip(np.sum(N.reshape(-1, 3) * tube, axis=1), -1, 1))
+        cos = (rho - TORUS_R) / np.hypot(rho - TORUS_R, P[:, 2])
+        K_exact = cos / (TORUS_r * (TORUS_R + TORUS_r * cos))
+        H_exact = (TORUS_R + 2 * TORUS_r * cos) / (2 * TORUS_r * (TORUS_R + TORUS_r * cos))
+        # The bounds of test_smooth_surface's torus: 0.25 on K, which spans [-2, 0.67].
+        self.assertLess(angle.max(), 0.05)
+        self.assertLess(np.abs(K - K_exact).max(), 0.25)
+        self.assertLess(np.abs(H - H_exact).max(), 0.25)
         # The native tests' tolerances, in chords (no longer than surface distances): no two
         # points closer than 0.8 d, every point of the torus within 1.1 d of one.
         chords = np.linalg.norm(P[:, None] - P[None], axis=2)
@@ -144,7 +163,8 @@ class PointsTest(unittest.TestCase):
         nearest = np.min(np.linalg.norm(S[:, None] - P[None], axis=2), axis=1)
         self.assertLess(nearest.max(), 1.1 * d)
         print(f"\n  torus points: {len(P)}, closest chord {chords.min() / d:.3f} d, "
-              f"coverage {nearest.max() / d:.3f} d", end=" ")
+              f"coverage {nearest.max() / d:.3f} d, normal angle {angle.max():.2g} rad, K error "
+              f"{np.abs(K - K_exact).max():.2g}, H error {np.abs(H - H_exact).max():.2g}", end=" ")
 
     def test_rerun_replaces_the_cloud(self):
         add_torus()
@@ -404,6 +424,15 @@ class FailureTest(unittest.TestCase):
 class PanelTest(unittest.TestCase):
     def setUp(self):
         reset()
+
+    def test_registered(self):
+        for cls in surface_ops.CLASSES:
+            self.assertTrue(cls.is_registered, cls.__name__)
+            self.assertEqual(set(cls.bl_options), {'REGISTER', 'UNDO'})
+            self.assertTrue(cls.__doc__ and cls.bl_label)
+        self.assertEqual(sorted(c.bl_idname for c in surface_ops.CLASSES),
+                         ["manifold_uv.curvature_lines", "manifold_uv.curvature_segments",
+                          "manifold_uv.distribute_points", "manifold_uv.equal_area_regions"])
 
     def test_panel(self):
         layout = test_panel.Layout()

@@ -299,12 +299,16 @@ def points(V, F, spacing=0.05, method="spline", cap_holes="auto"):
     """§7.2: points spread over the smooth surface, ``spacing`` apart (relative to the
     bounding-box diagonal), as ``manifold-uv points --json`` reports them.
 
-    The result carries ``positions`` (N, 3) float64 and ``component`` (N,) int arrays.
+    The result carries ``positions`` (N, 3) float64 and ``component`` (N,) int arrays, and the
+    surface's unit ``normals`` (N, 3) (with the mesh's winding), ``gaussian`` and ``mean`` (N,)
+    curvature at each point.
     """
     V, loops, sizes, cap = _surface_args(V, F, method, cap_holes)
-    text, positions, component = _load_native().points(V, loops, sizes, _spacing(spacing), method, cap)
+    text, positions, component, normals, gaussian, mean = _load_native().points(
+        V, loops, sizes, _spacing(spacing), method, cap)
     result = Result(json.loads(text))
     result.positions, result.component = positions, component
+    result.normals, result.gaussian, result.mean = normals, gaussian, mean
     return result
 
 

@@ -2,7 +2,8 @@
 segment; README "Algorithms on the manifold"), as four operators:
 
 - Distribute Points: the object `<name>_points`, a mesh of vertices only (a point cloud) on the
-  smooth surface, with `muv_component` (INT, point) and the spacing d as custom properties;
+  smooth surface, with `muv_component` (INT), `muv_normal` (FLOAT_VECTOR), `muv_gaussian` and
+  `muv_mean` (FLOAT) per point and the spacing d as custom properties;
 - Equal-Area Regions: `muv_region` (INT, face) on the input mesh, the region of each polygon's
   first triangle's centroid on the smooth surface, and `muv_region_area` (FLOAT, face), the
   smooth-surface area of that region;
@@ -28,6 +29,9 @@ LINES_SUFFIX = "_lines"
 POINTS_TAG = "manifold_uv_points_of"  # custom property of a point cloud: its source object
 LINES_TAG = "manifold_uv_lines_of"  # custom property of a curve object: its source object
 COMPONENT = "muv_component"
+NORMAL = "muv_normal"
+GAUSSIAN = smooth.GAUSSIAN
+MEAN = smooth.MEAN
 REGION = "muv_region"
 REGION_AREA = "muv_region_area"
 SEGMENT = "muv_segment"
@@ -123,14 +127,19 @@ def _link(source, suffix, tag, data, collections):
 
 def write_points(plan, spacing):
     """The point cloud `<name>_points` of a core.points plan: one vertex per point, no edges or
-    faces, `muv_component` per point, custom properties `spacing` (d in the mesh's units) and
-    `spacing_relative` (d / bounding diagonal)."""
+    faces; per point `muv_component`, the surface's unit normal `muv_normal` (FLOAT_VECTOR) and
+    its curvature `muv_gaussian`, `muv_mean`; custom properties `spacing` (d in the mesh's
+    units) and `spacing_relative` (d / bounding diagonal)."""
     r = plan.result
     collections = _remove_derived(plan.source, POINTS_SUFFIX, POINTS_TAG)
     mesh = bpy.data.meshes.new(plan.source.name + POINTS_SUFFIX)
     mesh.vertices.add(len(r.positions))
     mesh.vertices.foreach_set("co", np.ascontiguousarray(r.positions, dtype=np.float32).ravel())
     mesh_io.write_attribute(mesh, COMPONENT, 'INT', 'POINT', r.component)
+    normals = mesh.attributes.new(NORMAL, 'FLOAT_VECTOR', 'POINT')
+    normals.data.foreach_set("vector", np.ascontiguousarray(r.normals, dtype=np.float32).ravel())
+    mesh_io.write_attribute(mesh, GAUSSIAN, 'FLOAT', 'POINT', r.gaussian)
+    mesh_io.write_attribute(mesh, MEAN, 'FLOAT', 'POINT', r.mean)
     mesh.update()
     obj = _link(plan.source, POINTS_SUFFIX, POINTS_TAG, mesh, collections)
     obj["spacing"] = spacing * plan.diagonal

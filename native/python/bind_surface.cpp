@@ -49,11 +49,13 @@ void bind_surface(py::module_& m) {
           o.spacing = spacing;
           p = mesh_points(mesh, embedding_of(mesh, method, cap_holes), o);
         }
-        return py::make_tuple(to_json(p).dump(), positions(p.positions), to_numpy(p.component));
+        return py::make_tuple(to_json(p).dump(), positions(p.positions), to_numpy(p.component),
+                              positions(p.normals), values(p.gaussian), values(p.mean));
       },
       py::arg("V"), py::arg("loop_vertices"), py::arg("face_sizes"), py::arg("spacing"),
       py::arg("method") = "spline", py::arg("cap_holes") = "auto",
-      "§7.2 points: (report json text, positions (N,3), component (N,)).");
+      "§7.2 points: (report json text, positions (N,3), component (N,), normals (N,3), "
+      "gaussian (N,), mean (N,)).");
   m.def(
       "regions",
       [](const Positions& V, const Indices& loops, const Indices& sizes, double spacing,

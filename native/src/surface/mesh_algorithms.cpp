@@ -42,7 +42,11 @@ MeshPoints mesh_points(const PolygonMesh& mesh, const MeshEmbedding& embedding, 
   for (std::size_t c = 0; c < embedding.components.size(); ++c) {
     const PointDistribution p = distribute_points(*embedding.components[c].surface, o);
     for (const auto& s : p.points) {
+      const SurfacePoint q = embedding.components[c].surface->point(s.home.chart, s.home.st);
       r.positions.push_back(s.position);
+      r.normals.push_back(q.normal);
+      r.gaussian.push_back(q.gaussian);
+      r.mean.push_back(q.mean);
       r.component.push_back(static_cast<int>(c));
     }
     r.iterations += p.iterations;

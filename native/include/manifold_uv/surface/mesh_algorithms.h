@@ -18,9 +18,11 @@ namespace manifold_uv {
 void require_surfaces(const MeshEmbedding& embedding);
 
 struct MeshPoints {
-  /// #N positions on the smooth surface and the component of each.
-  std::vector<Eigen::Vector3d> positions;
+  /// #N positions on the smooth surface and the component of each; the unit normal (with the
+  /// mesh's winding), Gaussian and mean curvature of the surface there (one jet per point).
+  std::vector<Eigen::Vector3d> positions, normals;
   std::vector<int> component;
+  std::vector<double> gaussian, mean;
   /// Summed over components; closest: the minimum over components (relative to the spacing).
   int iterations = 0, added = 0, deleted = 0;
   double closest = 0, spacing = 0, seconds = 0;
