@@ -12,9 +12,9 @@ PICTURE is one of points_torus, points_eight, regions_torus, lines_torus, segmen
 
 Workbench engine, no dithering, no stamps: the same input gives the same bytes. The CGAL
 meshes need tests/data/cgal (tests/cgal_data.py extracts them). eight.off's points take a few
-minutes (the genus-2 atlas has many charts).
+minutes (the genus-2 atlas has many charts); they are shown on its smooth surface, where they
+lie.
 """
-import math
 import os
 import sys
 
@@ -89,7 +89,7 @@ def camera(scene, obj, direction):
     cam.data.lens = 50
     cam.data.clip_start, cam.data.clip_end = 0.01 * radius, 10 * radius
     d = Vector(direction).normalized()
-    cam.location = centre + d * radius * 2.9
+    cam.location = centre + d * radius * 3.2
     cam.rotation_euler = (-d).to_track_quat('-Z', 'Y').to_euler()
     scene.camera = cam
 
@@ -140,10 +140,20 @@ def colour_faces(obj, attribute):
     mesh.color_attributes.active_color = colours
 
 
-def points_picture(scene, outdir, source, spacing, name, direction):
+def points_picture(scene, outdir, source, spacing, name, direction, on_smooth=False):
+    """The points over the source mesh, or with on_smooth over its smooth surface (where the
+    points lie; it strays from the mesh where issue 6 is open)."""
     setup(scene, 'MATERIAL')
     source.data.materials.append(material("Surface", SURFACE_GREY))
     select(source)
+    shown = source
+    if on_smooth:
+        scene.manifold_uv.smooth_density = 3
+        assert bpy.ops.manifold_uv.smooth_surface() == {'FINISHED'}
+        shown = bpy.data.objects[source.name + "_smooth"]
+        shown.data.materials[0].diffuse_color = SURFACE_GREY
+        source.hide_render = True
+        select(source)
     scene.manifold_uv.points_spacing = spacing
     assert bpy.ops.manifold_uv.distribute_points() == {'FINISHED'}
     cloud = bpy.data.objects[source.name + "_points"]
@@ -154,7 +164,7 @@ def points_picture(scene, outdir, source, spacing, name, direction):
     dot.data.materials.append(material("Point", POINT_RED))
     dot.parent = cloud
     cloud.instance_type = 'VERTS'
-    camera(scene, source, direction)
+    camera(scene, shown, direction)
     write(scene, outdir, name)
 
 
@@ -195,7 +205,8 @@ PICTURES = {
     "points_torus": lambda scene, outdir: points_picture(
         scene, outdir, add_torus(), 0.05, "surface_points_torus.png", (0, -1, 0.9)),
     "points_eight": lambda scene, outdir: points_picture(
-        scene, outdir, add_cgal("eight.off"), 0.1, "surface_points_eight.png", (0.3, -1, 0.8)),
+        scene, outdir, add_cgal("eight.off"), 0.1, "surface_points_eight.png", (0.25, -1, 0.35),
+        on_smooth=True),
     "regions_torus": regions_torus,
     "lines_torus": lines_torus,
     "segments_knot": segments_knot,
