@@ -182,12 +182,32 @@ def export_glb(objects, path):
             "texcoord_0": "muv_atlas", "objects": [o.name for o in objects]}
 
 
-def frame(objects):
-    """(centre, radius) of the world-space bounding boxes of `objects`."""
-    corners = [o.matrix_world @ Vector(c) for o in objects for c in o.bound_box]
-    low = Vector(tuple(min(c[i] for c in corners) for i in range(3)))
-    high = Vector(tuple(max(c[i] for c in corners) for i in range(3)))
-    return (low + high) / 2, max((high - low).length / 2, 1e-6)
+def world_points(objects):
+    """All vertices of `objects` in world space, (N, 3) float64."""
+    import numpy
+    blocks = []
+    for o in objects:
+        points = numpy.empty(len(o.data.vertices) * 3)
+        o.data.vertices.foreach_get("co", points)
+        matrix = numpy.array(o.matrix_world)
+        blocks.append(points.reshape(-1, 3) @ matrix[:3, :3].T + matrix[:3, 3])
+    return numpy.concatenate(blocks)
+
+
+def frame(points, rotation, fov):
+    """(centre, distance) of a camera with `rotation` (looking down its -Z) and field of view
+    `fov` that just fits `points` (N, 3), with a 5% margin. Fitting the projected points
+    instead of the bounding sphere keeps long, thin meshes from filling a corner of the frame."""
+    import numpy
+    axes = numpy.array(rotation.to_matrix())  # columns: camera x, y, z in world space
+    local = points @ axes
+    middle = (local.min(axis=0) + local.max(axis=0)) / 2
+    centre = Vector(axes @ middle)
+    local -= middle
+    slope = math.tan(fov / 2) / 1.05
+    # The camera sits at +z (it looks down -z); a point at depth z is (distance - z) away.
+    distance = (numpy.maximum(abs(local[:, 0]), abs(local[:, 1])) / slope + local[:, 2]).max()
+    return centre, max(float(distance), 1e-6), float(numpy.linalg.norm(local, axis=1).max())
 
 
 def render_preview(package_name, objects, path, size):
@@ -196,14 +216,13 @@ def render_preview(package_name, objects, path, size):
     select(objects)
     bpy.ops.manifold_uv.preview_charts(mode='CHECKER')
     scene = bpy.context.scene
-    centre, radius = frame(objects)
     camera_data = bpy.data.cameras.new("MUV_Camera")
     camera = bpy.data.objects.new("MUV_Camera", camera_data)
     scene.collection.objects.link(camera)
-    fov = camera_data.angle
-    distance = 1.1 * radius / math.sin(fov / 2)
+    rotation = (-VIEW_DIRECTION).to_track_quat('-Z', 'Y')
+    centre, distance, radius = frame(world_points(objects), rotation, camera_data.angle)
     camera.location = centre + VIEW_DIRECTION * distance
-    camera.rotation_euler = (-VIEW_DIRECTION).to_track_quat('-Z', 'Y').to_euler()
+    camera.rotation_euler = rotation.to_euler()
     camera_data.clip_start = max(distance - 2 * radius, distance * 1e-3)
     camera_data.clip_end = distance + 2 * radius
     scene.camera = camera
