@@ -421,6 +421,19 @@ class FailureTest(unittest.TestCase):
         self.assertEqual(fake.reports, [({'ERROR'}, "no mesh selected")])
 
 
+class HelpersTest(unittest.TestCase):
+    def test_region_face_areas(self):
+        # A face without a region (-1, no chart held it) gets NaN, not a wrapped-around area.
+        out = surface_ops.region_face_areas(np.array([1, -1, 0]), np.array([2.0, 3.0]))
+        self.assertEqual(out[[0, 2]].tolist(), [3.0, 2.0])
+        self.assertTrue(np.isnan(out[1]))
+
+    def test_spline_points(self):
+        co = surface_ops.spline_points(np.array([[1.0, 2.0, 3.0], [4.0, 5.0, 6.0]]))
+        self.assertEqual(co.dtype, np.float32)
+        self.assertEqual(co.tolist(), [[1, 2, 3, 1], [4, 5, 6, 1]])
+
+
 class PanelTest(unittest.TestCase):
     def setUp(self):
         reset()
