@@ -1,3 +1,4 @@
+#include <algorithm>
 #include <cmath>
 
 #include "component_builders.h"
@@ -64,7 +65,8 @@ ComponentImage build_cylinder(const LocalSurface& s, const Atlas& atlas, double 
   // Tutte's theorem in the strip holds for any positive weights: re-weighting is safe.
   if (options.periodic_relax_rounds > 0 && periodic_map_valid(he, map)) {
     PeriodicRelaxOptions relax;
-    relax.rounds = options.periodic_relax_rounds;
+    relax.rounds = he.face_count() > kPeriodicRelaxMaxTriangles ? std::min(1, options.periodic_relax_rounds)
+                                                                : options.periodic_relax_rounds;
     relax_periodic_map(
         he, solve_mesh.positions, kZeroAreaTolerance * diagonal * diagonal,
         [&](const std::vector<double>& w) {

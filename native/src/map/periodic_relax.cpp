@@ -69,7 +69,8 @@ PeriodicRelaxStats relax_periodic_map(
   std::vector<double> log_ratio(nv), vertex_area(nv);
   std::vector<double> trial_weights(nh);
   double exponent = options.exponent;
-  for (int round = 0; round < options.rounds; ++round) {
+  const int rounds = stats.before.area_max > options.min_area_max ? options.rounds : 0;
+  for (int round = 0; round < rounds; ++round) {
     // Log area ratio per vertex: the mesh-area-weighted mean over its faces.
     std::fill(log_ratio.begin(), log_ratio.end(), 0.0);
     std::fill(vertex_area.begin(), vertex_area.end(), 0.0);

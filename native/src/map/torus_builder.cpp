@@ -1,4 +1,5 @@
 #include <Eigen/Core>
+#include <algorithm>
 #include <cmath>
 
 #include "component_builders.h"
@@ -30,7 +31,8 @@ ComponentImage build_torus(const LocalSurface& s, const Atlas& atlas, double dia
   // Any positive symmetric weights keep the guarantee, so the area re-weighting is safe.
   if (options.periodic_relax_rounds > 0 && periodic_map_valid(he, map)) {
     PeriodicRelaxOptions relax;
-    relax.rounds = options.periodic_relax_rounds;
+    relax.rounds = he.face_count() > kPeriodicRelaxMaxTriangles ? std::min(1, options.periodic_relax_rounds)
+                                                                : options.periodic_relax_rounds;
     relax_periodic_map(
         he, s.mesh.positions, kZeroAreaTolerance * diagonal * diagonal,
         [&](const std::vector<double>& w) { return periodic_harmonic_map(he, basis, w, system.get()); },

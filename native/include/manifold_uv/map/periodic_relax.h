@@ -27,7 +27,18 @@ struct PeriodicRelaxOptions {
   /// Bound on |log| of one round's factor per edge, so that a nearly flat image triangle
   /// cannot push the weights over many orders of magnitude in one step.
   double max_log_step = 4;
+  /// Relax only maps with squeezed regions: area_max above this. Below it the harmonic map is
+  /// left as it is, since re-weighting trades its smoothness (which the spline embedding
+  /// needs: on the analytic R = 3, r = 1 torus of test_embed it raised the embedding's K
+  /// error from 0.08% to 5%) for area.
+  double min_area_max = 20;
 };
+
+/// The torus and cylinder builders give components above this many triangles one round at
+/// most: each round costs a factorisation (about 0.4 s CPU on the 200k-triangle torus of
+/// bench/bench_addon.py, where ten rounds took its area_rms from 1.09 to 0.06 but its CPU
+/// time from 4.0 s to 6.9 s, measured under load).
+constexpr int kPeriodicRelaxMaxTriangles = 100000;
 
 struct PeriodicRelaxStats {
   /// Distortion (periodic_distortion) before and after.
