@@ -90,7 +90,8 @@ void CentroidSystem::solve(const std::vector<double>& weights,
   if (!symmetric) {
     Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
     lu.compute(s.A);
-    if (lu.info() != Eigen::Success) throw std::runtime_error("centroid system: LU factorisation failed");
+    if (lu.info() != Eigen::Success)
+      throw std::runtime_error("centroid system: LU factorisation failed");
     y = lu.solve(rhs);
   }
   for (int v = 0; v < m.vertex_count(); ++v)
@@ -98,8 +99,9 @@ void CentroidSystem::solve(const std::vector<double>& weights,
 }
 
 void solve_centroid_system(const HalfedgeMesh& m, const std::vector<double>& weights,
-                           const std::vector<char>& free, const std::vector<Eigen::Vector2d>* offsets,
-                           bool symmetric, Eigen::MatrixX2d& x) {
+                           const std::vector<char>& free,
+                           const std::vector<Eigen::Vector2d>* offsets, bool symmetric,
+                           Eigen::MatrixX2d& x) {
   CentroidSystem system(m, free);
   system.solve(weights, offsets, symmetric, x);
 }

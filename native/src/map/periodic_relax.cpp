@@ -32,7 +32,8 @@ Distortion periodic_distortion(const HalfedgeMesh& m, const std::vector<Eigen::V
     int h = m.face_halfedge(f);
     for (int k = 0; k < 3; ++k, h = m.next(h)) {
       mesh[f][k] = positions[m.tail(h)];
-      image[f][k] = canonical ? canonical(cover[k]) : Eigen::Vector3d(cover[k].x(), cover[k].y(), 0);
+      image[f][k] =
+          canonical ? canonical(cover[k]) : Eigen::Vector3d(cover[k].x(), cover[k].y(), 0);
     }
   }
   return distortion(mesh, image, zero_area);
@@ -86,10 +87,12 @@ PeriodicRelaxStats relax_periodic_map(
         vertex_area[m.tail(h)] += a;
       }
     }
-    for (int v = 0; v < nv; ++v) log_ratio[v] = vertex_area[v] > 0 ? log_ratio[v] / vertex_area[v] : 0;
+    for (int v = 0; v < nv; ++v)
+      log_ratio[v] = vertex_area[v] > 0 ? log_ratio[v] / vertex_area[v] : 0;
     for (int h = 0; h < nh; ++h) {
       const double step = exponent * 0.5 * (log_ratio[m.tail(h)] + log_ratio[m.head(h)]);
-      trial_weights[h] = weights[h] * std::exp(std::clamp(step, -options.max_log_step, options.max_log_step));
+      trial_weights[h] =
+          weights[h] * std::exp(std::clamp(step, -options.max_log_step, options.max_log_step));
     }
     ++stats.rounds_tried;
     PeriodicMap trial = solve(trial_weights);

@@ -38,7 +38,8 @@ void expect_seams_agree(const ComponentMap& c) {
       if (std::isnan(chart_st(c, t, 0, ch)[0])) continue;
       for (int k = 0; k < 3; ++k) {
         const Eigen::Vector2d st(chart_st(c, t, k, ch)[0], chart_st(c, t, k, ch)[1]);
-        worst = std::max(worst, (atlas->chart_to_canonical(ch, st).value - c.corner_canonical[t][k]).norm());
+        worst = std::max(
+            worst, (atlas->chart_to_canonical(ch, st).value - c.corner_canonical[t][k]).norm());
       }
     }
   EXPECT_LT(worst, 1e-9);
@@ -68,10 +69,11 @@ Measured map_both_ways(const std::string& name, ManifoldKind kind) {
     (rounds == 0 ? out.harmonic_seconds : out.relaxed_seconds) = c.seconds;
   }
   const Distortion &a = out.harmonic, &b = out.relaxed;
-  std::printf("%-24s area_rms %.3f -> %.3f  area_max %.4g -> %.4g  stretch_l2 %.3f -> %.3f  "
-              "conformal_mean %.3f -> %.3f  seconds %.3f -> %.3f\n",
-              name.c_str(), a.area_rms, b.area_rms, a.area_max, b.area_max, a.stretch_l2, b.stretch_l2,
-              a.conformal_mean, b.conformal_mean, out.harmonic_seconds, out.relaxed_seconds);
+  std::printf(
+      "%-24s area_rms %.3f -> %.3f  area_max %.4g -> %.4g  stretch_l2 %.3f -> %.3f  "
+      "conformal_mean %.3f -> %.3f  seconds %.3f -> %.3f\n",
+      name.c_str(), a.area_rms, b.area_rms, a.area_max, b.area_max, a.stretch_l2, b.stretch_l2,
+      a.conformal_mean, b.conformal_mean, out.harmonic_seconds, out.relaxed_seconds);
   return out;
 }
 
@@ -110,7 +112,9 @@ TEST(PeriodicRelax, RelaxedElkKeepsItsLoopsHomologyClasses) {
   const std::vector<double> initial = weights;
   const PeriodicRelaxStats stats = relax_periodic_map(
       he, mesh.positions, 0,
-      [&](const std::vector<double>& w) { return periodic_harmonic_map(he, basis, w, system.get()); },
+      [&](const std::vector<double>& w) {
+        return periodic_harmonic_map(he, basis, w, system.get());
+      },
       PeriodicRelaxOptions(), weights, map);
   EXPECT_GE(stats.rounds_kept, 1);
   EXPECT_NE(weights, initial);
@@ -175,10 +179,12 @@ TEST(PeriodicRelax, RefusesBadInput) {
   PeriodicMap map = periodic_harmonic_map(he, basis, weights);
   auto solve = [&](const std::vector<double>& w) { return periodic_harmonic_map(he, basis, w); };
   std::vector<double> short_weights(3, 1.0);
-  EXPECT_THROW(relax_periodic_map(he, mesh.positions, 0, solve, {}, short_weights, map), InputError);
+  EXPECT_THROW(relax_periodic_map(he, mesh.positions, 0, solve, {}, short_weights, map),
+               InputError);
   PeriodicRelaxOptions negative;
   negative.rounds = -1;
-  EXPECT_THROW(relax_periodic_map(he, mesh.positions, 0, solve, negative, weights, map), InputError);
+  EXPECT_THROW(relax_periodic_map(he, mesh.positions, 0, solve, negative, weights, map),
+               InputError);
   PeriodicRelaxOptions flat;
   flat.exponent = 0;
   EXPECT_THROW(relax_periodic_map(he, mesh.positions, 0, solve, flat, weights, map), InputError);

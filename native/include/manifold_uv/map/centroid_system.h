@@ -43,7 +43,8 @@ class CentroidSystem {
 /// One-shot solve: a CentroidSystem built and solved once (see there for the arguments).
 /// Cost: one sparse factorisation of the #free by #free system, two solves.
 void solve_centroid_system(const HalfedgeMesh& mesh, const std::vector<double>& weights,
-                           const std::vector<char>& free, const std::vector<Eigen::Vector2d>* offsets,
-                           bool symmetric, Eigen::MatrixX2d& x);
+                           const std::vector<char>& free,
+                           const std::vector<Eigen::Vector2d>* offsets, bool symmetric,
+                           Eigen::MatrixX2d& x);
 
 }  // namespace manifold_uv

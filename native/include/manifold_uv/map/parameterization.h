@@ -35,9 +35,10 @@ struct MapOptions {
   /// as much as the map's own solve: 1.6 s CPU on the 400k-triangle disk of
   /// bench/bench_map_disk.cpp, where it lowered the L2 stretch only from 1.282 to 1.280).
   int relax_max_triangles = 200000;
-  /// Torus and cylinder: area re-weighting rounds tried (periodic_relax.h); each costs one
-  /// numeric factorisation and is kept only if the map stays valid and both the area RMS and
-  /// the L2 stretch drop. 0 keeps the harmonic (Tutte) map.
+  /// Torus and cylinder: area re-weighting rounds tried (periodic_relax.h) on maps whose
+  /// area_max exceeds 20 (one round above 100k triangles); each costs one numeric
+  /// factorisation and is kept only if the map stays valid and both the area RMS and the L2
+  /// stretch drop. 0 keeps the harmonic (Tutte) map.
   int periodic_relax_rounds = 10;
   SphereConstruction sphere = SphereConstruction::automatic;
 };

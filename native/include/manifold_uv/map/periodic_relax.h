@@ -53,7 +53,8 @@ using CoverToCanonical = std::function<Eigen::Vector3d(const Eigen::Vector2d&)>;
 /// Distortion of a periodic map: each face's image triangle (its cover corners through
 /// canonical) against its mesh triangle (positions  #V by 3). Zero-area faces are those below
 /// zero_area. Cost O(#F).
-Distortion periodic_distortion(const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>& positions,
+Distortion periodic_distortion(const HalfedgeMesh& mesh,
+                               const std::vector<Eigen::Vector3d>& positions,
                                const PeriodicMap& map, double zero_area,
                                const CoverToCanonical& canonical = {});
 
