@@ -1,13 +1,18 @@
 // The mesh -> plane map of a generated 400k-triangle disk (a subdivided grid with a perturbed,
-// lifted interior, and an ear): prints seconds per stage, the three sparse solvers side by side,
-// and the peak resident memory. Usage: bench_map_disk [cells per side, default 448].
+// lifted interior, and an ear) or of a triangle OFF disk (bench/disk_meshes.py's): prints
+// seconds per stage, the sparse solvers side by side on the same system, and the peak
+// resident memory. Usage: bench_map_disk [cells per side, default 448 | DISK.off].
 #include <sys/resource.h>
 
+#include <Eigen/UmfPackSupport>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <fstream>
 #include <random>
+#include <string>
 
 #include "manifold_uv/huge_pages.h"
 #include "manifold_uv/map/condition_split.h"
@@ -16,48 +21,9 @@
 #include "manifold_uv/map/plane_builder.h"
 #include "manifold_uv/map/project.h"
 #include "manifold_uv/map/stretch_relax.h"
-#include <Eigen/CholmodSupport>
-#include <Eigen/IterativeLinearSolvers>
 #include "manifold_uv/map/validity.h"
 
 using namespace manifold_uv;
-
-// BiCGSTAB's preconditioner: a CHOLMOD factor of the symmetric part (A + Aᵀ)/2 of Floater's
-// matrix (the speed experiment of issue 4, item 7).
-class SymmetricPartPreconditioner {
- public:
-  SymmetricPartPreconditioner() = default;
-  template <typename M>
-  SymmetricPartPreconditioner& analyzePattern(const M&) { return *this; }
-  template <typename M>
-  SymmetricPartPreconditioner& factorize(const M& a) { return compute(a); }
-  template <typename M>
-  SymmetricPartPreconditioner& compute(const M& a) {
-    // The symmetric part itself is indefinite (CHOLMOD says so on the 400k disk); take its
-    // off-diagonal entries and a diagonal that makes every row weakly dominant, plus the
-    // row's weight on fixed vertices: a symmetric M-matrix, positive definite.
-    const Eigen::SparseMatrix<double> full(a);
-    Eigen::SparseMatrix<double> off = 0.5 * (full + Eigen::SparseMatrix<double>(full.transpose()));
-    off.prune([](int r, int c, double) { return r != c; });
-    Eigen::VectorXd fixed_part = Eigen::VectorXd::Zero(full.rows());
-    for (int k = 0; k < full.outerSize(); ++k)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(full, k); it; ++it)
-        fixed_part[it.row()] += it.value();  // row sum of A: the weight on fixed vertices
-    Eigen::VectorXd diag = fixed_part;
-    for (int k = 0; k < off.outerSize(); ++k)
-      for (Eigen::SparseMatrix<double>::InnerIterator it(off, k); it; ++it) diag[it.row()] -= it.value();
-    Eigen::SparseMatrix<double> s = off;
-    for (int i = 0; i < s.rows(); ++i) s.coeffRef(i, i) = diag[i] + (i == 0 ? 0.0 : 0.0);
-    llt_.compute(s);
-    return *this;
-  }
-  template <typename R>
-  Eigen::VectorXd solve(const R& b) const { return llt_.solve(b); }
-  Eigen::ComputationInfo info() const { return llt_.info(); }
-
- private:
-  Eigen::CholmodSupernodalLLT<Eigen::SparseMatrix<double>> llt_;
-};
 
 static double cpu_seconds() {
   rusage usage{};
@@ -85,33 +51,51 @@ static double peak_mib() {
 
 int main(int argc, char** argv) {
   use_huge_pages(argv);
-  const int n = argc > 1 ? std::atoi(argv[1]) : 448;
-  std::mt19937 rng(42);
-  std::uniform_real_distribution<double> jitter(-0.2, 0.2);
   std::vector<Eigen::Vector3d> positions;
-  for (int j = 0; j <= n; ++j)
-    for (int i = 0; i <= n; ++i) {
-      double x = double(i) / n, y = double(j) / n;
-      if (i > 0 && i < n && j > 0 && j < n) x += jitter(rng) / n, y += jitter(rng) / n;
-      positions.push_back({x, y, 0.5 * std::sin(3 * M_PI * x) * std::sin(2 * M_PI * y)});
-    }
   std::vector<std::array<int, 3>> triangles;
-  triangles.reserve(2ull * n * n);
-  auto id = [&](int i, int j) { return j * (n + 1) + i; };
-  for (int j = 0; j < n; ++j)
-    for (int i = 0; i < n; ++i) {
-      const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
-      if ((i + j) % 2) {
-        triangles.push_back({a, b, c});
-        triangles.push_back({a, c, d});
-      } else {
-        triangles.push_back({a, b, d});
-        triangles.push_back({b, c, d});
+  if (argc > 1 && std::strstr(argv[1], ".off")) {
+    std::ifstream in(argv[1]);
+    std::string magic;
+    int nv = 0, nf = 0, ne = 0;
+    in >> magic >> nv >> nf >> ne;
+    positions.resize(nv);
+    for (auto& p : positions) in >> p.x() >> p.y() >> p.z();
+    triangles.resize(nf);
+    for (auto& t : triangles) {
+      int corners = 0;
+      in >> corners >> t[0] >> t[1] >> t[2];
+      if (!in || corners != 3) {
+        std::fprintf(stderr, "%s: not a triangle OFF file\n", argv[1]);
+        return 2;
       }
     }
-  // An ear below the middle of the bottom side, for the condition split to cure.
-  positions.push_back({(n / 2 + 0.5) / n, -0.5 / n, 0});
-  triangles.push_back({id(n / 2, 0), static_cast<int>(positions.size()) - 1, id(n / 2 + 1, 0)});
+  } else {
+    const int n = argc > 1 ? std::atoi(argv[1]) : 448;
+    std::mt19937 rng(42);
+    std::uniform_real_distribution<double> jitter(-0.2, 0.2);
+    for (int j = 0; j <= n; ++j)
+      for (int i = 0; i <= n; ++i) {
+        double x = double(i) / n, y = double(j) / n;
+        if (i > 0 && i < n && j > 0 && j < n) x += jitter(rng) / n, y += jitter(rng) / n;
+        positions.push_back({x, y, 0.5 * std::sin(3 * M_PI * x) * std::sin(2 * M_PI * y)});
+      }
+    triangles.reserve(2ull * n * n);
+    auto id = [&](int i, int j) { return j * (n + 1) + i; };
+    for (int j = 0; j < n; ++j)
+      for (int i = 0; i < n; ++i) {
+        const int a = id(i, j), b = id(i + 1, j), c = id(i + 1, j + 1), d = id(i, j + 1);
+        if ((i + j) % 2) {
+          triangles.push_back({a, b, c});
+          triangles.push_back({a, c, d});
+        } else {
+          triangles.push_back({a, b, d});
+          triangles.push_back({b, c, d});
+        }
+      }
+    // An ear below the middle of the bottom side, for the condition split to cure.
+    positions.push_back({(n / 2 + 0.5) / n, -0.5 / n, 0});
+    triangles.push_back({id(n / 2, 0), static_cast<int>(positions.size()) - 1, id(n / 2 + 1, 0)});
+  }
   std::printf("disk: %zu vertices, %zu triangles\n", positions.size(), triangles.size());
 
   Stopwatch t0;
@@ -145,14 +129,47 @@ int main(int argc, char** argv) {
   Eigen::MatrixX2d boundary_uv(map.disk.boundary.size(), 2);
   for (std::size_t i = 0; i < map.disk.boundary.size(); ++i)
     boundary_uv.row(i) = map.uv.row(map.disk.boundary[i]);
-  const char* names[] = {"UMFPACK LU", "Eigen SparseLU", "BiCGSTAB + ILUT"};
-  for (LinearSolver solver :
-       {LinearSolver::umfpack, LinearSolver::sparse_lu, LinearSolver::bicgstab}) {
+  // The system the plane builder solved, built once, and every solver on it.
+  std::vector<int> row(map.disk.vertex_count(), -1);
+  int unknowns = 0;
+  for (int v = 0; v < map.disk.vertex_count(); ++v)
+    if (map.weights.row_size(v) > 0) row[v] = unknowns++;
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(unknowns, 2), reference(unknowns, 2);
+  for (int v = 0; v < map.disk.vertex_count(); ++v) {
+    if (row[v] < 0) continue;
+    reference.row(row[v]) = map.uv.row(v);
+    entries.emplace_back(row[v], row[v], 1.0);
+    for (int k = map.weights.start[v]; k < map.weights.start[v + 1]; ++k) {
+      const int j = map.weights.neighbour[k];
+      if (row[j] >= 0)
+        entries.emplace_back(row[v], row[j], -map.weights.weight[k]);
+      else
+        rhs.row(row[v]) += map.weights.weight[k] * map.uv.row(j);
+    }
+  }
+  Eigen::SparseMatrix<double> a(unknowns, unknowns);
+  a.setFromTriplets(entries.begin(), entries.end());
+  std::printf("Floater system: %d unknowns, %ld entries\n", unknowns, (long)a.nonZeros());
+  {
     t0 = Stopwatch();
-    const Eigen::MatrixX2d uv = project(map.disk, map.weights, boundary_uv, solver);
-    std::printf("solve, %-16s      %.3f s (CPU %.3f s), largest difference to UMFPACK's %.2e\n",
+    Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;  // UMFPACK's automatic strategy
+    lu.compute(a);
+    const double factor = t0.cpu_seconds_();
+    const Eigen::MatrixX2d x = lu.solve(rhs);
+    std::printf("solve, %-28s %.3f s (CPU %.3f s, factor %.3f s), largest difference %.2e\n",
+                "UMFPACK LU, auto strategy", t0.wall_seconds(), t0.cpu_seconds_(), factor,
+                (x - reference).cwiseAbs().maxCoeff());
+  }
+  const char* names[] = {"UMFPACK LU, symmetric", "Eigen SparseLU", "BiCGSTAB + ILUT",
+                         "BiCGSTAB + CHOLMOD(sym.)"};
+  for (LinearSolver solver : {LinearSolver::umfpack, LinearSolver::sparse_lu,
+                              LinearSolver::bicgstab, LinearSolver::cholmod_bicgstab}) {
+    t0 = Stopwatch();
+    const Eigen::MatrixX2d x = solve_floater_system(a, rhs, solver);
+    std::printf("solve, %-28s %.3f s (CPU %.3f s), largest difference to the map's %.2e\n",
                 names[static_cast<int>(solver)], t0.wall_seconds(), t0.cpu_seconds_(),
-                (uv - map.uv).cwiseAbs().maxCoeff());
+                (x - reference).cwiseAbs().maxCoeff());
   }
 
   t0 = Stopwatch();
@@ -196,47 +213,6 @@ int main(int argc, char** argv) {
       dr.area_rms, d.conformal_mean, dr.conformal_mean,
       check_unit_square_map(map.disk, relaxed_uv).bijective);
 
-  // Speed experiment: BiCGSTAB preconditioned by a CHOLMOD factor of the symmetric part,
-  // from a zero and from a near guess (the map before a re-projection round).
-  {
-    std::vector<int> row(map.disk.vertex_count(), -1);
-    int n = 0;
-    for (int v = 0; v < map.disk.vertex_count(); ++v)
-      if (map.weights.row_size(v) > 0) row[v] = n++;
-    std::vector<Eigen::Triplet<double>> entries;
-    Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
-    for (int v = 0; v < map.disk.vertex_count(); ++v) {
-      if (row[v] < 0) continue;
-      entries.emplace_back(row[v], row[v], 1.0);
-      for (int k = map.weights.start[v]; k < map.weights.start[v + 1]; ++k) {
-        const int j = map.weights.neighbour[k];
-        if (row[j] >= 0) entries.emplace_back(row[v], row[j], -map.weights.weight[k]);
-        else rhs.row(row[v]) += map.weights.weight[k] * boundary_uv.row(std::find(map.disk.boundary.begin(), map.disk.boundary.end(), j) - map.disk.boundary.begin());
-      }
-    }
-    Eigen::SparseMatrix<double> a(n, n);
-    a.setFromTriplets(entries.begin(), entries.end());
-    Eigen::MatrixX2d reference(n, 2);
-    for (int v = 0; v < map.disk.vertex_count(); ++v)
-      if (row[v] >= 0) reference.row(row[v]) = map.uv.row(v);
-    t0 = Stopwatch();
-    Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, SymmetricPartPreconditioner> it;
-    it.setTolerance(1e-12);
-    it.setMaxIterations(300);
-    it.compute(a);
-    const double t_factor = t0.cpu_seconds_();
-    Eigen::MatrixX2d x(n, 2);
-    int iterations = 0;
-    for (int c = 0; c < 2; ++c) {
-      x.col(c) = it.solve(rhs.col(c));
-      iterations += static_cast<int>(it.iterations());
-    }
-    std::printf(
-        "BiCGSTAB + CHOLMOD(sym. M-matrix) %.3f s (CPU %.3f s, factor %.3f s), %d iterations "
-        "for both columns (at most 300 each), largest difference to UMFPACK's %.2e\n",
-        t0.wall_seconds(), t0.cpu_seconds_(), t_factor, iterations,
-        (x - reference).cwiseAbs().maxCoeff());
-  }
   std::printf("peak resident memory          %.0f MiB\n", peak_mib());
   return validity.bijective ? 0 : 1;
 }

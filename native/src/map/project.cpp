@@ -1,9 +1,11 @@
 #include "manifold_uv/map/project.h"
 
+#include <Eigen/CholmodSupport>
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
 #include <Eigen/UmfPackSupport>
 #include <cmath>
+#include <cstdio>
 #include <stdexcept>
 #include <string>
 
@@ -22,19 +24,132 @@ void check_sizes(const DiskMesh& disk, const FloaterWeights& weights, const Eige
                      std::to_string(nv) + ")");
 }
 
+using SparseMatrix = Eigen::SparseMatrix<double>;
+
+std::string scientific(double x) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.2e", x);
+  return text;
+}
+
 template <typename Solver>
-Eigen::MatrixX2d factor_and_solve(Solver& solver, const Eigen::SparseMatrix<double>& a,
+Eigen::MatrixX2d factor_and_solve(Solver& solver, const SparseMatrix& a,
                                   const Eigen::MatrixX2d& rhs) {
   solver.compute(a);
   if (solver.info() != Eigen::Success)
-    throw std::runtime_error("the Floater matrix could not be factored");
+    throw std::runtime_error("the Floater matrix could not be factored (it is singular: a set of "
+                             "free vertices puts no weight on a fixed one)");
   Eigen::MatrixX2d x = solver.solve(rhs);
   if (solver.info() != Eigen::Success)
     throw std::runtime_error("the Floater system could not be solved");
   return x;
 }
 
+// The preconditioner of cholmod_bicgstab (see solve_floater_system): M⁻¹ r = S⁻¹ (d ∘ r), S
+// the symmetric M-matrix built from a with the row scaling d. Eigen's iterative solvers build it
+// from the matrix through compute().
+class SymmetricLaplacianPreconditioner {
+ public:
+  // AMD only: on a 221k-unknown disk METIS's 30% smaller factor did not pay for its
+  // ordering time.
+  SymmetricLaplacianPreconditioner() {
+    factor_.cholmod().nmethods = 1;
+    factor_.cholmod().method[0].ordering = CHOLMOD_AMD;
+  }
+  template <typename M>
+  SymmetricLaplacianPreconditioner& analyzePattern(const M&) { return *this; }
+  template <typename M>
+  SymmetricLaplacianPreconditioner& factorize(const M& a) { return compute(a); }
+  template <typename M>
+  SymmetricLaplacianPreconditioner& compute(const M& a_in) {
+    const SparseMatrix& a = a_in;
+    const int n = static_cast<int>(a.rows());
+    // d_j: the weight the other rows put on j, floored so that no row vanishes.
+    scale_ = Eigen::VectorXd::Zero(n);
+    Eigen::VectorXd row_sum = Eigen::VectorXd::Zero(n);
+    for (int col = 0; col < a.outerSize(); ++col)
+      for (SparseMatrix::InnerIterator it(a, col); it; ++it) {
+        row_sum[it.row()] += it.value();
+        if (it.row() != col) scale_[col] -= it.value();
+      }
+    scale_ = scale_.cwiseMax(1e-3);
+    const SparseMatrix scaled = scale_.asDiagonal() * a;
+    SparseMatrix s = 0.5 * (scaled + SparseMatrix(scaled.transpose()));
+    Eigen::VectorXd diagonal = scale_.cwiseProduct(row_sum.cwiseMax(0.0));
+    for (int col = 0; col < s.outerSize(); ++col)
+      for (SparseMatrix::InnerIterator it(s, col); it; ++it)
+        if (it.row() != col) diagonal[it.row()] += std::abs(it.value());
+    for (int col = 0; col < s.outerSize(); ++col)
+      for (SparseMatrix::InnerIterator it(s, col); it; ++it)
+        if (it.row() == col) it.valueRef() = diagonal[col];
+    factor_.compute(s);
+    return *this;
+  }
+  template <typename R>
+  Eigen::MatrixXd solve(const R& b) const {
+    return factor_.solve(Eigen::MatrixXd(scale_.asDiagonal() * b));
+  }
+  Eigen::ComputationInfo info() const { return factor_.info(); }
+
+ private:
+  Eigen::CholmodSupernodalLLT<SparseMatrix> factor_;
+  Eigen::VectorXd scale_;
+};
+
+Eigen::MatrixX2d cholmod_bicgstab(const SparseMatrix& a, const Eigen::MatrixX2d& rhs,
+                                  int max_iterations) {
+  Eigen::BiCGSTAB<SparseMatrix, SymmetricLaplacianPreconditioner> it;
+  it.setTolerance(kIterativeTolerance);
+  it.setMaxIterations(max_iterations);
+  it.compute(a);
+  if (it.preconditioner().info() != Eigen::Success)
+    throw std::runtime_error(
+        "the symmetric preconditioner of the Floater matrix is not positive definite (a set of "
+        "free vertices puts no weight on a fixed one, so the system is singular)");
+  // The symmetric system's solution is within a few percent: start there.
+  const Eigen::MatrixXd guess = it.preconditioner().solve(rhs);
+  Eigen::MatrixX2d x(a.rows(), 2);
+  for (int c = 0; c < 2; ++c) {
+    x.col(c) = it.solveWithGuess(rhs.col(c), guess.col(c));
+    const double b = rhs.col(c).norm();
+    const double residual = b > 0 ? (a * x.col(c) - rhs.col(c)).norm() / b : 0.0;
+    if (it.info() != Eigen::Success || !(residual <= 10 * kIterativeTolerance))
+      throw std::runtime_error(
+          "BiCGSTAB did not converge on the Floater system: column " + std::to_string(c) +
+          " reached a relative residual of " + scientific(residual) + " after " +
+          std::to_string(it.iterations()) + " iterations (limit " +
+          std::to_string(max_iterations) + ", wanted " + scientific(kIterativeTolerance) + ")");
+  }
+  return x;
+}
+
 }  // namespace
+
+Eigen::MatrixX2d solve_floater_system(const SparseMatrix& a, const Eigen::MatrixX2d& rhs,
+                                      LinearSolver solver, int max_iterations) {
+  if (a.rows() != a.cols() || rhs.rows() != a.rows())
+    throw InputError("the Floater system needs a square matrix and one right-hand side row per "
+                     "unknown, got " + std::to_string(a.rows()) + " by " +
+                     std::to_string(a.cols()) + " and " + std::to_string(rhs.rows()) + " rows");
+  if (max_iterations < 1)
+    throw InputError("the iteration limit must be positive, got " +
+                     std::to_string(max_iterations));
+  if (a.rows() == 0) return Eigen::MatrixX2d(0, 2);
+  if (solver == LinearSolver::umfpack) {
+    Eigen::UmfPackLU<SparseMatrix> lu;
+    lu.umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_SYMMETRIC;
+    return factor_and_solve(lu, a, rhs);
+  }
+  if (solver == LinearSolver::sparse_lu) {
+    Eigen::SparseLU<SparseMatrix> lu;
+    return factor_and_solve(lu, a, rhs);
+  }
+  if (solver == LinearSolver::cholmod_bicgstab) return cholmod_bicgstab(a, rhs, max_iterations);
+  Eigen::BiCGSTAB<SparseMatrix, Eigen::IncompleteLUT<double>> it;
+  it.setTolerance(1e-14);
+  it.setMaxIterations(20000);
+  return factor_and_solve(it, a, rhs);
+}
 
 void solve_free(const DiskMesh& disk, const FloaterWeights& weights, const std::vector<char>& free,
                 Eigen::MatrixX2d& uv, LinearSolver solver) {
@@ -67,21 +182,9 @@ void solve_free(const DiskMesh& disk, const FloaterWeights& weights, const std::
         rhs.row(row[v]) += weights.weight[k] * uv.row(j);
     }
   }
-  Eigen::SparseMatrix<double> a(n, n);
+  SparseMatrix a(n, n);
   a.setFromTriplets(entries.begin(), entries.end());
-  Eigen::MatrixX2d x;
-  if (solver == LinearSolver::umfpack) {
-    Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
-    x = factor_and_solve(lu, a, rhs);
-  } else if (solver == LinearSolver::sparse_lu) {
-    Eigen::SparseLU<Eigen::SparseMatrix<double>> lu;
-    x = factor_and_solve(lu, a, rhs);
-  } else {
-    Eigen::BiCGSTAB<Eigen::SparseMatrix<double>, Eigen::IncompleteLUT<double>> it;
-    it.setTolerance(1e-14);
-    it.setMaxIterations(20000);
-    x = factor_and_solve(it, a, rhs);
-  }
+  const Eigen::MatrixX2d x = solve_floater_system(a, rhs, solver);
   for (int v = 0; v < nv; ++v)
     if (row[v] >= 0) uv.row(v) = x.row(row[v]);
 }

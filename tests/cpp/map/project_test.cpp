@@ -54,8 +54,8 @@ TEST(Project, PlanarDiskWithConvexBoundaryIsReproduced) {
   // itself, whatever the solver.
   const DiskMesh disk = testing::grid_disk(40, 0.2, 0, 11);
   const FloaterWeights w = floater_weights(disk);
-  for (LinearSolver solver :
-       {LinearSolver::umfpack, LinearSolver::sparse_lu, LinearSolver::bicgstab}) {
+  for (LinearSolver solver : {LinearSolver::umfpack, LinearSolver::sparse_lu,
+                              LinearSolver::bicgstab, LinearSolver::cholmod_bicgstab}) {
     const Eigen::MatrixX2d uv = project(disk, w, own_boundary(disk), solver);
     double worst = 0;
     for (int v = 0; v < disk.vertex_count(); ++v)
@@ -169,6 +169,99 @@ TEST(Relax, StopsAtTheKernelOfANonConvexStar) {
   EXPECT_NEAR(uv(0, 1), 0, 1e-12);
   for (const auto& t : disk.triangles)
     EXPECT_GT(signed_area2(uv.row(t[0]), uv.row(t[1]), uv.row(t[2])), 0);
+}
+
+// The iterative solve against UMFPACK's LU on CGAL's two largest disks, split as the plane
+// builder splits them: the same map to round-off, so the same validity.
+TEST(Project, PreconditionedBicgstabAgreesWithTheDirectSolveOnRealDisks) {
+  const std::string dir = testing::cgal_meshes_dir();
+  ASSERT_FALSE(dir.empty()) << "tests/cgal_data.py could not extract CGAL's meshes";
+  for (const char* name : {"mannequin-devil.off", "lion-head.off"}) {
+    SCOPED_TRACE(name);
+    const PlaneMap map =
+        build_plane_map(testing::disk_of(testing::read_off_for_tests(dir + "/" + name)));
+    Eigen::MatrixX2d boundary(map.disk.boundary.size(), 2);
+    for (std::size_t i = 0; i < map.disk.boundary.size(); ++i)
+      boundary.row(i) = map.uv.row(map.disk.boundary[i]);
+    const Eigen::MatrixX2d uv =
+        project(map.disk, map.weights, boundary, LinearSolver::cholmod_bicgstab);
+    const double difference = (uv - map.uv).cwiseAbs().maxCoeff();
+    std::printf("%s: %d vertices, largest |uv difference| to UMFPACK's %.2e\n", name,
+                map.disk.vertex_count(), difference);
+    EXPECT_LT(difference, 1e-9);
+    std::vector<char> free(map.disk.vertex_count(), 1);
+    for (int v : map.disk.boundary) free[v] = 0;
+    EXPECT_LT(residual(map.weights, uv, free), 1e-10);
+    const PlanarValidity direct = check_unit_square_map(map.disk, map.uv);
+    const PlanarValidity iterative = check_unit_square_map(map.disk, uv);
+    EXPECT_TRUE(direct.bijective);
+    EXPECT_EQ(iterative.bijective, direct.bijective);
+    EXPECT_EQ(iterative.flipped_faces, direct.flipped_faces);
+  }
+}
+
+// Two free vertices that weigh only each other: a's block [1 -1; -1 1] is singular. Every solver
+// says so instead of returning a map.
+TEST(Project, EverySolverReportsASingularSystem) {
+  Eigen::SparseMatrix<double> a(3, 3);
+  std::vector<Eigen::Triplet<double>> entries = {
+      {0, 0, 1}, {0, 1, -1}, {1, 0, -1}, {1, 1, 1}, {2, 2, 1}};
+  a.setFromTriplets(entries.begin(), entries.end());
+  Eigen::MatrixX2d rhs(3, 2);
+  rhs << 0.5, 0, 0, 0, 0.5, 0.25;
+  for (LinearSolver solver : {LinearSolver::umfpack, LinearSolver::sparse_lu,
+                              LinearSolver::cholmod_bicgstab}) {
+    try {
+      solve_floater_system(a, rhs, solver);
+      ADD_FAILURE() << "solver " << static_cast<int>(solver) << " solved a singular system";
+    } catch (const std::runtime_error& e) {
+      const std::string what = e.what();
+      std::printf("solver %d: %s\n", static_cast<int>(solver), e.what());
+      EXPECT_NE(what.find("singular"), std::string::npos) << what;
+    }
+  }
+}
+
+// A well-posed disk with too few iterations allowed: the error names the residual reached
+// and the limit, and the uv is not returned.
+TEST(Project, PreconditionedBicgstabReportsWhenItDoesNotConverge) {
+  const DiskMesh disk = testing::grid_disk(60, 0.2, 0.4, 5);
+  const FloaterWeights w = floater_weights(disk);
+  std::vector<int> row(disk.vertex_count(), -1);
+  int n = 0;
+  for (int v = 0; v < disk.vertex_count(); ++v)
+    if (w.row_size(v) > 0) row[v] = n++;
+  std::vector<Eigen::Triplet<double>> entries;
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
+  for (int v = 0; v < disk.vertex_count(); ++v) {
+    if (row[v] < 0) continue;
+    entries.emplace_back(row[v], row[v], 1.0);
+    for (int k = w.start[v]; k < w.start[v + 1]; ++k) {
+      const int j = w.neighbour[k];
+      if (row[j] >= 0)
+        entries.emplace_back(row[v], row[j], -w.weight[k]);
+      else
+        rhs.row(row[v]) += w.weight[k] * disk.positions[j].head<2>().transpose();
+    }
+  }
+  Eigen::SparseMatrix<double> a(n, n);
+  a.setFromTriplets(entries.begin(), entries.end());
+  // Enough iterations: converges, and agrees with the LU.
+  const Eigen::MatrixX2d lu = solve_floater_system(a, rhs, LinearSolver::umfpack);
+  const Eigen::MatrixX2d it = solve_floater_system(a, rhs, LinearSolver::cholmod_bicgstab);
+  EXPECT_LT((it - lu).cwiseAbs().maxCoeff(), 1e-10);
+  try {
+    solve_floater_system(a, rhs, LinearSolver::cholmod_bicgstab, 1);
+    ADD_FAILURE() << "one iteration reached a relative residual of 1e-12";
+  } catch (const std::runtime_error& e) {
+    const std::string what = e.what();
+    std::printf("%s\n", e.what());
+    EXPECT_NE(what.find("did not converge"), std::string::npos) << what;
+    EXPECT_NE(what.find("after 1 iterations (limit 1"), std::string::npos) << what;
+  }
+  EXPECT_THROW(solve_floater_system(a, rhs, LinearSolver::cholmod_bicgstab, 0), InputError);
+  EXPECT_THROW(solve_floater_system(a, Eigen::MatrixX2d::Zero(n + 1, 2), LinearSolver::umfpack),
+               InputError);
 }
 
 }  // namespace

@@ -10,13 +10,42 @@
 
 namespace manifold_uv {
 
-/// Sparse solvers for Floater's (non-symmetric) system. UMFPACK (its automatic strategy,
-/// which picks AMD on A + Aᵀ for this structurally symmetric matrix) is the default: on the
-/// 400k-triangle disk of bench/bench_map_disk.cpp (200k unknowns, two right-hand sides) it
-/// took 3.0 s against 6.0 s for Eigen's SparseLU and 5.9 s for BiCGSTAB with an ILUT
-/// preconditioner (Debian's reference BLAS, one core); all three agree to 5e-12. The others
-/// are kept for comparison.
-enum class LinearSolver { umfpack, sparse_lu, bicgstab };
+/// Sparse solvers for Floater's (non-symmetric) system.
+/// - umfpack, the default: UMFPACK LU with its symmetric strategy (AMD on A + Aᵀ, diagonal
+///   pivots preferred; Floater's matrix is structurally symmetric and an M-matrix, so the
+///   diagonal pivots are safe). On the 442k-triangle bear disk of bench/compare_map.py
+///   (221k unknowns, two right-hand sides, one factorization) it factors in 1.36 s of CPU
+///   against 1.87 s for UMFPACK's automatic strategy, same machine and load, and the two
+///   agree to the last bit there.
+/// - sparse_lu: Eigen's SparseLU, about 4x slower, kept for comparison.
+/// - bicgstab: BiCGSTAB with an ILUT preconditioner, about 4x slower, kept for comparison.
+/// - cholmod_bicgstab: BiCGSTAB preconditioned by a CHOLMOD Cholesky factor of a symmetric
+///   M-matrix of the same sparsity (see solve_floater_system), started from that matrix's
+///   solution; 8 to 9 iterations per right-hand side to a relative residual of 1e-12 on the
+///   bear disk, but CHOLMOD's factor alone costs about what UMFPACK's does, so it is not faster.
+enum class LinearSolver { umfpack, sparse_lu, bicgstab, cholmod_bicgstab };
+
+/// Relative residual ||a x − b|| / ||b|| every right-hand side must reach with the iterative
+/// solvers, and their iteration limit per right-hand side.
+constexpr double kIterativeTolerance = 1e-12;
+constexpr int kIterativeMaxIterations = 200;
+
+/// Solves a x = rhs for Floater's matrix a = I − Λ  #n by #n (Λ the weights among the free
+/// vertices: unit diagonal, off-diagonal entries ≤ 0, row sums in [0, 1], structurally
+/// symmetric), rhs  #n by 2 (Λ's weights on the fixed vertices times their positions). For
+/// cholmod_bicgstab the preconditioner is the symmetric M-matrix S with off-diagonal entries
+/// (d_i a_ij + d_j a_ji)/2 and each diagonal entry the magnitude of its row's off-diagonal
+/// entries plus d_i times a's row sum (the weight on fixed vertices), d_i the weight the
+/// other rows put on i (one step of the power iteration toward Λ's stationary distribution,
+/// which would make d·a symmetric if the weights were reversible). Throws std::runtime_error
+/// naming what failed: a singular matrix (UMFPACK, SparseLU), a preconditioner that is not
+/// positive definite (a free set with no weight on a fixed vertex), or an iteration that
+/// did not reach kIterativeTolerance within max_iterations (the residual it reached). Cost:
+/// one sparse factorization and two solves (direct), or one factorization and 2 solves per
+/// iteration (cholmod_bicgstab).
+Eigen::MatrixX2d solve_floater_system(const Eigen::SparseMatrix<double>& a,
+                                      const Eigen::MatrixX2d& rhs, LinearSolver solver,
+                                      int max_iterations = kIterativeMaxIterations);
 
 /// Solves x_v = sum_j weight_vj x_j for every vertex v with free[v] set (all interior),
 /// the others held at uv. uv  #V by 2, read for the fixed vertices and overwritten for the
