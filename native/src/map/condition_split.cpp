@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <string>
+#include <utility>
 
 #include "manifold_uv/error.h"
 #include "manifold_uv/map/edge_split.h"
@@ -60,7 +61,7 @@ std::vector<std::array<int, 2>> dividing_edges(const DiskMesh& disk, const Verte
   return out;
 }
 
-ConditionSplit condition_split(const DiskMesh& disk, const std::vector<int>& corners) {
+ConditionSplit condition_split(DiskMesh disk, const std::vector<int>& corners) {
   const VertexStars stars = vertex_stars(disk);
   const auto sides = vertex_sides(disk, corners);
   ConditionSplit out;
@@ -75,7 +76,8 @@ ConditionSplit condition_split(const DiskMesh& disk, const std::vector<int>& cor
   }
   const auto edges = dividing_edges(disk, stars, corners);
   out.dividing_edges = static_cast<int>(edges.size());
-  out.disk = edges.empty() ? disk : split_edges(disk, edges);
+  // Moved when nothing is split: the disk of a 400k-triangle mesh is 60 MB.
+  out.disk = edges.empty() ? std::move(disk) : split_edges(disk, edges);
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <utility>
 
 #include "manifold_uv/map/condition_split.h"
 #include "manifold_uv/map/edge_split.h"
@@ -26,9 +27,9 @@ Eigen::Vector2d square_point(int side, double f) {
 
 }  // namespace
 
-PlaneMap build_plane_map(const DiskMesh& input, LinearSolver solver) {
+PlaneMap build_plane_map(DiskMesh input, LinearSolver solver) {
   PlaneMap out;
-  out.disk = input;
+  out.disk = std::move(input);  // by value: a caller's temporary disk is moved, not copied
   // Four corners need four boundary vertices: split the longest boundary edge until there are.
   while (out.disk.boundary.size() < 4) {
     const auto& b = out.disk.boundary;
@@ -71,7 +72,8 @@ PlaneMap build_plane_map(const DiskMesh& input, LinearSolver solver) {
   }
 
   ConditionSplit split =
-      condition_split(out.disk, {out.corners[0], out.corners[1], out.corners[2], out.corners[3]});
+      condition_split(std::move(out.disk),
+                      {out.corners[0], out.corners[1], out.corners[2], out.corners[3]});
   out.disk = std::move(split.disk);
   out.dividing_edges = split.dividing_edges;
   out.ears = split.ears;

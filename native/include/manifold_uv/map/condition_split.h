@@ -32,6 +32,6 @@ struct ConditionSplit {
 /// Splits every dividing edge of the disk for the polygon with the given corners (see
 /// dividing_edges()). Afterwards no interior edge joins two vertices of one side, and no
 /// triangle has its three vertices on one side. Cost O(#T log deg) plus the split.
-ConditionSplit condition_split(const DiskMesh& disk, const std::vector<int>& corners);
+ConditionSplit condition_split(DiskMesh disk, const std::vector<int>& corners);
 
 }  // namespace manifold_uv

@@ -34,6 +34,6 @@ struct PlaneMap {
 /// length, moved where needed so that every side has at least one edge. Positions along a
 /// side follow arc length (every edge counts at least 1e-6 of the loop's mean edge, so
 /// zero-length edges still get distinct positions). Cost: O(#T log #T) plus one sparse solve.
-PlaneMap build_plane_map(const DiskMesh& disk, LinearSolver solver = LinearSolver::umfpack);
+PlaneMap build_plane_map(DiskMesh disk, LinearSolver solver = LinearSolver::umfpack);
 
 }  // namespace manifold_uv
