@@ -1,10 +1,12 @@
 // The mesh -> plane map of a generated 400k-triangle disk (a subdivided grid with a perturbed,
 // lifted interior, and an ear) or of a triangle OFF disk (bench/disk_meshes.py's): prints
 // seconds per stage, the sparse solvers side by side on the same system, and the peak
-// resident memory. Usage: bench_map_disk [cells per side, default 448 | DISK.off].
+// resident memory. Usage: bench_map_disk [cells per side, default 448 | DISK.off] [repeats of
+// each solve, default 1].
 #include <sys/resource.h>
 
 #include <Eigen/UmfPackSupport>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <cstdio>
@@ -51,6 +53,7 @@ static double peak_mib() {
 
 int main(int argc, char** argv) {
   use_huge_pages(argv);
+  const int repeats = argc > 2 ? std::max(1, std::atoi(argv[2])) : 1;
   std::vector<Eigen::Vector3d> positions;
   std::vector<std::array<int, 3>> triangles;
   if (argc > 1 && std::strstr(argv[1], ".off")) {
@@ -151,26 +154,29 @@ int main(int argc, char** argv) {
   Eigen::SparseMatrix<double> a(unknowns, unknowns);
   a.setFromTriplets(entries.begin(), entries.end());
   std::printf("Floater system: %d unknowns, %ld entries\n", unknowns, (long)a.nonZeros());
-  {
-    t0 = Stopwatch();
-    Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;  // UMFPACK's automatic strategy
+  // Each solver `repeats` times; the least wall and CPU time count (others share the machine).
+  auto timed = [&](const char* name, auto&& solve) {
+    double wall = 1e300, cpu = 1e300, difference = 0;
+    for (int r = 0; r < repeats; ++r) {
+      Stopwatch t;
+      const Eigen::MatrixX2d x = solve();
+      wall = std::min(wall, t.wall_seconds());
+      cpu = std::min(cpu, t.cpu_seconds_());
+      difference = (x - reference).cwiseAbs().maxCoeff();
+    }
+    std::printf("solve, %-28s %.3f s (CPU %.3f s), largest difference to the map's %.2e\n", name,
+                wall, cpu, difference);
+  };
+  timed("UMFPACK LU, auto strategy", [&] {
+    Eigen::UmfPackLU<Eigen::SparseMatrix<double>> lu;
     lu.compute(a);
-    const double factor = t0.cpu_seconds_();
-    const Eigen::MatrixX2d x = lu.solve(rhs);
-    std::printf("solve, %-28s %.3f s (CPU %.3f s, factor %.3f s), largest difference %.2e\n",
-                "UMFPACK LU, auto strategy", t0.wall_seconds(), t0.cpu_seconds_(), factor,
-                (x - reference).cwiseAbs().maxCoeff());
-  }
+    return Eigen::MatrixX2d(lu.solve(rhs));
+  });
   const char* names[] = {"UMFPACK LU, symmetric", "Eigen SparseLU", "BiCGSTAB + ILUT",
                          "BiCGSTAB + CHOLMOD(sym.)"};
-  for (LinearSolver solver : {LinearSolver::umfpack, LinearSolver::sparse_lu,
-                              LinearSolver::bicgstab, LinearSolver::cholmod_bicgstab}) {
-    t0 = Stopwatch();
-    const Eigen::MatrixX2d x = solve_floater_system(a, rhs, solver);
-    std::printf("solve, %-28s %.3f s (CPU %.3f s), largest difference to the map's %.2e\n",
-                names[static_cast<int>(solver)], t0.wall_seconds(), t0.cpu_seconds_(),
-                (x - reference).cwiseAbs().maxCoeff());
-  }
+  for (LinearSolver solver : {LinearSolver::umfpack, LinearSolver::cholmod_bicgstab,
+                              LinearSolver::sparse_lu, LinearSolver::bicgstab})
+    timed(names[static_cast<int>(solver)], [&] { return solve_floater_system(a, rhs, solver); });
 
   t0 = Stopwatch();
   const PlanarValidity validity = check_unit_square_map(map.disk, map.uv);
