@@ -71,9 +71,8 @@ PlaneMap build_plane_map(DiskMesh input, LinearSolver solver) {
       boundary_uv.row(i) = square_point(s, (arc[i] - a) / span).transpose();
   }
 
-  ConditionSplit split =
-      condition_split(std::move(out.disk),
-                      {out.corners[0], out.corners[1], out.corners[2], out.corners[3]});
+  ConditionSplit split = condition_split(
+      std::move(out.disk), {out.corners[0], out.corners[1], out.corners[2], out.corners[3]});
   out.disk = std::move(split.disk);
   out.dividing_edges = split.dividing_edges;
   out.ears = split.ears;

@@ -37,8 +37,9 @@ Eigen::MatrixX2d factor_and_solve(Solver& solver, const SparseMatrix& a,
                                   const Eigen::MatrixX2d& rhs) {
   solver.compute(a);
   if (solver.info() != Eigen::Success)
-    throw std::runtime_error("the Floater matrix could not be factored (it is singular: a set of "
-                             "free vertices puts no weight on a fixed one)");
+    throw std::runtime_error(
+        "the Floater matrix could not be factored (it is singular: a set of "
+        "free vertices puts no weight on a fixed one)");
   Eigen::MatrixX2d x = solver.solve(rhs);
   if (solver.info() != Eigen::Success)
     throw std::runtime_error("the Floater system could not be solved");
@@ -57,9 +58,13 @@ class SymmetricLaplacianPreconditioner {
     factor_.cholmod().method[0].ordering = CHOLMOD_AMD;
   }
   template <typename M>
-  SymmetricLaplacianPreconditioner& analyzePattern(const M&) { return *this; }
+  SymmetricLaplacianPreconditioner& analyzePattern(const M&) {
+    return *this;
+  }
   template <typename M>
-  SymmetricLaplacianPreconditioner& factorize(const M& a) { return compute(a); }
+  SymmetricLaplacianPreconditioner& factorize(const M& a) {
+    return compute(a);
+  }
   template <typename M>
   SymmetricLaplacianPreconditioner& compute(const M& a_in) {
     const SparseMatrix& a = a_in;
@@ -114,11 +119,11 @@ Eigen::MatrixX2d cholmod_bicgstab(const SparseMatrix& a, const Eigen::MatrixX2d&
     const double b = rhs.col(c).norm();
     const double residual = b > 0 ? (a * x.col(c) - rhs.col(c)).norm() / b : 0.0;
     if (it.info() != Eigen::Success || !(residual <= 10 * kIterativeTolerance))
-      throw std::runtime_error(
-          "BiCGSTAB did not converge on the Floater system: column " + std::to_string(c) +
-          " reached a relative residual of " + scientific(residual) + " after " +
-          std::to_string(it.iterations()) + " iterations (limit " +
-          std::to_string(max_iterations) + ", wanted " + scientific(kIterativeTolerance) + ")");
+      throw std::runtime_error("BiCGSTAB did not converge on the Floater system: column " +
+                               std::to_string(c) + " reached a relative residual of " +
+                               scientific(residual) + " after " + std::to_string(it.iterations()) +
+                               " iterations (limit " + std::to_string(max_iterations) +
+                               ", wanted " + scientific(kIterativeTolerance) + ")");
   }
   return x;
 }
@@ -128,12 +133,13 @@ Eigen::MatrixX2d cholmod_bicgstab(const SparseMatrix& a, const Eigen::MatrixX2d&
 Eigen::MatrixX2d solve_floater_system(const SparseMatrix& a, const Eigen::MatrixX2d& rhs,
                                       LinearSolver solver, int max_iterations) {
   if (a.rows() != a.cols() || rhs.rows() != a.rows())
-    throw InputError("the Floater system needs a square matrix and one right-hand side row per "
-                     "unknown, got " + std::to_string(a.rows()) + " by " +
-                     std::to_string(a.cols()) + " and " + std::to_string(rhs.rows()) + " rows");
+    throw InputError(
+        "the Floater system needs a square matrix and one right-hand side row per "
+        "unknown, got " +
+        std::to_string(a.rows()) + " by " + std::to_string(a.cols()) + " and " +
+        std::to_string(rhs.rows()) + " rows");
   if (max_iterations < 1)
-    throw InputError("the iteration limit must be positive, got " +
-                     std::to_string(max_iterations));
+    throw InputError("the iteration limit must be positive, got " + std::to_string(max_iterations));
   if (a.rows() == 0) return Eigen::MatrixX2d(0, 2);
   if (solver == LinearSolver::umfpack) {
     Eigen::UmfPackLU<SparseMatrix> lu;

@@ -209,8 +209,8 @@ TEST(Project, EverySolverReportsASingularSystem) {
   a.setFromTriplets(entries.begin(), entries.end());
   Eigen::MatrixX2d rhs(3, 2);
   rhs << 0.5, 0, 0, 0, 0.5, 0.25;
-  for (LinearSolver solver : {LinearSolver::umfpack, LinearSolver::sparse_lu,
-                              LinearSolver::cholmod_bicgstab}) {
+  for (LinearSolver solver :
+       {LinearSolver::umfpack, LinearSolver::sparse_lu, LinearSolver::cholmod_bicgstab}) {
     try {
       solve_floater_system(a, rhs, solver);
       ADD_FAILURE() << "solver " << static_cast<int>(solver) << " solved a singular system";

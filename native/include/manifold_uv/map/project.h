@@ -14,9 +14,9 @@ namespace manifold_uv {
 /// - umfpack, the default: UMFPACK LU with its symmetric strategy (AMD on A + Aᵀ, diagonal
 ///   pivots preferred; Floater's matrix is structurally symmetric and an M-matrix, so the
 ///   diagonal pivots are safe). On the 442k-triangle bear disk of bench/compare_map.py
-///   (221k unknowns, two right-hand sides, one factorization) it factors in 1.36 s of CPU
-///   against 1.87 s for UMFPACK's automatic strategy, same machine and load, and the two
-///   agree to the last bit there.
+///   (221k unknowns, two right-hand sides, one factorization) it takes 10 to 20% less CPU
+///   than UMFPACK's automatic strategy (1.66 s against 1.88 s, the least of three runs under
+///   load; README "Speed notes"), and the two agree to the last bit there.
 /// - sparse_lu: Eigen's SparseLU, about 4x slower, kept for comparison.
 /// - bicgstab: BiCGSTAB with an ILUT preconditioner, about 4x slower, kept for comparison.
 /// - cholmod_bicgstab: BiCGSTAB preconditioned by a CHOLMOD Cholesky factor of a symmetric
