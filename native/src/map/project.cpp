@@ -190,6 +190,9 @@ void solve_free(const DiskMesh& disk, const FloaterWeights& weights, const std::
   }
   SparseMatrix a(n, n);
   a.setFromTriplets(entries.begin(), entries.end());
+  // Freed before the factorization, the triplets' pages (28 MB at 400k triangles) serve the
+  // later stages instead of fresh ones, which the kernel must zero.
+  std::vector<Eigen::Triplet<double>>().swap(entries);
   const Eigen::MatrixX2d x = solve_floater_system(a, rhs, solver);
   for (int v = 0; v < nv; ++v)
     if (row[v] >= 0) uv.row(v) = x.row(row[v]);
