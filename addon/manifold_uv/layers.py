@@ -3,13 +3,17 @@ core.parameterize result. numpy only (no bpy), so the arrays are computed, and c
 the mesh is touched.
 
 Layout: L loops (corners of the input polygons, Blender's mesh.loops) and F polygons.
-- chart_uv (C, L, 2): chart c's coordinates at each corner, 0 where chart c does not hold the
-  corner's polygon. C is the largest chart count over the components.
-- blend (C, L): chart c's blend weight at each corner, renormalised over the charts holding the
-  polygon, so each corner's weights sum to 1; 0 where chart c does not hold the polygon.
+- chart_uv (C, L, 2) float32: chart c's coordinates at each corner, 0 where chart c does not
+  hold the corner's polygon. C is the largest chart count over the components.
+- blend (C, L) float32: chart c's blend weight at each corner, renormalised over the charts
+  holding the polygon, so each corner's weights sum to 1; 0 where chart c does not hold the
+  polygon.
 - partition (F,), area (F,), conformal (F,): muv_partition and the two distortion layers.
 """
 import numpy as np
+
+# Corners per block when gathering chart coordinates: bounds the float64 scratch.
+CHUNK = 1 << 16
 
 
 class CornerLayers:
@@ -55,44 +59,62 @@ def _face_mean(values, weights, faces, face_count):
     return out
 
 
-def _corner_blend(component, atlas):
-    """(3T, C) blend weights at the component's triangle corners (corner_canonical). A corner
-    whose canonical point is its vertex's vertex_canonical takes the weights computed once per
-    vertex; the others (the n-holed torus's copies past the central polygon) are evaluated
-    themselves. The same numbers as blend() at every corner, for about a sixth of the cost."""
-    corner_points = np.asarray(component.corner_canonical, dtype=np.float64).reshape(-1, 3)
+def _all_finite(st):
+    """(T, C) whether all three corners of each triangle have finite coordinates in chart c,
+    from st (T, 3, C, 2)."""
+    f = np.isfinite(st)
+    # Slice by slice: numpy's all() over short axes is many times slower.
+    return f[:, 0, :, 0] & f[:, 0, :, 1] & f[:, 1, :, 0] & f[:, 1, :, 1] & \
+        f[:, 2, :, 0] & f[:, 2, :, 1]
+
+
+def _corner_blend(component, atlas, corners):
+    """(K, C) blend weights at the component's triangle corners `corners` (K,) (flat indices
+    into its 3T corners, points corner_canonical). A corner whose canonical point is its
+    vertex's vertex_canonical takes the weights computed once per vertex; the others (the
+    n-holed torus's copies past the central polygon) are evaluated themselves. The same numbers
+    as blend() at every corner, for about a sixth of the cost. Cost O(K·C) plus one blend() of
+    the vertices the corners use."""
+    corner_points = np.asarray(component.corner_canonical, dtype=np.float64).reshape(-1, 3)[corners]
     vertex_ids = np.asarray(component.vertex_ids, dtype=np.int64)
     vertex_points = np.asarray(component.vertex_canonical, dtype=np.float64).reshape(-1, 3)
-    corner_vertices = np.asarray(component.triangles, dtype=np.int64).reshape(-1)
+    corner_vertices = np.asarray(component.triangles, dtype=np.int64).reshape(-1)[corners]
     if vertex_ids.size == 0 or corner_vertices.size == 0:
         return atlas.blend(corner_points)
     slot = np.full(max(int(vertex_ids.max()), int(corner_vertices.max())) + 1, -1, np.int64)
     slot[vertex_ids] = np.arange(vertex_ids.size)
     corner_slot = slot[corner_vertices]
-    same = (corner_slot >= 0) & \
-        (vertex_points[np.maximum(corner_slot, 0)] == corner_points).all(axis=1)
-    used = np.unique(corner_slot[same])
-    weights = np.empty((corner_points.shape[0], atlas.chart_count))
+    equal = vertex_points[np.maximum(corner_slot, 0)] == corner_points
+    # Column by column: numpy's all() over a short axis is many times slower.
+    same = (corner_slot >= 0) & equal[:, 0] & equal[:, 1] & equal[:, 2]
+    used = np.zeros(vertex_ids.size, dtype=bool)
+    used[corner_slot[same]] = True
+    used = np.flatnonzero(used)
+    per_vertex = np.zeros((vertex_ids.size, atlas.chart_count))
     if used.size:
-        per_vertex = np.zeros((vertex_ids.size, atlas.chart_count))
         per_vertex[used] = atlas.blend(vertex_points[used])
-        weights[same] = per_vertex[corner_slot[same]]
-    if not same.all():
-        weights[~same] = atlas.blend(corner_points[~same])
+    if same.all():
+        return per_vertex[corner_slot]
+    weights = np.empty((corners.size, atlas.chart_count))
+    weights[same] = per_vertex[corner_slot[same]]
+    weights[~same] = atlas.blend(corner_points[~same])
     return weights
 
 
 def corner_layers(result, V, face_sizes, atlas_of):
     """The arrays of a core.parameterize `result` for a mesh with positions V (N,3) and
-    polygons of face_sizes (F,). atlas_of(kind, genus) returns the core.Atlas of a component
-    (its blend() gives the partition of unity). Cost O(L·C + T·C).
+    polygons of face_sizes (F,); chart_uv and blend are float32, the precision of the mesh
+    layers they are written to. atlas_of(kind, genus) returns the core.Atlas of a component
+    (its blend() gives the partition of unity). Cost O(L·C + T·C) time; besides the outputs,
+    O(L·C) float64 scratch for one component's weights.
 
-    A polygon is held by chart c when all its triangles have finite chart_st in c. A polygon
-    held by no chart (possible for a large polygon over a chart border) takes, at each corner,
-    the charts that hold the triangle that corner was last read from; they are counted in
-    unheld_faces. Where the blend weights of the holding charts vanish at a corner (its point
-    lies where only non-holding charts blend), the corner takes weight 1 in the first holding
-    chart, counted in fallback_corners.
+    A polygon is held by chart c when all its triangles have finite chart_st in c. Each corner
+    is read from one of the triangle corners it is (the last in triangle order; copies agree).
+    A polygon held by no chart (possible for a large polygon over a chart border) takes, at
+    each corner, the charts that hold that triangle; they are counted in unheld_faces. Where
+    the blend weights of the holding charts vanish at a corner (its point lies where only
+    non-holding charts blend), the corner takes weight 1 in the first holding chart, counted
+    in fallback_corners.
     """
     V = np.asarray(V, dtype=np.float64)
     face_sizes = np.asarray(face_sizes)
@@ -100,12 +122,14 @@ def corner_layers(result, V, face_sizes, atlas_of):
     L = int(face_sizes.sum())
     C = max((int(c.charts) for c in result.components), default=0)
     face_of_loop = np.repeat(np.arange(F), face_sizes)
-    chart_uv = np.zeros((C, L, 2))
-    blend = np.zeros((C, L))
+    chart_uv = np.zeros((C, L, 2), dtype=np.float32)
+    blend = np.zeros((C, L), dtype=np.float32)
     area = np.ones(F)
     conformal = np.ones(F)
     fallback = 0
     unheld = 0
+    # Scratch over all loops, shared by the components (their loops are disjoint).
+    source = np.full(L, -1, dtype=np.int64)
     for component in result.components:
         cc = int(component.charts)
         T = len(component.triangles)
@@ -114,26 +138,23 @@ def corner_layers(result, V, face_sizes, atlas_of):
         faces = np.asarray(component.triangle_face, dtype=np.int64)
         corners = np.asarray(component.triangle_corner, dtype=np.int64).reshape(-1)
         chart_st = np.asarray(component.chart_st, dtype=np.float64).reshape(T * 3, cc, 2)
-        triangle_held = np.isfinite(chart_st).all(axis=2).reshape(T, 3, cc).all(axis=1)
-        # A polygon is held where every one of its triangles is: count the triangles that are.
-        held_count = np.zeros((F, cc), dtype=np.int64)
-        np.add.at(held_count, faces, triangle_held.astype(np.int64))
+        triangle_held = _all_finite(chart_st.reshape(T, 3, cc, 2))
+        # A polygon is held where none of its triangles is not: count those per (face, chart).
         triangle_count = np.bincount(faces, minlength=F)
-        face_held = (held_count == triangle_count[:, None]) & (triangle_count[:, None] > 0)
-        weights = _corner_blend(component, atlas_of(component.manifold, component.genus))
-        loop_st = np.zeros((L, cc, 2))
-        loop_weight = np.zeros((L, cc))
-        loop_triangle_held = np.zeros((L, cc), dtype=bool)
-        # Every corner of a polygon is a corner of one of its triangles; copies agree.
-        loop_st[corners] = chart_st
-        loop_weight[corners] = weights
-        loop_triangle_held[corners] = np.repeat(triangle_held, 3, axis=0)
-        loops = np.unique(corners)
+        keys = (faces[:, None] * cc + np.arange(cc))[~triangle_held]
+        not_held = np.bincount(keys, minlength=F * cc).reshape(F, cc)
+        face_held = (not_held == 0) & (triangle_count[:, None] > 0)
+        # Every corner of a polygon is a corner of one of its triangles: take the last one.
+        order = np.arange(3 * T)
+        source[corners] = order
+        picked = np.flatnonzero(source[corners] == order)
+        loops = corners[picked]
         held = face_held[face_of_loop[loops]]
         no_chart = ~held.any(axis=1)
         unheld += int(np.unique(face_of_loop[loops][no_chart]).size)
-        held[no_chart] = loop_triangle_held[loops][no_chart]
-        w = np.where(held, loop_weight[loops], 0.0)
+        held[no_chart] = triangle_held[picked[no_chart] // 3]
+        w = _corner_blend(component, atlas_of(component.manifold, component.genus), picked)
+        w[~held] = 0.0
         total = w.sum(axis=1)
         vanishing = total <= 1e-12
         fallback += int(np.count_nonzero(vanishing))
@@ -143,10 +164,14 @@ def corner_layers(result, V, face_sizes, atlas_of):
             w[np.flatnonzero(vanishing), first] = 1.0
             total = w.sum(axis=1)
         w /= total[:, None]
-        st = np.where(held[:, :, None], loop_st[loops], 0.0)
-        st[~np.isfinite(st)] = 0.0
-        chart_uv[:cc, loops] = st.transpose(1, 0, 2)
         blend[:cc, loops] = w.T
+        del w
+        for start in range(0, loops.size, CHUNK):
+            rows = slice(start, start + CHUNK)
+            st = chart_st[picked[rows]]
+            st[~held[rows]] = 0.0
+            st[~np.isfinite(st)] = 0.0
+            chart_uv[:cc, loops[rows]] = st.transpose(1, 0, 2)
         face_mask = np.zeros(F, dtype=bool)
         face_mask[faces] = True
         tri_area = _triangle_areas(V, np.asarray(component.triangles, dtype=np.int64))
