@@ -10,7 +10,8 @@ Parameterize split into reading the mesh (mesh_io.mesh_arrays), the native map
 mesh (MapPlan.write), and the Parameterize operator end to end (which maps again; left out
 with --stages-only), in wall-clock and CPU seconds. Prints a table and one JSON
 line starting `BENCH ` per size. Peak memory is the process's resident high-water mark
-(ru_maxrss), so sizes run smallest first. The target of the issue: about 3 s for 100k faces.
+(ru_maxrss), so sizes run smallest first; the high-water mark after each stage shows which
+stage raised it. The target of the issue: about 3 s for 100k faces.
 It prints figures and is not a test.
 """
 import json
@@ -41,12 +42,15 @@ class Clock:
     def __init__(self):
         self.stages = {}
         self.cpu = {}
+        self.peak = {}
 
     def time(self, name, function, *args, **kwargs):
         start, cpu = time.perf_counter(), time.process_time()
         value = function(*args, **kwargs)
         self.stages[name] = round(time.perf_counter() - start, 3)
         self.cpu[name] = round(time.process_time() - cpu, 3)
+        # The high-water mark after each stage: the stage that raises it holds the memory.
+        self.peak[name] = round(peak_mb(), 1)
         return value
 
 
@@ -94,7 +98,8 @@ def bench(faces, operator=True):
     record = {"faces": len(mesh.polygons), "vertices": len(mesh.vertices),
               "loops": len(mesh.loops), "manifold": component.manifold,
               "bijective": bool(component.bijective), "native_map_seconds": result.seconds,
-              "stages": clock.stages, "cpu_stages": clock.cpu, "peak_rss_mb": round(peak_mb(), 1)}
+              "stages": clock.stages, "cpu_stages": clock.cpu, "peak_rss_mb": round(peak_mb(), 1),
+              "peak_rss_mb_after": clock.peak}
     clear()
     return record
 
@@ -118,6 +123,10 @@ def main():
         cpu = ("  cpu s", c["build"], c["analyze_operator"], c["read_mesh"], c["map"],
                c["layers"], c["write"], c.get("parameterize_operator", "-"), "")
         print(" ".join(f"{v:>9}" for v in cpu), flush=True)
+        p = r["peak_rss_mb_after"]
+        peak = ("  peak MB", p["build"], p["analyze_operator"], p["read_mesh"], p["map"],
+                p["layers"], p["write"], p.get("parameterize_operator", "-"), "")
+        print(" ".join(f"{v:>9}" for v in peak), flush=True)
         print("BENCH " + json.dumps(r, sort_keys=True), flush=True)
 
 
