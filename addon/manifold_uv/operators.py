@@ -217,6 +217,14 @@ def describe_map(name, result, plan):
             "charts as UV maps")
 
 
+def describe_fallbacks(plan):
+    """'Cylinder: 1 polygon held by no single chart, 1 corner with vanishing blend weights
+    (subdivide large polygons for seamless charts)'."""
+    return (f"{plan.obj.name}: {_count(plan.arrays.unheld_faces, 'polygon')} held by no "
+            f"single chart, {_count(plan.arrays.fallback_corners, 'corner')} with vanishing "
+            "blend weights (subdivide large polygons for seamless charts)")
+
+
 class MANIFOLD_UV_OT_parameterize(_OnSelectedMeshes, bpy.types.Operator):
     """Map each selected mesh bijectively onto its manifold and write the charts, blend
     weights, partition, distortion and packed atlas on the mesh"""
@@ -258,11 +266,12 @@ class MANIFOLD_UV_OT_parameterize(_OnSelectedMeshes, bpy.types.Operator):
         settings.maps.clear()
         for plan in plans:
             store_map(settings, plan.obj.name, plan.result, plan.uv_charts)
-            if bpy.app.background and (plan.arrays.fallback_corners or plan.arrays.unheld_faces):
-                print(f"manifold_uv.parameterize: {plan.obj.name}: "
-                      f"{plan.arrays.unheld_faces} polygons held by no single chart, "
-                      f"{plan.arrays.fallback_corners} corners with vanishing blend weights")
         self.report({'INFO'}, " | ".join(summaries))
+        # In the UI too: such polygons show the charts' seams (see layers.corner_layers).
+        warnings = [describe_fallbacks(plan) for plan in plans
+                    if plan.arrays.fallback_corners or plan.arrays.unheld_faces]
+        if warnings:
+            self.report({'WARNING'}, " | ".join(warnings))
         return {'FINISHED'}
 
 
