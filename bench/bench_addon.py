@@ -7,8 +7,9 @@ For each FACES (default 100000 and 1000000) a closed quad torus of about that ma
 then timed stage by stage as the operators run them: Analyze Topology (the operator), and
 Parameterize split into reading the mesh (mesh_io.mesh_arrays), the native map
 (core.parameterize), the per-corner layers (layers.corner_layers) and writing them onto the
-mesh (MapPlan.write), and the Parameterize operator end to end (which maps again; left out
-with --stages-only), in wall-clock and CPU seconds. Prints a table and one JSON
+mesh (MapPlan.write), then the undo step the operator pushes (bpy.ops.ed.undo_push), and the
+Parameterize operator end to end with its undo step (which maps again; left out with
+--stages-only), in wall-clock and CPU seconds. Prints a table and one JSON
 line starting `BENCH ` per size. Peak memory is the process's resident high-water mark
 (ru_maxrss), so sizes run smallest first; the high-water mark after each stage shows which
 stage raised it. The target of the issue: about 3 s for 100k faces.
@@ -81,6 +82,7 @@ def bench(faces, operator=True):
     bpy.context.view_layer.objects.active = obj
     settings = bpy.context.scene.manifold_uv
     assert clock.time("analyze_operator", bpy.ops.manifold_uv.analyze) == {'FINISHED'}
+    bpy.ops.ed.undo_push(message="bench: before")
     # The Parameterize operator's stages, one by one.
     arrays = clock.time("read_mesh", mesh_io.mesh_arrays, mesh)
     V64, loop_vertices, face_sizes = arrays
@@ -91,9 +93,13 @@ def bench(faces, operator=True):
     plan = operators.MapPlan(obj, mesh, result, corner,
                              operators.chart_uv_maps(0, corner.chart_count))
     clock.time("write", plan.write)
+    # The step the operator's UNDO option pushes: a memfile step holding the written layers
+    # (the step before it was pushed ahead of the stages, as an operator in the UI finds it).
+    clock.time("undo_push", bpy.ops.ed.undo_push, message="bench: parameterize")
     if operator:
-        assert clock.time("parameterize_operator",
-                          bpy.ops.manifold_uv.parameterize) == {'FINISHED'}
+        # With undo=True, as from the UI: the operator pushes its undo step.
+        assert clock.time("parameterize_operator", bpy.ops.manifold_uv.parameterize,
+                          'EXEC_DEFAULT', True) == {'FINISHED'}
     component = result.components[0]
     record = {"faces": len(mesh.polygons), "vertices": len(mesh.vertices),
               "loops": len(mesh.loops), "manifold": component.manifold,
@@ -110,22 +116,23 @@ def main():
     sizes = sorted(int(a) for a in argv if a != "--stages-only") or [100_000, 1_000_000]
     manifold_uv.register()
     print(f"baseline peak RSS {peak_mb():.0f} MB (Blender itself)")
-    header = ("faces", "build", "analyze", "read", "map", "layers", "write", "param op",
-              "peak MB")
+    header = ("faces", "build", "analyze", "read", "map", "layers", "write", "undo",
+              "param op", "peak MB")
     print(" ".join(f"{h:>9}" for h in header))
     for faces in sizes:
         r = bench(faces, operator)
         s = r["stages"]
         row = (r["faces"], s["build"], s["analyze_operator"], s["read_mesh"], s["map"],
-               s["layers"], s["write"], s.get("parameterize_operator", "-"), r["peak_rss_mb"])
+               s["layers"], s["write"], s["undo_push"], s.get("parameterize_operator", "-"),
+               r["peak_rss_mb"])
         print(" ".join(f"{v:>9}" for v in row), flush=True)
         c = r["cpu_stages"]
         cpu = ("  cpu s", c["build"], c["analyze_operator"], c["read_mesh"], c["map"],
-               c["layers"], c["write"], c.get("parameterize_operator", "-"), "")
+               c["layers"], c["write"], c["undo_push"], c.get("parameterize_operator", "-"), "")
         print(" ".join(f"{v:>9}" for v in cpu), flush=True)
         p = r["peak_rss_mb_after"]
         peak = ("  peak MB", p["build"], p["analyze_operator"], p["read_mesh"], p["map"],
-                p["layers"], p["write"], p.get("parameterize_operator", "-"), "")
+                p["layers"], p["write"], p["undo_push"], p.get("parameterize_operator", "-"), "")
         print(" ".join(f"{v:>9}" for v in peak), flush=True)
         print("BENCH " + json.dumps(r, sort_keys=True), flush=True)
 

@@ -1,6 +1,7 @@
 """Paths of the operators the other Blender tests leave out: n-gons through their own corners,
-polygons no single chart holds (a warning in the UI), the log lines under -b, and the missing
-native module named by every operator that needs it."""
+polygons no single chart holds (a warning in the UI), the log lines under -b, Preview Charts
+from edit mode, undo of Preview Charts and Bake Atlas Texture, and the missing native module
+named by every operator that needs it."""
 import contextlib
 import io
 import unittest
@@ -109,6 +110,41 @@ class OperatorPathTest(test_parameterize.LayerChecks, unittest.TestCase):
         self.assertTrue(mapped[1].startswith("manifold_uv.parameterize: Torus: mapped in"))
         self.assertIn("Icosphere: sphere 6 charts", mapped[2])
         self.assertIn("Torus: torus 9 charts", mapped[3])
+
+    def test_preview_from_edit_mode_stays_in_edit_mode(self):
+        bpy.ops.mesh.primitive_torus_add()
+        obj = bpy.context.active_object
+        self.assertEqual(bpy.ops.manifold_uv.parameterize(), {'FINISHED'})
+        bpy.ops.object.mode_set(mode='EDIT')
+        try:
+            self.assertEqual(bpy.ops.manifold_uv.preview_charts(mode='PARTITION'), {'FINISHED'})
+            self.assertEqual(obj.mode, 'EDIT')
+        finally:
+            bpy.ops.object.mode_set(mode='OBJECT')
+        # Leaving edit mode writes the edit mesh back: the material and the layers stay.
+        self.assertEqual([m.name for m in obj.data.materials], ["MUV_Preview"])
+        self.check_layers(obj, "torus")
+
+    def test_undo_of_preview_and_bake(self):
+        for image in list(bpy.data.images):
+            bpy.data.images.remove(image)
+        for material in list(bpy.data.materials):
+            bpy.data.materials.remove(material)
+        bpy.context.scene.manifold_uv.texture_size = 32
+        bpy.ops.mesh.primitive_torus_add()
+        self.assertEqual(bpy.ops.manifold_uv.parameterize(), {'FINISHED'})
+        bpy.ops.ed.undo_push(message="parameterized")
+        self.assertEqual(bpy.ops.manifold_uv.preview_charts('EXEC_DEFAULT', True), {'FINISHED'})
+        self.assertEqual([m.name for m in bpy.data.materials], ["MUV_Preview"])
+        self.assertEqual(bpy.ops.ed.undo(), {'FINISHED'})
+        self.assertEqual([m.name for m in bpy.data.materials], [])
+        self.assertEqual(len(bpy.data.objects["Torus"].data.materials), 0)
+        bpy.ops.ed.undo_push(message="no preview")
+        self.assertEqual(bpy.ops.manifold_uv.bake_atlas('EXEC_DEFAULT', True), {'FINISHED'})
+        self.assertIn("MUV_Atlas_Torus", bpy.data.images)
+        self.assertEqual(bpy.ops.ed.undo(), {'FINISHED'})
+        self.assertNotIn("MUV_Atlas_Torus", bpy.data.images)
+        self.assertIn("muv_atlas", bpy.data.objects["Torus"].data.uv_layers)
 
     def test_missing_native_module_is_named_by_every_operator(self):
         bpy.ops.mesh.primitive_torus_add()
