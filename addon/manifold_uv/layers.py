@@ -141,9 +141,10 @@ def corner_layers(result, V, face_sizes, atlas_of):
         triangle_held = _all_finite(chart_st.reshape(T, 3, cc, 2))
         # A polygon is held where none of its triangles is not: count those per (face, chart).
         triangle_count = np.bincount(faces, minlength=F)
-        keys = (faces[:, None] * cc + np.arange(cc))[~triangle_held]
-        not_held = np.bincount(keys, minlength=F * cc).reshape(F, cc)
-        face_held = (not_held == 0) & (triangle_count[:, None] > 0)
+        face_held = np.empty((F, cc), dtype=bool)
+        for c in range(cc):
+            face_held[:, c] = np.bincount(faces[~triangle_held[:, c]], minlength=F) == 0
+        face_held &= (triangle_count > 0)[:, None]
         # Every corner of a polygon is a corner of one of its triangles: take the last one.
         order = np.arange(3 * T)
         source[corners] = order
