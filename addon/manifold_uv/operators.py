@@ -134,7 +134,10 @@ def chart_uv_maps(foreign_uv_maps, chart_count):
 
 
 class MapPlan:
-    """Everything Parameterize writes on one mesh, computed before the mesh is touched."""
+    """Everything Parameterize writes on one mesh, computed before the mesh is touched:
+    `result` the map's report (a core.Result, as ``manifold-uv map --json``) with
+    corner_atlas_uv (L,2), `arrays` the layers.CornerLayers, `uv_charts` how many charts get a
+    UV map."""
 
     def __init__(self, obj, mesh, result, arrays, uv_charts):
         self.obj = obj
@@ -177,7 +180,11 @@ def plan_map(core, obj, settings):
                              f"{component.manifold}) has no bijective map: {failure}")
     arrays = layers.corner_layers(result, V, face_sizes, core.atlas)
     uv_charts = chart_uv_maps(len(mesh_io.foreign_uv_maps(mesh)), arrays.chart_count)
-    return MapPlan(obj, mesh, result, arrays, uv_charts)
+    # The plan keeps the report and the atlas; the map's per-triangle arrays (most of its
+    # memory, chart_st above all: 48 bytes per triangle and chart) go before the next object.
+    report = core.Result(result.to_dict())
+    report.corner_atlas_uv = result.corner_atlas_uv
+    return MapPlan(obj, mesh, report, arrays, uv_charts)
 
 
 class Progress:
