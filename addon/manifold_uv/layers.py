@@ -36,7 +36,12 @@ class CornerLayers:
 
 def _triangle_areas(V, triangles):
     a, b, c = (V[triangles[:, k]] for k in range(3))
-    return 0.5 * np.linalg.norm(np.cross(b - a, c - a), axis=1)
+    u, v = b - a, c - a
+    # The cross product's norm written out: numpy's cross and norm are several times slower.
+    x = u[:, 1] * v[:, 2] - u[:, 2] * v[:, 1]
+    y = u[:, 2] * v[:, 0] - u[:, 0] * v[:, 2]
+    z = u[:, 0] * v[:, 1] - u[:, 1] * v[:, 0]
+    return 0.5 * np.sqrt(x * x + y * y + z * z)
 
 
 def _face_mean(values, weights, faces, face_count):
@@ -150,6 +155,12 @@ def corner_layers(result, V, face_sizes, atlas_of):
         source[corners] = order
         picked = np.flatnonzero(source[corners] == order)
         loops = corners[picked]
+        # In loop order, so that the writes below are runs of consecutive loops (one run, a
+        # slice, when the component's loops are consecutive, as in a one-component mesh).
+        by_loop = np.argsort(loops, kind="stable")
+        loops, picked = loops[by_loop], picked[by_loop]
+        run = loops.size and int(loops[-1]) - int(loops[0]) + 1 == loops.size
+        first_loop = int(loops[0]) if loops.size else 0
         held = face_held[face_of_loop[loops]]
         no_chart = ~held.any(axis=1)
         unheld += int(np.unique(face_of_loop[loops][no_chart]).size)
@@ -165,14 +176,16 @@ def corner_layers(result, V, face_sizes, atlas_of):
             w[np.flatnonzero(vanishing), first] = 1.0
             total = w.sum(axis=1)
         w /= total[:, None]
-        blend[:cc, loops] = w.T
+        blend[:cc, slice(first_loop, first_loop + loops.size) if run else loops] = w.T
         del w
         for start in range(0, loops.size, CHUNK):
             rows = slice(start, start + CHUNK)
             st = chart_st[picked[rows]]
-            st[~held[rows]] = 0.0
-            st[~np.isfinite(st)] = 0.0
-            chart_uv[:cc, loops[rows]] = st.transpose(1, 0, 2)
+            np.copyto(st, 0.0, where=~held[rows, :, None])
+            np.copyto(st, 0.0, where=~np.isfinite(st))
+            target = slice(first_loop + start, first_loop + start + len(st)) if run \
+                else loops[rows]
+            chart_uv[:cc, target] = st.transpose(1, 0, 2)
         face_mask = np.zeros(F, dtype=bool)
         face_mask[faces] = True
         tri_area = _triangle_areas(V, np.asarray(component.triangles, dtype=np.int64))
