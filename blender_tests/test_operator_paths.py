@@ -112,6 +112,9 @@ class OperatorPathTest(test_parameterize.LayerChecks, unittest.TestCase):
         self.assertIn("Torus: torus 9 charts", mapped[3])
 
     def test_preview_from_edit_mode_stays_in_edit_mode(self):
+        # Other tests' previews would take the name MUV_Preview.
+        for material in list(bpy.data.materials):
+            bpy.data.materials.remove(material)
         bpy.ops.mesh.primitive_torus_add()
         obj = bpy.context.active_object
         self.assertEqual(bpy.ops.manifold_uv.parameterize(), {'FINISHED'})
