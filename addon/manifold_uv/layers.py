@@ -176,7 +176,9 @@ def corner_layers(result, V, face_sizes, atlas_of):
             w[np.flatnonzero(vanishing), first] = 1.0
             total = w.sum(axis=1)
         w /= total[:, None]
-        blend[:cc, slice(first_loop, first_loop + loops.size) if run else loops] = w.T
+        # Cast, then transpose: numpy's casting copy across strides is several times slower.
+        blend[:cc, slice(first_loop, first_loop + loops.size) if run else loops] = \
+            w.astype(np.float32).T
         del w
         for start in range(0, loops.size, CHUNK):
             rows = slice(start, start + CHUNK)
@@ -185,7 +187,9 @@ def corner_layers(result, V, face_sizes, atlas_of):
             np.copyto(st, 0.0, where=~np.isfinite(st))
             target = slice(first_loop + start, first_loop + start + len(st)) if run \
                 else loops[rows]
-            chart_uv[:cc, target] = st.transpose(1, 0, 2)
+            st = st.astype(np.float32)
+            for c in range(cc):
+                chart_uv[c, target] = st[:, c]
         face_mask = np.zeros(F, dtype=bool)
         face_mask[faces] = True
         tri_area = _triangle_areas(V, np.asarray(component.triangles, dtype=np.int64))
