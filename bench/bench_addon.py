@@ -96,14 +96,17 @@ def bench(faces, operator=True):
     # The step the operator's UNDO option pushes: a memfile step holding the written layers
     # (the step before it was pushed ahead of the stages, as an operator in the UI finds it).
     clock.time("undo_push", bpy.ops.ed.undo_push, message="bench: parameterize")
+    component = result.components[0]
+    fields = {"manifold": component.manifold, "bijective": bool(component.bijective),
+              "native_map_seconds": result.seconds}
+    # The operator's high-water mark is its own, not the stages' arrays held on top.
+    del arrays, V64, loop_vertices, face_sizes, result, corner, plan, component
     if operator:
         # With undo=True, as from the UI: the operator pushes its undo step.
         assert clock.time("parameterize_operator", bpy.ops.manifold_uv.parameterize,
                           'EXEC_DEFAULT', True) == {'FINISHED'}
-    component = result.components[0]
     record = {"faces": len(mesh.polygons), "vertices": len(mesh.vertices),
-              "loops": len(mesh.loops), "manifold": component.manifold,
-              "bijective": bool(component.bijective), "native_map_seconds": result.seconds,
+              "loops": len(mesh.loops), **fields,
               "stages": clock.stages, "cpu_stages": clock.cpu, "peak_rss_mb": round(peak_mb(), 1),
               "peak_rss_mb_after": clock.peak}
     clear()
