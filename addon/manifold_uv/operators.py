@@ -134,7 +134,10 @@ def chart_uv_maps(foreign_uv_maps, chart_count):
 
 
 class MapPlan:
-    """Everything Parameterize writes on one mesh, computed before the mesh is touched."""
+    """Everything Parameterize writes on one mesh, computed before the mesh is touched:
+    `result` the map's report (a core.Result, as ``manifold-uv map --json``) with
+    corner_atlas_uv (L,2), `arrays` the layers.CornerLayers, `uv_charts` how many charts get a
+    UV map."""
 
     def __init__(self, obj, mesh, result, arrays, uv_charts):
         self.obj = obj
@@ -177,7 +180,11 @@ def plan_map(core, obj, settings):
                              f"{component.manifold}) has no bijective map: {failure}")
     arrays = layers.corner_layers(result, V, face_sizes, core.atlas)
     uv_charts = chart_uv_maps(len(mesh_io.foreign_uv_maps(mesh)), arrays.chart_count)
-    return MapPlan(obj, mesh, result, arrays, uv_charts)
+    # The plan keeps the report and the atlas; the map's per-triangle arrays (most of its
+    # memory, chart_st above all: 48 bytes per triangle and chart) go before the next object.
+    report = core.Result(result.to_dict())
+    report.corner_atlas_uv = result.corner_atlas_uv
+    return MapPlan(obj, mesh, report, arrays, uv_charts)
 
 
 class Progress:
@@ -215,6 +222,14 @@ def describe_map(name, result, plan):
     return (f"{name}: {parts}; {result.atlas.islands} islands, utilisation "
             f"{result.atlas.utilisation:.0%}, {plan.uv_charts} of {plan.arrays.chart_count} "
             "charts as UV maps")
+
+
+def describe_fallbacks(plan):
+    """'Cylinder: 1 polygon held by no single chart, 1 corner with vanishing blend weights
+    (subdivide large polygons for seamless charts)'."""
+    return (f"{plan.obj.name}: {_count(plan.arrays.unheld_faces, 'polygon')} held by no "
+            f"single chart, {_count(plan.arrays.fallback_corners, 'corner')} with vanishing "
+            "blend weights (subdivide large polygons for seamless charts)")
 
 
 class MANIFOLD_UV_OT_parameterize(_OnSelectedMeshes, bpy.types.Operator):
@@ -258,11 +273,12 @@ class MANIFOLD_UV_OT_parameterize(_OnSelectedMeshes, bpy.types.Operator):
         settings.maps.clear()
         for plan in plans:
             store_map(settings, plan.obj.name, plan.result, plan.uv_charts)
-            if bpy.app.background and (plan.arrays.fallback_corners or plan.arrays.unheld_faces):
-                print(f"manifold_uv.parameterize: {plan.obj.name}: "
-                      f"{plan.arrays.unheld_faces} polygons held by no single chart, "
-                      f"{plan.arrays.fallback_corners} corners with vanishing blend weights")
         self.report({'INFO'}, " | ".join(summaries))
+        # In the UI too: such polygons show the charts' seams (see layers.corner_layers).
+        warnings = [describe_fallbacks(plan) for plan in plans
+                    if plan.arrays.fallback_corners or plan.arrays.unheld_faces]
+        if warnings:
+            self.report({'WARNING'}, " | ".join(warnings))
         return {'FINISHED'}
 
 
