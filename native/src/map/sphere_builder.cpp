@@ -8,6 +8,7 @@
 #include "manifold_uv/map/paper_sphere_map.h"
 #include "manifold_uv/map/repair.h"
 #include "manifold_uv/map/sphere_relax.h"
+#include "manifold_uv/map/sphere_stretch.h"
 #include "manifold_uv/map/symmetric_weights.h"
 
 namespace manifold_uv::detail {
@@ -62,14 +63,25 @@ ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas, const Map
     }
     if (!paper.valid) paper_failure = paper.failure;
   }
-  if (options.sphere != SphereConstruction::paper && (b.vertex.empty() || without_chart(b) > 0)) {
-    std::vector<Eigen::Vector3d> convex = convex_sphere_map(he, weights).position;
+  // With relaxing on, the convex map is built (and its stretch minimised) even beside a
+  // valid paper map: on long protrusions (cow, camel) it ends far less stretched.
+  const bool minimise = options.relax_resolves > 0;
+  if (options.sphere != SphereConstruction::paper &&
+      (b.vertex.empty() || without_chart(b) > 0 || minimise)) {
+    SphereMapResult convex_map = convex_sphere_map(he, weights);
+    std::vector<Eigen::Vector3d> convex = std::move(convex_map.position);
     const int repaired = folded_faces(triangles, convex);
     if (repaired > 0) repair_sphere_map(triangles, s.mesh.positions, convex);
+    if (minimise && sphere_map_valid(triangles, convex))
+      minimise_sphere_stretch(he, s.mesh.positions, weights, convex_map.outer_face, {}, convex);
     ComponentImage c = charted(std::move(convex));
     // Automatic: the paper's map where every face has a chart or it leaves fewer without one
-    // than the convex map (before the rotation search below, which favours neither).
-    if (b.vertex.empty() || without_chart(c) <= without_chart(b)) {
+    // than the convex map (before the rotation search below, which favours neither), and,
+    // between maps as well charted, the one with the lower L2 stretch.
+    auto stretch = [&](const ComponentImage& x) { return sphere_stretch_l2(triangles, s.mesh.positions, x.vertex); };
+    if (b.vertex.empty() || without_chart(c) < without_chart(b) ||
+        (without_chart(c) == without_chart(b) && (without_chart(b) > 0 ||
+                                                (sphere_map_valid(triangles, c.vertex) && stretch(c) < stretch(b))))) {
       b = std::move(c);
       b.construction = "convex";
       b.repaired = repaired;
