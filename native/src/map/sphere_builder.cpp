@@ -53,7 +53,29 @@ ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas, const Map
     return x;
   };
   auto without_chart = [](const ComponentImage& x) { return std::count(x.triangle_chart.begin(), x.triangle_chart.end(), -1); };
+  // On a coarse mesh a triangle's corners can be too far apart for any one chart (and the
+  // convex map's lid can be too large for one); a rotation of the sphere keeps the map valid,
+  // so try a fixed sequence of them and keep the best.
+  auto rotate_into_charts = [&](ComponentImage& x) {
+    if (x.corners.size() > 20000) return;
+    std::mt19937_64 rng(20030512);
+    std::normal_distribution<double> normal;
+    ComponentImage best = x;
+    const int trials = static_cast<int>(std::clamp<std::size_t>(2000000 / x.corners.size(), 64, 8192));
+    for (int trial = 0; trial < trials && without_chart(best) > 0; ++trial) {
+      const Eigen::Matrix3d R = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
+      ComponentImage r = x;
+      for (auto& v : r.vertex) v = R * v;
+      for (auto& t : r.corners)
+        for (auto& p : t) p = R * p;
+      assign_sphere_charts(atlas, r);
+      if (without_chart(r) < without_chart(best)) best = std::move(r);
+    }
+    x = std::move(best);
+  };
+  auto stretch = [&](const ComponentImage& x) { return sphere_stretch_l2(triangles, s.mesh.positions, x.vertex); };
   std::string paper_failure;
+  std::vector<double> relax_weights = weights;
   if (options.sphere != SphereConstruction::convex) {
     PaperSphereMap paper = paper_sphere_map(triangles, s.mesh.positions);
     if ((paper.valid || options.sphere == SphereConstruction::paper) && !paper.position.empty()) {
@@ -72,19 +94,24 @@ ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas, const Map
     std::vector<Eigen::Vector3d> convex = std::move(convex_map.position);
     const int repaired = folded_faces(triangles, convex);
     if (repaired > 0) repair_sphere_map(triangles, s.mesh.positions, convex);
+    std::vector<double> convex_relax_weights = weights;
     if (minimise && sphere_map_valid(triangles, convex))
-      minimise_sphere_stretch(he, s.mesh.positions, weights, convex_map.outer_face, {}, convex);
+      convex_relax_weights =
+          minimise_sphere_stretch(he, s.mesh.positions, weights, convex_map.outer_face, {}, convex).weights;
     ComponentImage c = charted(std::move(convex));
+    // The polytope's lid is one large spherical triangle (cow: 8% of the sphere), at times
+    // too large for any chart as it lies; a rotation fits it before the comparison below.
+    if (minimise && !b.vertex.empty() && without_chart(c) > without_chart(b)) rotate_into_charts(c);
     // Automatic: the paper's map where every face has a chart or it leaves fewer without one
     // than the convex map (before the rotation search below, which favours neither), and,
     // between maps as well charted, the one with the lower L2 stretch.
-    auto stretch = [&](const ComponentImage& x) { return sphere_stretch_l2(triangles, s.mesh.positions, x.vertex); };
     if (b.vertex.empty() || without_chart(c) < without_chart(b) ||
         (without_chart(c) == without_chart(b) && (without_chart(b) > 0 ||
                                                 (sphere_map_valid(triangles, c.vertex) && stretch(c) < stretch(b))))) {
       b = std::move(c);
       b.construction = "convex";
       b.repaired = repaired;
+      relax_weights = std::move(convex_relax_weights);
     }
   }
   if (b.vertex.empty()) {
@@ -93,17 +120,20 @@ ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas, const Map
   }
   // Relax only a valid map whose faces all have a chart (a coarse mesh's large faces are
   // better left where the rotation search can fit them): its kernel-bounded steps keep it
-  // valid, and the result is kept only if every face still has a chart.
+  // valid, and the result is kept only if every face still has a chart and the L2 stretch
+  // does not rise.
   if (options.relax_sweeps > 0 && folded_faces(triangles, b.vertex) == 0 && without_chart(b) == 0) {
     std::vector<Eigen::Vector3d> relaxed = b.vertex;
     // The stretch weights of the first map serve every sweep: recomputing them per sweep
     // costs a distortion pass each and changed the outcome little.
-    const std::vector<double> w = sphere_stretch_weights(he, s.mesh.positions, weights, relaxed);
+    const std::vector<double> w = sphere_stretch_weights(he, s.mesh.positions, relax_weights, relaxed);
     relax_sphere(he, w, options.relax_sweeps, relaxed);
     if (folded_faces(triangles, relaxed) == 0 &&
         std::abs(solid_angle_sum(triangles, relaxed) - 4 * M_PI) < 1e-9) {
       ComponentImage r = charted(std::move(relaxed));
-      if (without_chart(r) == 0) {
+      // Kept where it does not raise the stretch: on a stretch-minimised convex map the
+      // sweeps pull protrusions back in (homer: L2 stretch 5.6 to 8.4).
+      if (without_chart(r) == 0 && stretch(r) <= stretch(b)) {
         r.construction = b.construction;
         r.repaired = b.repaired;
         b = std::move(r);
@@ -112,24 +142,7 @@ ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas, const Map
   }
   b.flipped = folded_faces(triangles, b.vertex);
   const double solid = solid_angle_sum(triangles, b.vertex);
-  // On a coarse mesh a triangle's corners can be too far apart for any one chart; a rotation
-  // of the sphere keeps the map valid, so try a fixed sequence of them and keep the best.
-  if (without_chart(b) > 0 && b.corners.size() <= 20000) {
-    std::mt19937_64 rng(20030512);
-    std::normal_distribution<double> normal;
-    ComponentImage best = b;
-    const int trials = static_cast<int>(std::clamp<std::size_t>(2000000 / b.corners.size(), 64, 8192));
-    for (int trial = 0; trial < trials && without_chart(best) > 0; ++trial) {
-      const Eigen::Matrix3d R = Eigen::Quaterniond(normal(rng), normal(rng), normal(rng), normal(rng)).normalized().toRotationMatrix();
-      ComponentImage r = b;
-      for (auto& v : r.vertex) v = R * v;
-      for (auto& t : r.corners)
-        for (auto& p : t) p = R * p;
-      assign_sphere_charts(atlas, r);
-      if (without_chart(r) < without_chart(best)) best = std::move(r);
-    }
-    b = std::move(best);
-  }
+  if (without_chart(b) > 0) rotate_into_charts(b);
   b.valid = b.flipped == 0 && std::abs(solid - 4 * M_PI) < 1e-9;
   if (!b.valid)
     b.failure = std::to_string(b.flipped) + " faces fold on the sphere (solid angles sum to " +

@@ -168,6 +168,7 @@ SphereStretchStats minimise_sphere_stretch(const HalfedgeMesh& mesh,
       exponent /= 2;
     }
   }
+  stats.weights = std::move(best_weights);
   return stats;
 }
 

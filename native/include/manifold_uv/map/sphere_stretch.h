@@ -40,6 +40,10 @@ struct SphereStretchStats {
   /// result; rounds tried and kept.
   double stretch_before = 0, stretch_after = 0;
   int rounds = 0, kept = 0;
+  /// #H the weights of the result (the input weights when no round was kept): what a
+  /// relax of the result should lean on (sphere_relax.h), since the input weights pull the
+  /// protrusions back in.
+  std::vector<double> weights;
 };
 
 /// Vertex L2 stretch of a sphere map: #V, the square root of the mesh-area-weighted mean of
