@@ -25,15 +25,15 @@ double triangle_stretch2(const std::array<Eigen::Vector3d, 3>& mesh,
 void check_sizes(const std::vector<std::array<int, 3>>& triangles, std::size_t positions,
                  std::size_t sphere, const char* who) {
   if (positions != sphere)
-    throw InputError(std::string(who) + " needs one sphere point per vertex: " +
-                     std::to_string(positions) + " positions, " + std::to_string(sphere) +
-                     " sphere points");
+    throw InputError(std::string(who) +
+                     " needs one sphere point per vertex: " + std::to_string(positions) +
+                     " positions, " + std::to_string(sphere) + " sphere points");
   for (std::size_t t = 0; t < triangles.size(); ++t)
     for (int v : triangles[t])
       if (v < 0 || static_cast<std::size_t>(v) >= positions)
-        throw InputError(std::string(who) + ": triangle " + std::to_string(t) +
-                         " names vertex " + std::to_string(v) + ", out of range for " +
-                         std::to_string(positions) + " vertices");
+        throw InputError(std::string(who) + ": triangle " + std::to_string(t) + " names vertex " +
+                         std::to_string(v) + ", out of range for " + std::to_string(positions) +
+                         " vertices");
 }
 
 std::vector<std::array<int, 3>> mesh_triangles(const HalfedgeMesh& m) {
@@ -103,14 +103,14 @@ SphereStretchStats minimise_sphere_stretch(const HalfedgeMesh& mesh,
   const int nv = mesh.vertex_count(), nh = mesh.halfedge_count();
   if (static_cast<int>(positions.size()) != nv || static_cast<int>(sphere.size()) != nv ||
       static_cast<int>(weights.size()) != nh)
-    throw InputError("minimise_sphere_stretch needs one position and one sphere point per vertex (" +
-                     std::to_string(nv) + ") and one weight per halfedge (" +
-                     std::to_string(nh) + ")");
+    throw InputError(
+        "minimise_sphere_stretch needs one position and one sphere point per vertex (" +
+        std::to_string(nv) + ") and one weight per halfedge (" + std::to_string(nh) + ")");
   if (outer_face < 0 || outer_face >= mesh.face_count())
     throw InputError("minimise_sphere_stretch: outer face " + std::to_string(outer_face) +
                      " is out of range for " + std::to_string(mesh.face_count()) + " faces");
-  if (options.rounds < 0 || options.retries < 0 || options.smoothing < 0 || !(options.exponent > 0) ||
-      !(options.min_gain >= 0) || !(options.clamp > 1))
+  if (options.rounds < 0 || options.retries < 0 || options.smoothing < 0 ||
+      !(options.exponent > 0) || !(options.min_gain >= 0) || !(options.clamp > 1))
     throw InputError(
         "minimise_sphere_stretch needs rounds, retries and smoothing >= 0, exponent > 0, "
         "min_gain >= 0 and clamp > 1");
@@ -138,7 +138,8 @@ SphereStretchStats minimise_sphere_stretch(const HalfedgeMesh& mesh,
     for (int pass = 0; pass < options.smoothing; ++pass) {
       std::fill(ring_sum.begin(), ring_sum.end(), 0.0);
       std::fill(ring_count.begin(), ring_count.end(), 0.0);
-      for (int h = 0; h < nh; ++h) ring_sum[mesh.tail(h)] += log_sigma[mesh.head(h)], ++ring_count[mesh.tail(h)];
+      for (int h = 0; h < nh; ++h)
+        ring_sum[mesh.tail(h)] += log_sigma[mesh.head(h)], ++ring_count[mesh.tail(h)];
       for (int v = 0; v < nv; ++v)
         if (ring_count[v] > 0) log_sigma[v] = (log_sigma[v] + ring_sum[v] / ring_count[v]) / 2;
     }
@@ -149,12 +150,14 @@ SphereStretchStats minimise_sphere_stretch(const HalfedgeMesh& mesh,
     const double bound = std::log(options.clamp);
     for (int h = 0; h < nh; ++h) {
       // Floating-point addition commutes, so h and twin(h) get the very same factor.
-      const double lf = exponent * (log_sigma[mesh.tail(h)] + log_sigma[mesh.head(h)] - 2 * log_mean);
+      const double lf =
+          exponent * (log_sigma[mesh.tail(h)] + log_sigma[mesh.head(h)] - 2 * log_mean);
       trial[h] = best_weights[h] * std::exp(-std::clamp(lf, -bound, bound));
     }
     std::vector<Eigen::Vector3d> next = convex_sphere_map(mesh, trial, outer_face).position;
-    const double s = sphere_map_valid(triangles, next) ? sphere_stretch_l2(triangles, positions, next)
-                                                       : INFINITY;
+    const double s = sphere_map_valid(triangles, next)
+                         ? sphere_stretch_l2(triangles, positions, next)
+                         : INFINITY;
     if (s < stats.stretch_after) {
       const double gain = 1 - s / stats.stretch_after;
       sphere = std::move(next);

@@ -3,8 +3,8 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-#include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "../generated_meshes.h"
 #include "manifold_uv/error.h"
@@ -89,16 +89,18 @@ TEST(SphereStretch, OpensCrushedProtrusionsOnCgalMeshes) {
     const SphereMapResult convex = convex_sphere_map(c.he, w);
     std::vector<Eigen::Vector3d> sphere = convex.position;
     ASSERT_TRUE(sphere_map_valid(c.triangles, sphere));
-    const auto t0 = std::chrono::steady_clock::now();
+    const std::clock_t t0 = std::clock();
     const SphereStretchStats st =
         minimise_sphere_stretch(c.he, c.mesh.positions, w, convex.outer_face, {}, sphere);
-    const double seconds =
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%s: %d faces, L2 stretch %.4g -> %.4g in %d rounds (%d kept), %.2f s\n", name,
+    const double seconds = double(std::clock() - t0) / CLOCKS_PER_SEC;  // CPU, not wall
+    std::printf("%s: %d faces, L2 stretch %.4g -> %.4g in %d rounds (%d kept), %.2f s CPU\n", name,
                 c.he.face_count(), st.stretch_before, st.stretch_after, st.rounds, st.kept,
                 seconds);
-    EXPECT_NEAR(st.stretch_before, sphere_stretch_l2(c.triangles, c.mesh.positions, convex.position), 1e-9 * st.stretch_before);
-    EXPECT_NEAR(st.stretch_after, sphere_stretch_l2(c.triangles, c.mesh.positions, sphere), 1e-9 * st.stretch_after);
+    EXPECT_NEAR(st.stretch_before,
+                sphere_stretch_l2(c.triangles, c.mesh.positions, convex.position),
+                1e-9 * st.stretch_before);
+    EXPECT_NEAR(st.stretch_after, sphere_stretch_l2(c.triangles, c.mesh.positions, sphere),
+                1e-9 * st.stretch_after);
     EXPECT_LT(st.stretch_after * 1000, st.stretch_before);
     EXPECT_GE(st.kept, 2);
     EXPECT_TRUE(sphere_map_valid(c.triangles, sphere));
@@ -111,8 +113,8 @@ TEST(SphereStretch, BadInputIsRefused) {
   std::vector<Eigen::Vector3d> sphere = c.mesh.positions;
   for (auto& p : sphere) p.normalize();
   const std::vector<double> w = symmetric_mean_value_weights(c.he, sphere);
-  auto refuses = [&](std::vector<Eigen::Vector3d> positions, std::vector<double> weights,
-                     int outer, SphereStretchOptions o, const char* message) {
+  auto refuses = [&](std::vector<Eigen::Vector3d> positions, std::vector<double> weights, int outer,
+                     SphereStretchOptions o, const char* message) {
     std::vector<Eigen::Vector3d> s = sphere;
     try {
       minimise_sphere_stretch(c.he, positions, weights, outer, o, s);
@@ -127,7 +129,8 @@ TEST(SphereStretch, BadInputIsRefused) {
   refuses(sphere, w, -1, {}, "outer face");
   std::vector<double> lopsided = w;
   lopsided[5] *= 2;
-  const std::string first = "positive symmetric weights, halfedge " + std::to_string(std::min(5, c.he.twin(5))) + " ";
+  const std::string first =
+      "positive symmetric weights, halfedge " + std::to_string(std::min(5, c.he.twin(5))) + " ";
   refuses(sphere, lopsided, 0, {}, first.c_str());
   std::vector<double> negative = w;
   negative[7] = negative[c.he.twin(7)] = -1;
