@@ -10,14 +10,14 @@ import cgal_data
 from manifold_uv import _native, core
 
 # name: (stretch_l2 before, factor it must fall by, crushed share before, factor it must fall by)
-# (after, measured: cow 24.6 and 0.068, camel 1864 and 0.212, homer 5.62 and 0.006,
-# bull 30.4; bunny00 keeps the paper's map)
+# (after, measured: cow 7.82 and 0.034, camel 1095 and 0.209, homer 2.50 and 0.000, bull 28.2,
+# bunny00 8.58 and 0.071)
 BEFORE = {
-    "cow.off": (2331.8, 50, 0.159, 2),
-    "camel.off": (438523.3, 100, 0.285, 1.25),
-    "homer.off": (35.38, 4, 0.186, 10),
-    "bull.off": (6469812.9, 1000, None, None),
-    "bunny00.off": (58.90, 2, 0.085, 2),
+    "cow.off": (2331.8, 200, 0.159, 4),
+    "camel.off": (438523.3, 300, 0.285, 1.25),
+    "homer.off": (35.38, 10, 0.186, 10),
+    "bull.off": (6469812.9, 100000, None, None),
+    "bunny00.off": (58.90, 5, 0.085, 1.1),
 }
 
 
@@ -47,15 +47,9 @@ def check(name):
         assert crushed_share(V, c) * crushed_factor < crushed_before
 
 
-@pytest.mark.parametrize("name", ["cow.off", "camel.off", "homer.off", "bull.off"])
+@pytest.mark.parametrize("name", sorted(BEFORE))
 def test_protrusions_are_no_longer_crushed(name):
     check(name)
-
-
-@pytest.mark.xfail(strict=True, reason="bunny00 keeps the paper's map (stretch_l2 58.9): the "
-                   "stretch-minimised convex map reaches only 76 on it (measured)")
-def test_bunny_stretch_halves():
-    check("bunny00.off")
 
 
 def test_crushed_share_measures_what_it_says():

@@ -95,19 +95,40 @@ ComponentImage build_sphere(const LocalSurface& s, const Atlas& atlas, const Map
     const int repaired = folded_faces(triangles, convex);
     if (repaired > 0) repair_sphere_map(triangles, s.mesh.positions, convex);
     std::vector<double> convex_relax_weights = weights;
-    if (minimise && sphere_map_valid(triangles, convex))
+    if (minimise && sphere_map_valid(triangles, convex)) {
       convex_relax_weights =
           minimise_sphere_stretch(he, s.mesh.positions, weights, convex_map.outer_face, {}, convex).weights;
+      // The polytope's lid, one mesh face, takes a large spherical triangle: the larger that
+      // face on the mesh, the less it is stretched. So the rounds also start from the largest
+      // face as the lid, and the lower stretch of the two is kept (cow: L2 stretch 24.6 ->
+      // 7.8, bunny00 76 -> 8.6; man and armadillo do better with the central lid).
+      int largest = 0;
+      double largest_area = -1;
+      for (int f = 0; f < static_cast<int>(triangles.size()); ++f) {
+        const auto& x = s.mesh.positions;
+        const auto& t = triangles[f];
+        const double area = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm();
+        if (area > largest_area) largest_area = area, largest = f;
+      }
+      std::vector<Eigen::Vector3d> wide = convex_sphere_map(he, weights, largest).position;
+      if (largest != convex_map.outer_face && sphere_map_valid(triangles, wide)) {
+        const SphereStretchStats st = minimise_sphere_stretch(he, s.mesh.positions, weights, largest, {}, wide);
+        if (st.stretch_after < sphere_stretch_l2(triangles, s.mesh.positions, convex))
+          convex = std::move(wide), convex_relax_weights = st.weights;
+      }
+    }
     ComponentImage c = charted(std::move(convex));
-    // The polytope's lid is one large spherical triangle (cow: 8% of the sphere), at times
+    // The polytope's lid is one large spherical triangle (cow: 2 to 7% of the sphere), at times
     // too large for any chart as it lies; a rotation fits it before the comparison below.
     if (minimise && !b.vertex.empty() && without_chart(c) > without_chart(b)) rotate_into_charts(c);
     // Automatic: the paper's map where every face has a chart or it leaves fewer without one
     // than the convex map (before the rotation search below, which favours neither), and,
-    // between maps as well charted, the one with the lower L2 stretch.
+    // between maps as well charted, the paper's unless the convex one has an L2 stretch lower
+    // by a fifth: the paper's maps are the more conformal, and gain more from the relax below
+    // (blobby: 1.55 before it, 1.48 after, against the convex map's 1.28 and angles worse).
     if (b.vertex.empty() || without_chart(c) < without_chart(b) ||
         (without_chart(c) == without_chart(b) && (without_chart(b) > 0 ||
-                                                (sphere_map_valid(triangles, c.vertex) && stretch(c) < stretch(b))))) {
+                                                (sphere_map_valid(triangles, c.vertex) && stretch(c) < 0.8 * stretch(b))))) {
       b = std::move(c);
       b.construction = "convex";
       b.repaired = repaired;
