@@ -28,8 +28,9 @@ struct MapOptions {
   /// Relax after the initial map (§5.4), kept only where it lowers the L2 stretch and never
   /// breaking validity. Plane: re-projections of the whole square with Yoshizawa's stretch
   /// weights (one sparse solve each), then kernel-bounded sweeps toward the stretch-weighted
-  /// centroid (stretch_relax.h). Sphere: kernel-bounded sweeps on the sphere
-  /// (sphere_relax.h). The defaults cost about one more solve; 0 and 0 keep the initial map.
+  /// centroid (stretch_relax.h). Sphere (relax_resolves > 0): rounds of stretch-reweighted
+  /// convex maps (sphere_stretch.h), then kernel-bounded sweeps on the sphere (sphere_relax.h).
+  /// The defaults cost about one more solve on the plane; 0 and 0 keep the initial map.
   int relax_resolves = 1, relax_sweeps = 5;
   /// Plane components above this many triangles skip the relax's re-projections (each costs
   /// as much as the map's own solve: 1.6 s CPU on the 400k-triangle disk of
