@@ -11,6 +11,7 @@
 #include "manifold_uv/error.h"
 #include "manifold_uv/map/disk_mesh.h"
 #include "manifold_uv/map/floater_weights.h"
+#include "manifold_uv/map/hyperbolic_harmonic_map.h"
 #include "manifold_uv/map/project.h"
 #include "manifold_uv/map/symmetric_weights.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
@@ -238,97 +239,37 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   out.tutte_flipped = out.flipped;
 
   // Relaxation on the input triangles: the equivariant harmonic map of the hyperbolic metric
-  // (Colin de Verdière 1991: with positive symmetric weights its minimiser is an embedding),
-  // Gauss-Seidel steps to the weighted hyperboloid centroid of each vertex's neighbours, all
-  // vertices free (the seams move too; the deck transformations stay). The best state seen
-  // (fewest flips) is kept, so the checks decide.
+  // (hyperbolic_harmonic_map.h), every vertex free, the deck transformations of the cut fixed.
+  // Its minimiser is an embedding; it is kept when it folds no input triangle (or fewer than
+  // the Tutte map), else the Tutte map stays: a relaxation that folds is never accepted.
   {
     PolygonMesh pm;
     pm.positions = positions;
     for (const auto& t : triangles) pm.add_face({t[0], t[1], t[2]});
     const HalfedgeMesh he(pm, std::vector<char>(pm.face_count(), 0));
     const std::vector<double> w = symmetric_mean_value_weights(he, positions);
-    struct Neighbour {
-      int vertex;
-      Lft lift;
-      double weight;
-    };
-    std::vector<std::vector<Neighbour>> ring(V0);
+    std::vector<LiftedEdge> edges;
     for (int t = 0; t < T; ++t) {
       const auto& v = triangles[t];
       const Lft l[3] = {Lft{}, corner_lift[t][0], corner_lift[t][1]};
       for (int k = 0; k < 3; ++k) {
         const int j = (k + 1) % 3;
-        ring[v[k]].push_back({v[j], (l[k].inverse() * l[j]).normalized(), w[3 * t + k]});
+        if (v[k] < v[j])  // each edge once: its other half runs v[j] -> v[k]
+          edges.push_back({v[k], v[j], (l[k].inverse() * l[j]).normalized(), w[3 * t + k]});
       }
     }
-    auto is_identity = [](const Lft& l) {
-      return std::abs(l.b) < 1e-15 && std::abs(l.c) < 1e-15 &&
-             std::abs(l.a - l.d) < 1e-15 * std::abs(l.a);
-    };
-    std::vector<std::vector<char>> plain(V0);
-    for (int v = 0; v < V0; ++v)
-      for (const Neighbour& nb : ring[v]) plain[v].push_back(is_identity(nb.lift));
-    auto step = [&](int v) {
-      double x0 = 0, x1 = 0, x2 = 0;
-      for (std::size_t j = 0; j < ring[v].size(); ++j) {
-        const Neighbour& nb = ring[v][j];
-        const Complex z = plain[v][j] ? p[nb.vertex] : nb.lift(p[nb.vertex]);
-        const double r = std::norm(z), f = nb.weight / (1 - r);
-        x0 += f * (1 + r), x1 += f * 2 * z.real(), x2 += f * 2 * z.imag();
-      }
-      const double n = std::sqrt(x0 * x0 - x1 * x1 - x2 * x2);
-      p[v] = Complex(x1 / n, x2 / n) / (1 + x0 / n);
-    };
-    auto folded = [&](std::vector<int>* vertices) {
-      int count = 0;
-      for (int t = 0; t < T; ++t) {
-        const auto& v = triangles[t];
-        const Complex c0 = p[v[0]], c1 = corner_lift[t][0](p[v[1]]),
-                      c2 = corner_lift[t][1](p[v[2]]);
-        if (klein_signed_area2(c0, c1, c2) > 0) continue;
-        ++count;
-        if (vertices) vertices->insert(vertices->end(), v.begin(), v.end());
-      }
-      return count;
-    };
-    // Global sweeps within a budget, then sweeps on the neighbourhoods of what still folds.
-    const long budget = 20000000;
-    const int sweeps = static_cast<int>(std::clamp<long>(budget / (3L * T + 1), 20, 1000));
-    std::vector<Complex> best = p;
-    int best_flipped = out.flipped;
-    for (int sweep = 1; sweep <= sweeps && best_flipped > 0; ++sweep) {
-      for (int v = 0; v < V0; ++v) step(v);
-      if (sweep % 10 == 0 || sweep == sweeps) {
-        const int flipped = folded(nullptr);
-        if (flipped < best_flipped) best_flipped = flipped, best = p;
-      }
+    std::vector<Complex> relaxed = p;
+    const HyperbolicHarmonicReport r = hyperbolic_harmonic_map(edges, relaxed);
+    out.relax_iterations = r.iterations;
+    out.relax_converged = r.converged;
+    int relaxed_flipped = 0;
+    double relaxed_area = 0;
+    evaluate(relaxed, relaxed_flipped, relaxed_area);
+    out.relaxed_flipped = relaxed_flipped;
+    if (relaxed_flipped == 0 || relaxed_flipped < out.flipped) {
+      p = relaxed;
+      out.relaxed = true;
     }
-    p = best;
-    for (int round = 0; round < 12 && best_flipped > 0; ++round) {
-      std::vector<int> seeds;
-      folded(&seeds);
-      std::vector<char> active(V0, 0);
-      for (int v : seeds) active[v] = 1;
-      for (int k = 0; k < 2 + round; ++k) {  // grow by rings, wider each round
-        std::vector<int> add;
-        for (int v = 0; v < V0; ++v)
-          if (active[v])
-            for (const Neighbour& nb : ring[v]) add.push_back(nb.vertex);
-        for (int v : add) active[v] = 1;
-      }
-      std::vector<int> local;
-      for (int v = 0; v < V0; ++v)
-        if (active[v]) local.push_back(v);
-      for (int sweep = 0; sweep < 200; ++sweep)
-        for (int v : local) step(v);
-      const int flipped = folded(nullptr);
-      if (flipped < best_flipped)
-        best_flipped = flipped, best = p;
-      else
-        p = best;
-    }
-    p = best;
   }
   // Back into the central polygon: each vertex by its own deck transformation, the corner
   // lifts conjugated to match.

@@ -6,8 +6,9 @@
 /// each twin side the image of its partner under the side pairing), dividing edges are split,
 /// and the interior is Floater's convex combination (Tutte's theorem: no fold). The result
 /// goes to the Poincaré disk. Input triangles the loops cut through may still fold as
-/// straight triangles, so the input vertices are then relaxed towards the equivariant harmonic
-/// map of the hyperbolic metric (the deck transformations fixed by the cut). Checks in the
+/// straight triangles, so the input vertices are then moved to the equivariant harmonic map of
+/// the hyperbolic metric (the deck transformations fixed by the cut), an embedding at its
+/// minimum; it replaces the Tutte map unless it folds more. Checks in the
 /// universal cover: every triangle positive there, the hyperbolic areas summing to 4π(n − 1), twin
 /// seam points agreeing under the pairings.
 #include <Eigen/Core>
@@ -39,8 +40,15 @@ struct NTorusMap {
   /// ... input triangles not positive (Klein signed area of their connected copy) after the
   /// Tutte map, where the loops cut through input triangles ...
   int tutte_flipped = 0;
-  /// ... and after the relaxation on the input triangles, which gives the final vertices.
+  /// ... after the relaxation (the equivariant harmonic map, hyperbolic_harmonic_map.h) ...
+  int relaxed_flipped = 0;
+  /// ... and in the final map: the relaxed one when it folds nothing (or less than the Tutte
+  /// map; `relaxed`), else the Tutte map.
   int flipped = 0;
+  bool relaxed = false;
+  /// Newton steps of the relaxation, and whether it reached its tolerance.
+  int relax_iterations = 0;
+  bool relax_converged = false;
   /// Sum of the input triangles' hyperbolic areas (4π(n − 1) for a bijection).
   double area = 0;
   /// Largest |deck(position) − canonical point| over the seam copies (0 up to rounding).
