@@ -271,25 +271,27 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       out.relaxed = true;
     }
   }
-  // Back into the central polygon: each vertex by its own deck transformation, the corner
-  // lifts conjugated to match.
+  // Back into the central polygon: each vertex by its own deck transformation, each
+  // triangle's connected copy by the one of its corner 0 (a single isometry, so the copy keeps
+  // its orientation exactly as evaluated; conjugating the lifts instead would stack long LFT
+  // products, whose round-off flips tiny triangles near the polygon's corners).
   std::vector<Lft> into(V0);
-  for (int v = 0; v < V0; ++v) {
-    into[v] = polygon.reduction(p[v]);
-    p[v] = into[v](p[v]);
-    out.vertex[v] = p[v];
-  }
-  for (int t = 0; t < T; ++t)
-    for (int j = 0; j < 2; ++j)
-      corner_lift[t][j] =
-          (into[triangles[t][0]] * corner_lift[t][j] * into[triangles[t][j + 1]].inverse())
-              .normalized();
-  evaluate(p, out.flipped, out.area);
+  for (int v = 0; v < V0; ++v) into[v] = polygon.reduction(p[v]);
   out.corners.resize(T);
+  out.corner_lift.resize(T);
+  out.flipped = 0;
+  out.area = 0;
   for (int t = 0; t < T; ++t) {
     const auto& v = triangles[t];
-    out.corners[t] = {p[v[0]], corner_lift[t][0](p[v[1]]), corner_lift[t][1](p[v[2]])};
+    const Lft& m = into[v[0]];
+    out.corners[t] = {m(p[v[0]]), m(corner_lift[t][0](p[v[1]])), m(corner_lift[t][1](p[v[2]]))};
+    for (int j = 0; j < 2; ++j)
+      out.corner_lift[t][j] = (m * corner_lift[t][j] * into[v[j + 1]].inverse()).normalized();
+    const auto& z = out.corners[t];
+    out.flipped += !(klein_signed_area2(z[0], z[1], z[2]) > 0);
+    out.area += hyperbolic_triangle_area(z[0], z[1], z[2]);
   }
+  for (int v = 0; v < V0; ++v) out.vertex[v] = into[v](p[v]);
   return out;
 }
 

@@ -35,6 +35,9 @@ struct NTorusMap {
   /// #T per input triangle one connected copy of its corners in the Poincaré disk, corner 0
   /// at its canonical point.
   std::vector<std::array<Complex, 3>> corners;
+  /// #T per input triangle the deck transformations carrying the canonical points of corners 1
+  /// and 2 to their places in that copy: corners[t][k] = corner_lift[t][k − 1](vertex[v_k]).
+  std::vector<std::array<Lft, 2>> corner_lift;
   /// Refined disk triangles not positive in the Klein model (0 is Tutte's guarantee) ...
   int refined_flipped = 0;
   /// ... input triangles not positive (Klein signed area of their connected copy) after the
