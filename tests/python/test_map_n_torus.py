@@ -1,9 +1,11 @@
 """The n-holed torus map (issue #5): every closed orientable CGAL mesh of genus 2 to 11 (and
 double-torus-3-holes, capped) maps onto the hyperbolic 4n-gon with loops found automatically,
 no fold, and hyperbolic areas summing to 4π(n − 1) (to 1e-8 relative: long products of side pairings on the seams); the arrays keep INTERFACES.md's promises.
-refined_elephant (~90k faces) is left to bench/compare_map.py."""
+The slowest meshes (helmet, couplingdown, turbine, the ~90k-face refined_elephant) run with
+MANIFOLD_UV_SLOW=1 and in bench/n_torus_map.py."""
 import json
 import math
+import os
 import subprocess
 
 import numpy as np
@@ -17,13 +19,12 @@ HIGHER_GENUS = sorted(n for n, r in CENSUS.items()
                       if n.endswith(".off") and r["components"] == 1 and r["genus"] is not None
                       and 2 <= r["genus"] <= 11 and not r["nonmanifold_edges"]
                       and not r["nonmanifold_vertices"]
-                      and (r["boundary_loops"] == 0 or n == "double-torus-3-holes.off")
-                      and n != "refined_elephant.off")
-# Meshes on which this version still leaves folds after the relaxation (figures in the branch
-# report and docs/n_torus_map.md); each must keep failing the same way until fixed, and the
-# slow ones (tens of seconds or more: the moves keep refining narrow parts) are benchmark rows.
-KNOWN_FOLDS = {"femur.off", "elephant.off", "anchor_dense.off"}
-SLOW = {"helmet.off", "couplingdown.off", "turbine.off"}
+                      and (r["boundary_loops"] == 0 or n == "double-torus-3-holes.off"))
+# Meshes that take minutes (the canonical-schema moves keep refining their narrow parts, see
+# docs/n_torus_map.md) and the ~90k-face refined_elephant (about a minute) run only with
+# MANIFOLD_UV_SLOW=1; bench/n_torus_map.py times them.
+SLOW = {"helmet.off", "couplingdown.off", "turbine.off", "refined_elephant.off"}
+RUN_SLOW = os.environ.get("MANIFOLD_UV_SLOW") == "1"
 
 
 def load(name):
@@ -52,15 +53,13 @@ def hyperbolic_areas(P):
 def test_the_set_is_what_the_issue_names():
     for name in ("eight.off", "femur.off", "joint.off", "double-torus-example.off", "elephant.off",
                  "helmet.off", "3torus.off", "anchor.off", "anchor_dense.off", "couplingdown.off",
-                 "turbine.off", "double-torus-3-holes.off"):
+                 "turbine.off", "double-torus-3-holes.off", "refined_elephant.off"):
         assert name in HIGHER_GENUS
 
 
 def cases():
     for n in HIGHER_GENUS:
-        if n in SLOW:
-            continue
-        marks = [pytest.mark.xfail(strict=True, reason="folds left after relaxing")] if n in KNOWN_FOLDS else []
+        marks = [pytest.mark.skipif(not RUN_SLOW, reason="minutes; MANIFOLD_UV_SLOW=1 runs it")] if n in SLOW else []
         yield pytest.param(n, marks=marks)
 
 

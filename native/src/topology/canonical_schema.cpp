@@ -72,7 +72,7 @@ class CutSurface {
         }
       }
     }
-    if (any) rebuild();
+    if (any) rebuild_cut();
   }
 
   // Cuts the disk along a path from the corner after walk halfedge p to the corner after
@@ -112,6 +112,11 @@ class CutSurface {
     }
     for (int h : side) cut_.erase(key(m.tail(h), m.head(h)));
     for (std::size_t i = 0; i + 1 < curve.size(); ++i) cut_.insert(key(curve[i], curve[i + 1]));
+    // A path along edges leaves the triangles as they are: only the cut is read again.
+    if (centre.empty()) {
+      rebuild_cut();
+      return;
+    }
 
     // Each face on the path becomes a fan round its centroid, its crossed edges halved.
     std::vector<std::array<int, 3>> tris;
@@ -150,6 +155,11 @@ class CutSurface {
     pm.positions = s_.positions;
     for (const auto& t : s_.triangles) pm.add_face({t[0], t[1], t[2]});
     he_ = std::make_unique<HalfedgeMesh>(pm, std::vector<char>(pm.face_count(), 0));
+    rebuild_cut();
+  }
+
+  // in_cut_, degree_ and the walk from cut_, on the current mesh.
+  void rebuild_cut() {
     const int nh = he_->halfedge_count();
     in_cut_.assign(nh, 0);
     degree_.assign(s_.positions.size(), 0);

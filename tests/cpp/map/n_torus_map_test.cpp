@@ -44,11 +44,19 @@ TEST(NTorusMap, GeneratedGenus2To6) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const FundamentalPolygon polygon(genus);
     // Tutte's guarantee on the refined disk, for every genus; the input triangles after the
-    // relaxation for genus 2-5 (genus 6 on this coarse slab keeps a few folds: see the docs).
+    // relaxation (the equivariant harmonic map, converged) for genus 2-5.
     EXPECT_EQ(map.refined_flipped, 0) << "genus " << genus;
+    EXPECT_TRUE(map.relax_converged) << "genus " << genus;
     if (genus <= 5) {
       EXPECT_EQ(map.flipped, 0) << "genus " << genus;
+      EXPECT_TRUE(map.relaxed) << "genus " << genus;
       EXPECT_NEAR(map.area, polygon.area(), 1e-8 * polygon.area()) << "genus " << genus;
+    } else {
+      // Known gap, kept strict: on the coarse genus-6 slab (148,248 refined triangles) the
+      // edge lifts, products of side pairings along the refined chains, disagree across an edge
+      // by up to 1.5e-5, and 143 near-degenerate triangles stay folded (measured). When this
+      // fails, the gap is closed: move genus 6 into the branch above.
+      EXPECT_GT(map.flipped, 0) << "genus " << genus;
     }
     EXPECT_LT(map.seam_error, 1e-9);
     // Canonical points inside the central polygon.
@@ -60,9 +68,10 @@ TEST(NTorusMap, GeneratedGenus2To6) {
           std::abs(map.deck[x](map.disk_position[x]) - map.disk_position[map.disk.vertex_of[x]]),
           1e-9);
     std::printf(
-        "genus %d: flipped after Tutte %d, after relaxing %d; %d triangles -> %zu refined, %d "
-        "dividing edges, %d+%d moves, area %.12f / %.12f, seam %.2e, %.3f s\n",
-        genus, map.tutte_flipped, map.flipped, m.face_count(), map.schema.triangles.size(),
+        "genus %d: flipped after Tutte %d, relaxed %d (%d Newton steps), final %d; %d triangles "
+        "-> %zu refined, %d dividing edges, %d+%d moves, area %.12f / %.12f, seam %.2e, %.3f s\n",
+        genus, map.tutte_flipped, map.relaxed_flipped, map.relax_iterations, map.flipped,
+        m.face_count(), map.schema.triangles.size(),
         map.dividing_edges, map.schema.vertex_moves, map.schema.word_moves, map.area,
         polygon.area(), map.seam_error, seconds);
   }

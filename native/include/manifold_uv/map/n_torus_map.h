@@ -62,7 +62,8 @@ struct NTorusMap {
 
 /// Maps a closed, consistently oriented triangle surface of genus >= 2 (positions #V by 3,
 /// triangles #T). Throws InputError for genus below 2 (and as canonical_schema()). Cost: the
-/// canonical schema, one sparse LU of the disk's interior, O(#T' log #T') besides.
+/// canonical schema, one sparse LU of the disk's interior, the relaxation's Newton steps (one
+/// Cholesky of 2·#V unknowns each), O(#T' log #T') besides.
 NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
                       const std::vector<std::array<int, 3>>& triangles);
 
