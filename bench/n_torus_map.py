@@ -1,9 +1,11 @@
 """The map benchmark's n-holed torus row (issue #5, item 5): CGAL's genus-3 refined_elephant
 (~90k faces) end to end through `manifold-uv map`, under /usr/bin/time -v.
 
-    PYTHONPATH=addon /usr/bin/python3 bench/n_torus_map.py [--mesh refined_elephant.off]
+    PYTHONPATH=addon /usr/bin/python3 bench/n_torus_map.py [--mesh refined_elephant.off] [--all]
 
-Prints one row: triangles, the map's own seconds, wall seconds, peak MB, bijective, flipped
+--all runs every closed orientable CGAL mesh of genus 2 to 11 (and double-torus-3-holes,
+capped), one row each, smallest first; --timeout bounds each run. Prints one row per mesh:
+triangles, the map's own seconds, wall seconds, peak MB, bijective, flipped
 faces, loops' length and the hyperbolic distortion figures. It is not a test.
 """
 import argparse
@@ -39,23 +41,44 @@ def run(cmd, timeout=3600):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--mesh", default="refined_elephant.off")
+    parser.add_argument("--all", action="store_true", help="every CGAL mesh of genus 2 to 11")
+    parser.add_argument("--timeout", type=float, default=3600, help="seconds per mesh")
     parser.add_argument("--binary", default=os.path.join(ROOT, "build", "bin", "manifold-uv"))
     args = parser.parse_args()
-    path = cgal_data.mesh_path(args.mesh)
-    stdout, wall, mb = run([args.binary, "map", path, "--json"])
+    census = cgal_data.census()
+    meshes = [args.mesh]
+    if args.all:
+        meshes = sorted((n for n, r in census.items()
+                         if n.endswith(".off") and r["components"] == 1 and r["genus"] is not None
+                         and 2 <= r["genus"] <= 11 and not r["nonmanifold_edges"]
+                         and not r["nonmanifold_vertices"]
+                         and (r["boundary_loops"] == 0 or n == "double-torus-3-holes.off")),
+                        key=lambda n: census[n]["triangles"])
+    for mesh in meshes:
+        try:
+            row(args, census, mesh)
+        except subprocess.TimeoutExpired:
+            print(f"{mesh}\ttriangles {census[mesh]['triangles']}\tgenus {census[mesh]['genus']}"
+                  f"\ttimeout {args.timeout:.0f}", flush=True)
+
+
+def row(args, census, mesh):
+    stdout, wall, mb = run([args.binary, "map", cgal_data.mesh_path(mesh), "--json"],
+                           timeout=args.timeout)
     report = json.loads(stdout)
-    triangles = cgal_data.census()[args.mesh]["triangles"]
+    triangles = census[mesh]["triangles"]
+
     def f(x):
         return "-" if x is None else f"{x:.3f}"
 
     for c in report["components"]:
         d = c["distortion"]
-        print(f"{args.mesh}\ttriangles {triangles}\tgenus {c['genus']}\tseconds {report['seconds']:.2f}"
+        print(f"{mesh}\ttriangles {triangles}\tgenus {c['genus']}\tseconds {report['seconds']:.2f}"
               f"\twall {wall:.2f}\tpeak_mb {mb:.0f}\tbijective {c['bijective']}"
               f"\tflipped {c['flipped_faces']}\twithout_chart {c['faces_without_chart']}"
               f"\tloops_length {f(c.get('loops_length'))}\tarea_rms {f(d['area_rms'])}"
               f"\tconformal_mean {f(d['conformal_mean'])}\tstretch_l2 {f(d['stretch_l2'])}"
-              f"\tfailure {c.get('failure', '')}")
+              f"\tfailure {c.get('failure', '')}", flush=True)
 
 
 if __name__ == "__main__":
