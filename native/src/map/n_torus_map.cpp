@@ -225,14 +225,18 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
     corner_lift[t] = {lift(triangles[t][0], triangles[t][1]),
                       lift(triangles[t][0], triangles[t][2])};
   std::vector<Complex> p(out.vertex.begin(), out.vertex.begin() + V0);
+  // Positive means a positive Klein signed area and a positive hyperbolic area (π minus the
+  // angle sum): a triangle crowded to sides of ~1e-10 (femur's far end) has the first by
+  // round-off but an area of 0, and is no usable map there.
   auto evaluate = [&](const std::vector<Complex>& q, int& flipped, double& area) {
     flipped = 0;
     area = 0;
     for (int t = 0; t < T; ++t) {
       const auto& v = triangles[t];
       const Complex c0 = q[v[0]], c1 = corner_lift[t][0](q[v[1]]), c2 = corner_lift[t][1](q[v[2]]);
-      flipped += !(klein_signed_area2(c0, c1, c2) > 0);
-      area += hyperbolic_triangle_area(c0, c1, c2);
+      const double a = hyperbolic_triangle_area(c0, c1, c2);
+      flipped += !(klein_signed_area2(c0, c1, c2) > 0 && a > 0);
+      area += a;
     }
   };
   evaluate(p, out.flipped, out.area);
@@ -288,8 +292,9 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
     for (int j = 0; j < 2; ++j)
       out.corner_lift[t][j] = (m * corner_lift[t][j] * into[v[j + 1]].inverse()).normalized();
     const auto& z = out.corners[t];
-    out.flipped += !(klein_signed_area2(z[0], z[1], z[2]) > 0);
-    out.area += hyperbolic_triangle_area(z[0], z[1], z[2]);
+    const double a = hyperbolic_triangle_area(z[0], z[1], z[2]);
+    out.flipped += !(klein_signed_area2(z[0], z[1], z[2]) > 0 && a > 0);
+    out.area += a;
   }
   for (int v = 0; v < V0; ++v) out.vertex[v] = into[v](p[v]);
   return out;

@@ -40,7 +40,8 @@ struct NTorusMap {
   std::vector<std::array<Lft, 2>> corner_lift;
   /// Refined disk triangles not positive in the Klein model (0 is Tutte's guarantee) ...
   int refined_flipped = 0;
-  /// ... input triangles not positive (Klein signed area of their connected copy) after the
+  /// ... input triangles not positive (Klein signed area of their connected copy, and its
+  /// hyperbolic area, which is 0 in round-off for a triangle crowded to a point) after the
   /// Tutte map, where the loops cut through input triangles ...
   int tutte_flipped = 0;
   /// ... after the relaxation (the equivariant harmonic map, hyperbolic_harmonic_map.h) ...
