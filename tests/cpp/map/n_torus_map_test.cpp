@@ -54,8 +54,8 @@ TEST(NTorusMap, GeneratedGenus2To6) {
     } else {
       // Known gap, kept strict: on the coarse genus-6 slab (148,248 refined triangles) the
       // edge lifts, products of side pairings along the refined chains, disagree across an edge
-      // by up to 1.5e-5, and 143 near-degenerate triangles stay folded (measured). When this
-      // fails, the gap is closed: move genus 6 into the branch above.
+      // by up to 1.5e-5; the relaxed map keeps 148 near-degenerate folds, so the Tutte map and
+      // its 145 stay (measured). When this fails, the gap is closed: move genus 6 above.
       EXPECT_GT(map.flipped, 0) << "genus " << genus;
     }
     EXPECT_LT(map.seam_error, 1e-9);
