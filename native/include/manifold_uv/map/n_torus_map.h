@@ -6,8 +6,9 @@
 /// each twin side the image of its partner under the side pairing), dividing edges are split,
 /// and the interior is Floater's convex combination (Tutte's theorem: no fold). The result
 /// goes to the Poincaré disk. Input triangles the loops cut through may still fold as
-/// straight triangles, so the input vertices are then relaxed towards the equivariant harmonic
-/// map of the hyperbolic metric (the deck transformations fixed by the cut). Checks in the
+/// straight triangles, so the input vertices are then moved to the equivariant harmonic map of
+/// the hyperbolic metric (the deck transformations fixed by the cut), an embedding at its
+/// minimum; it replaces the Tutte map unless it folds more. Checks in the
 /// universal cover: every triangle positive there, the hyperbolic areas summing to 4π(n − 1), twin
 /// seam points agreeing under the pairings.
 #include <Eigen/Core>
@@ -34,13 +35,24 @@ struct NTorusMap {
   /// #T per input triangle one connected copy of its corners in the Poincaré disk, corner 0
   /// at its canonical point.
   std::vector<std::array<Complex, 3>> corners;
+  /// #T per input triangle the deck transformations carrying the canonical points of corners 1
+  /// and 2 to their places in that copy: corners[t][k] = corner_lift[t][k − 1](vertex[v_k]).
+  std::vector<std::array<Lft, 2>> corner_lift;
   /// Refined disk triangles not positive in the Klein model (0 is Tutte's guarantee) ...
   int refined_flipped = 0;
-  /// ... input triangles not positive (Klein signed area of their connected copy) after the
+  /// ... input triangles not positive (Klein signed area of their connected copy, and its
+  /// hyperbolic area, which is 0 in round-off for a triangle crowded to a point) after the
   /// Tutte map, where the loops cut through input triangles ...
   int tutte_flipped = 0;
-  /// ... and after the relaxation on the input triangles, which gives the final vertices.
+  /// ... after the relaxation (the equivariant harmonic map, hyperbolic_harmonic_map.h) ...
+  int relaxed_flipped = 0;
+  /// ... and in the final map: the relaxed one when it folds nothing (or less than the Tutte
+  /// map; `relaxed`), else the Tutte map.
   int flipped = 0;
+  bool relaxed = false;
+  /// Newton steps of the relaxation, and whether it reached its tolerance.
+  int relax_iterations = 0;
+  bool relax_converged = false;
   /// Sum of the input triangles' hyperbolic areas (4π(n − 1) for a bijection).
   double area = 0;
   /// Largest |deck(position) − canonical point| over the seam copies (0 up to rounding).
@@ -51,7 +63,8 @@ struct NTorusMap {
 
 /// Maps a closed, consistently oriented triangle surface of genus >= 2 (positions #V by 3,
 /// triangles #T). Throws InputError for genus below 2 (and as canonical_schema()). Cost: the
-/// canonical schema, one sparse LU of the disk's interior, O(#T' log #T') besides.
+/// canonical schema, one sparse LU of the disk's interior, the relaxation's Newton steps (one
+/// Cholesky of 2·#V unknowns each), O(#T' log #T') besides.
 NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
                       const std::vector<std::array<int, 3>>& triangles);
 
