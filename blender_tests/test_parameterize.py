@@ -327,7 +327,7 @@ class ParameterizeTest(LayerChecks, unittest.TestCase):
         self.assertEqual(len(bpy.context.scene.manifold_uv.maps), 0)
 
     def test_unverified_map_leaves_the_mesh_untouched(self):
-        # femur (genus 2) still folds after the n-torus relaxation (docs/n_torus_map.md).
+        # femur (genus 2): its far end crowds to hyperbolic area 0: no map verifies.
         femur = load_cgal("femur.off")
         femur.data.uv_layers.new(name="Mine")
         before = full_snapshot(femur.data)

@@ -120,7 +120,7 @@ def test_cli_map_json_and_obj(cli, tmp_path):
 
 
 def test_cli_map_exits_3_when_no_map_is_verified(cli):
-    # femur (genus 2) still folds after the n-torus relaxation (docs/n_torus_map.md).
+    # femur (genus 2): its far end crowds to hyperbolic area 0, so no map verifies.
     p = subprocess.run([cli, "map", str(cgal_data.mesh_path("femur.off")), "--json"],
                        capture_output=True, text=True)
     assert p.returncode == 3
