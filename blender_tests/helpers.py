@@ -55,9 +55,10 @@ class Reports:
         self.reports.append((set(kind), message))
 
 
-def texels_inside(uv, triangles_loops, size, margin):
+def texels_inside(uv, triangles_loops, size, margin, edge_distance=0.0):
     """For each triangle t (its loops' uv), the texels (x, y) of a size² grid whose centre lies
-    inside it by more than `margin` in barycentric terms: yields (t, x, y)."""
+    inside it by more than `margin` in barycentric terms and more than `edge_distance` texels
+    from every edge: yields (t, x, y)."""
     for t, loops in enumerate(triangles_loops):
         p = uv[loops] * size - 0.5  # texel (i, j) has its centre at (i, j) in these units
         lo = np.maximum(np.floor(p.min(axis=0)).astype(int), 0)
@@ -72,5 +73,12 @@ def texels_inside(uv, triangles_loops, size, margin):
             continue
         b1 = ((x - x0) * (y2 - y0) - (x2 - x0) * (y - y0)) / det
         b2 = ((x1 - x0) * (y - y0) - (x - x0) * (y1 - y0)) / det
-        inside = (b1 > margin) & (b2 > margin) & (1 - b1 - b2 > margin)
+        b0 = 1 - b1 - b2
+        inside = (b1 > margin) & (b2 > margin) & (b0 > margin)
+        if edge_distance > 0:
+            # The distance to the edge opposite a corner is its barycentric times that height.
+            h0, h1, h2 = (abs(det) / np.hypot(*(b - a)) for a, b in
+                          ((p[1], p[2]), (p[0], p[2]), (p[0], p[1])))
+            inside &= (b0 * h0 > edge_distance) & (b1 * h1 > edge_distance) & \
+                (b2 * h2 > edge_distance)
         yield t, x[inside], y[inside]

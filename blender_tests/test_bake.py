@@ -20,10 +20,12 @@ SIZE, PADDING = 128, 4
 
 def rasterize(uv, triangles_loops, size, labels=None):
     """(size, size) int map, row = v: the label (default 0) of the triangle whose inside holds
-    the texel centre, -1 where none does. Texel centres on an edge count for no triangle."""
+    the texel centre, -1 where none does. Texel centres within 0.01 texel of an edge count for
+    no triangle: Blender's bake rasterizer decides those its own way (elk's relaxed atlas has a
+    sliver whose one texel centre lies 0.002 texel inside and is left to the margin)."""
     owner = np.full((size, size), -1, dtype=np.int64)
     labels = np.zeros(len(triangles_loops), np.int64) if labels is None else labels
-    for t, x, y in helpers.texels_inside(uv, triangles_loops, size, 1e-6):
+    for t, x, y in helpers.texels_inside(uv, triangles_loops, size, 1e-6, edge_distance=0.01):
         owner[y, x] = labels[t]
     return owner
 

@@ -54,7 +54,8 @@ class OperatorPathTest(test_parameterize.LayerChecks, unittest.TestCase):
         self.check_layers(obj, "torus")
 
     def test_polygons_no_chart_holds_are_a_warning(self):
-        # The 8-gon caps of a cylinder each span several sphere charts.
+        # An 8-sided cylinder is so coarse that some of its polygons span several sphere charts
+        # (which ones depends on the map: a side quad since the sphere's stretch rounds).
         bpy.ops.mesh.primitive_cylinder_add(vertices=8, end_fill_type='NGON')
         obj = bpy.context.active_object
         reports = helpers.Reports()
@@ -74,7 +75,6 @@ class OperatorPathTest(test_parameterize.LayerChecks, unittest.TestCase):
             held[f] &= finite[t]
         unheld = np.flatnonzero(~held.any(axis=1))
         self.assertGreater(unheld.size, 0)
-        self.assertTrue(np.all(face_sizes[unheld] == 8))
         noun = "polygon" if unheld.size == 1 else "polygons"
         self.assertTrue(warning.startswith(f"Cylinder: {unheld.size} {noun} held by no single "
                                            "chart, "), warning)
