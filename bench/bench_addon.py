@@ -13,7 +13,9 @@ Parameterize operator end to end with its undo step (which maps again; left out 
 line starting `BENCH ` per size. Peak memory is the process's resident high-water mark
 (ru_maxrss), so sizes run smallest first; the high-water mark after each stage shows which
 stage raised it. The target of the issue: about 3 s for 100k faces.
-It prints figures and is not a test.
+It prints figures and is not a test. Run it as `MALLOC_CONF=thp:always blender -b ...` too:
+Blender's jemalloc then backs large arrays with huge pages, as the batch's Blenders are
+(README "Speed notes"); the difference is about half of the CPU time.
 """
 import json
 import os

@@ -410,3 +410,12 @@ def test_summary_counts_and_order(tmp_path):
                         "failed": [{"file": "b.obj", "error": "b.obj: no mesh"}]}
     assert json.loads((tmp_path / "batch.json").read_text()) == document
     assert os.listdir(tmp_path) == ["batch.json"]
+
+
+def test_blender_runs_with_huge_pages_unless_told_otherwise():
+    from manifold_uv.batch import job
+    assert job.blender_environment({"PATH": "/usr/bin"}) == {"PATH": "/usr/bin",
+                                                             "MALLOC_CONF": "thp:always"}
+    mine = {"MALLOC_CONF": "narenas:1"}
+    assert job.blender_environment(mine)["MALLOC_CONF"] == "narenas:1"
+    assert mine == {"MALLOC_CONF": "narenas:1"}  # the caller's mapping is left alone
