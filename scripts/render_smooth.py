@@ -18,8 +18,12 @@ import bpy
 from mathutils import Vector
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-for folder in (os.path.join(REPO, "addon"), os.path.join(REPO, "tests")):
+for folder in (os.path.join(REPO, "addon"), os.path.join(REPO, "tests"),
+               os.path.join(REPO, "scripts")):
     sys.path.insert(0, folder)
+
+import scene_camera  # noqa: E402  (from scripts/, just put on the path)
+from manifold_uv.batch import png  # noqa: E402
 
 WIDTH, HEIGHT, SAMPLES = 640, 480, 32
 
@@ -51,17 +55,7 @@ def setup(scene):
 
 def frame(scene, obj, direction):
     """A camera looking at the object's bounding box along -direction, and a sun behind it."""
-    corners = [obj.matrix_world @ Vector(c) for c in obj.bound_box]
-    centre = sum(corners, Vector()) / 8
-    radius = max((c - centre).length for c in corners)
-    camera = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
-    scene.collection.objects.link(camera)
-    camera.data.lens = 50
-    camera.data.clip_start, camera.data.clip_end = 0.01 * radius, 10 * radius
-    d = Vector(direction).normalized()
-    camera.location = centre + d * radius * 3.2
-    camera.rotation_euler = (-d).to_track_quat('-Z', 'Y').to_euler()
-    scene.camera = camera
+    d = scene_camera.look_at(scene, obj, direction)
     sun = bpy.data.objects.new("Sun", bpy.data.lights.new("Sun", 'SUN'))
     sun.data.energy = 3.0
     sun.rotation_euler = (-d + Vector((0.3, 0.2, 0.4))).to_track_quat('-Z', 'Y').to_euler()
@@ -79,6 +73,7 @@ def render(scene, source, direction, path):
     frame(scene, made, direction)
     scene.render.filepath = path
     bpy.ops.render.render(write_still=True)
+    png.strip_text(path)  # no render date in the file: a re-run is byte-identical
     print("wrote " + path)
 
 

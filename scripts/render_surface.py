@@ -21,11 +21,13 @@ import sys
 import addon_utils
 import bpy
 import numpy as np
-from mathutils import Vector
 
 REPO = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-for folder in (os.path.join(REPO, "addon"), os.path.join(REPO, "tests")):
+for folder in (os.path.join(REPO, "addon"), os.path.join(REPO, "tests"),
+               os.path.join(REPO, "scripts")):
     sys.path.insert(0, folder)
+
+import scene_camera  # noqa: E402  (from scripts/, just put on the path)
 
 WIDTH, HEIGHT = 800, 600
 SURFACE_GREY = (0.8, 0.8, 0.8, 1.0)
@@ -77,21 +79,6 @@ def material(name, colour):
     m = bpy.data.materials.new(name)
     m.diffuse_color = colour
     return m
-
-
-def camera(scene, obj, direction):
-    """A perspective camera looking at the object's bounding box along -direction."""
-    corners = [obj.matrix_world @ Vector(c) for c in obj.bound_box]
-    centre = sum(corners, Vector()) / 8
-    radius = max((c - centre).length for c in corners)
-    cam = bpy.data.objects.new("Camera", bpy.data.cameras.new("Camera"))
-    scene.collection.objects.link(cam)
-    cam.data.lens = 50
-    cam.data.clip_start, cam.data.clip_end = 0.01 * radius, 10 * radius
-    d = Vector(direction).normalized()
-    cam.location = centre + d * radius * 3.2
-    cam.rotation_euler = (-d).to_track_quat('-Z', 'Y').to_euler()
-    scene.camera = cam
 
 
 def select(obj):
@@ -164,7 +151,7 @@ def points_picture(scene, outdir, source, spacing, name, direction, on_smooth=Fa
     dot.data.materials.append(material("Point", POINT_RED))
     dot.parent = cloud
     cloud.instance_type = 'VERTS'
-    camera(scene, shown, direction)
+    scene_camera.look_at(scene, shown, direction)
     write(scene, outdir, name)
 
 
@@ -174,7 +161,7 @@ def regions_torus(scene, outdir):
     scene.manifold_uv.regions_spacing = 0.15
     assert bpy.ops.manifold_uv.equal_area_regions() == {'FINISHED'}
     colour_faces(torus, "muv_region")
-    camera(scene, torus, (0, -1, 0.9))
+    scene_camera.look_at(scene, torus, (0, -1, 0.9))
     write(scene, outdir, "surface_regions_torus.png")
 
 
@@ -187,7 +174,7 @@ def lines_torus(scene, outdir):
     lines = bpy.data.objects["Torus_lines"]
     lines.data.bevel_depth = 0.025 * lines["spacing"]
     lines.data.bevel_resolution = 2
-    camera(scene, torus, (0, -1, 0.9))
+    scene_camera.look_at(scene, torus, (0, -1, 0.9))
     write(scene, outdir, "surface_lines_torus.png")
 
 
@@ -197,7 +184,7 @@ def segments_knot(scene, outdir):
     bpy.ops.object.shade_smooth()
     assert bpy.ops.manifold_uv.curvature_segments() == {'FINISHED'}
     colour_faces(knot, "muv_segment")
-    camera(scene, knot, (1, -1, 0.4))
+    scene_camera.look_at(scene, knot, (1, -1, 0.4))
     write(scene, outdir, "surface_segments_knot.png")
 
 
