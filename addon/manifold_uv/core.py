@@ -260,15 +260,18 @@ class ComponentEmbedding(Result):
         return self._native.tessellate(int(k))
 
 
-def embed(V, F, method="spline", cap_holes="auto"):
+def embed(V, F, method="spline", cap_holes="auto", refine_levels=3):
     """Smooth embedding of every component (§6): chart embeddings (`spline`, `rbf`, or the dense
     `rbf-exact`) blended into one surface, as ``manifold-uv embed --json`` reports it; each
-    component also has evaluate(triangles, bary) and tessellate(k)."""
+    component also has evaluate(triangles, bary) and tessellate(k). Components too coarse for
+    their charts are embedded through a copy with each triangle split into 4^L, L = 1 up to
+    `refine_levels` (0: never), and reported on the input's triangles."""
     V = _positions(V)
     loops, sizes = _faces(F, V.shape[0])
     if method not in METHODS:
         raise ValueError(f"method should be one of {METHODS}; got {method!r}")
-    text, components = _load_native().embed(V, loops, sizes, method, _cap_holes(cap_holes))
+    text, components = _load_native().embed(V, loops, sizes, method, _cap_holes(cap_holes),
+                                            int(refine_levels))
     fields = json.loads(text)
     embeddings = [ComponentEmbedding(c) for c in components]
     fields["components"] = [e.to_dict() for e in embeddings]

@@ -1,5 +1,5 @@
 // manifold-uv embed MESH [--json] [--method spline|rbf|rbf-exact] [--cap-holes auto|all]
-//                        [--out PREFIX] [--density K]
+//                        [--out PREFIX] [--density K] [--refine-levels L]
 #include <fstream>
 #include <iomanip>
 #include <iostream>
@@ -20,6 +20,7 @@ struct EmbedCommandOptions {
   std::string mesh, out, cap_holes = "auto", method = "spline";
   bool json = false;
   int density = 3;
+  int refine_levels = EmbedOptions{}.refine_max_levels;
 };
 
 // PREFIX.obj: every component's tessellation, with normals, one after another.
@@ -32,7 +33,7 @@ void write_tessellation(const std::string& path, const MeshEmbedding& m, int den
   for (std::size_t i = 0; i < m.components.size(); ++i) {
     const ComponentEmbedding& e = m.components[i];
     if (!e.surface) continue;
-    const Tessellation t = tessellate(*e.surface, e.map, density);
+    const Tessellation t = tessellate(*e.surface, e.map, density, e.refinement.get());
     out << "o component_" << i << "\n";
     for (const auto& p : t.positions) out << "v " << p.x() << " " << p.y() << " " << p.z() << "\n";
     for (const auto& n : t.normals) out << "vn " << n.x() << " " << n.y() << " " << n.z() << "\n";
@@ -82,11 +83,16 @@ Action add_embed(CLI::App& app) {
                   "Write PREFIX.obj: a watertight tessellation of the smooth surface");
   sub->add_option("--density", o->density, "Segments per mesh edge in the tessellation")
       ->check(CLI::Range(1, 64));
+  sub->add_option("--refine-levels", o->refine_levels,
+                  "Components too coarse for their charts are embedded through a copy with each "
+                  "triangle split into 4^L, L = 1 up to this (0: never; default 3)")
+      ->check(CLI::Range(0, 5));
   return [o]() {
     const PolygonMesh mesh = read_mesh(o->mesh);
     EmbedOptions options;
     options.method = embed_method_from_string(o->method);
     options.map.cap_holes = cap_holes_from_string(o->cap_holes);
+    options.refine_max_levels = o->refine_levels;
     const MeshEmbedding m = embed(mesh, options);
     if (!o->out.empty()) write_tessellation(o->out + ".obj", m, o->density);
     if (o->json)

@@ -91,7 +91,7 @@ void bind_embed(py::module_& m) {
             Tessellation t;
             {
               py::gil_scoped_release release;
-              t = tessellate(*e.surface, e.map, k);
+              t = tessellate(*e.surface, e.map, k, e.refinement.get());
             }
             py::array_t<int> tris({static_cast<py::ssize_t>(t.triangles.size()), py::ssize_t{3}});
             for (std::size_t i = 0; i < t.triangles.size(); ++i)
@@ -103,8 +103,11 @@ void bind_embed(py::module_& m) {
   m.def(
       "embed",
       [](const Positions& V, const Indices& loop_vertices, const Indices& face_sizes,
-         const std::string& method, const std::string& cap_holes) {
+         const std::string& method, const std::string& cap_holes, int refine_levels) {
+        if (refine_levels < 0)
+          throw InputError("refine_levels must be 0 or more, got " + std::to_string(refine_levels));
         EmbedOptions options;
+        options.refine_max_levels = refine_levels;
         options.method = embed_method_from_string(method);
         options.map.cap_holes = cap_holes_from_string(cap_holes);
         const PolygonMesh mesh = to_polygon_mesh(V, loop_vertices, face_sizes);
@@ -120,7 +123,7 @@ void bind_embed(py::module_& m) {
         return py::make_tuple(to_json(result).dump(), components);
       },
       py::arg("V"), py::arg("loop_vertices"), py::arg("face_sizes"), py::arg("method") = "spline",
-      py::arg("cap_holes") = "auto",
+      py::arg("cap_holes") = "auto", py::arg("refine_levels") = EmbedOptions{}.refine_max_levels,
       "Smooth surface of every component: (report json text without components, "
       "[ComponentEmbedding]).");
 }

@@ -3,7 +3,9 @@
 #include <chrono>
 #include <cmath>
 
+#include "manifold_uv/embed/coarse_embedding.h"
 #include "manifold_uv/embed/mesh_point.h"
+#include "manifold_uv/embed/mesh_refinement.h"
 #include "manifold_uv/embed/rbf_embedding.h"
 #include "manifold_uv/embed/surface_area.h"
 #include "manifold_uv/error.h"
@@ -112,7 +114,8 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
 
 ChartPoint ComponentEmbedding::chart_point(int triangle, const Eigen::Vector3d& bary) const {
   if (!surface) throw InputError("the component has no smooth surface: " + failure);
-  const MeshPointChart p = mesh_point_chart(surface->atlas(), map, triangle, bary);
+  const MeshPointChart p = refinement ? refinement->chart_point(surface->atlas(), triangle, bary)
+                                      : mesh_point_chart(surface->atlas(), map, triangle, bary);
   return {p.chart, p.st};
 }
 
@@ -190,8 +193,11 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Parameterization p = parameterize(mesh, options.map);
   MeshEmbedding result;
-  for (ComponentMap& map : p.components)
-    result.components.push_back(embed_component(mesh, std::move(map), options));
+  for (ComponentMap& map : p.components) {
+    ComponentEmbedding e = embed_component(mesh, std::move(map), options);
+    if (!e.surface && options.refine_max_levels > 0) e = embed_refined(mesh, std::move(e), options);
+    result.components.push_back(std::move(e));
+  }
   if (options.compare_limit) {
     const auto limit_start = std::chrono::steady_clock::now();
     const LimitSurface limit(mesh);

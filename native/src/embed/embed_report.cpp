@@ -2,6 +2,8 @@
 
 #include <cmath>
 
+#include "manifold_uv/embed/mesh_refinement.h"
+
 namespace manifold_uv {
 namespace {
 
@@ -32,6 +34,8 @@ nlohmann::ordered_json to_json(const ComponentEmbedding& e) {
   j["area"] = fitted ? number(e.area) : nullptr;
   j["opensubdiv"] = e.opensubdiv ? to_json(*e.opensubdiv) : nlohmann::ordered_json(nullptr);
   if (!fitted) j["failure"] = e.failure;
+  // Coarse components are embedded through a refined copy (coarse_embedding.h).
+  j["refinement_levels"] = e.refinement ? e.refinement->levels : 0;
   j["seconds"] = e.seconds;
   return j;
 }

@@ -7,7 +7,8 @@
 
 namespace manifold_uv {
 
-Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k) {
+Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k,
+                        const MeshRefinement* refinement) {
   if (k < 1)
     throw InputError("a tessellation needs at least 1 segment per edge, got " + std::to_string(k));
   const Atlas& atlas = surface.atlas();
@@ -21,7 +22,7 @@ Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k
   auto grid = [k](int i, int j) { return j * (k + 1) + i; };
   for (std::size_t t = 0; t < map.triangles.size(); ++t) {
     const int c = map.triangle_chart[t];
-    if (c < 0)
+    if (c < 0 && !refinement)
       throw InputError("triangle " + std::to_string(t) +
                        " lies in no single chart: it cannot be tessellated");
     const auto& tri = map.triangles[t];
@@ -51,7 +52,9 @@ Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k
           continue;
         }
         const Eigen::Vector3d bary(double(b[0]) / k, double(b[1]) / k, double(b[2]) / k);
-        const MeshPointChart q = mesh_point_chart(atlas, map, static_cast<int>(t), bary);
+        const MeshPointChart q =
+            refinement ? refinement->chart_point(atlas, static_cast<int>(t), bary)
+                       : mesh_point_chart(atlas, map, static_cast<int>(t), bary);
         const SurfacePoint p = surface.point(q.chart, q.st);
         const int index = static_cast<int>(out.positions.size());
         out.positions.push_back(p.position);

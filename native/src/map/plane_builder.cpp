@@ -6,27 +6,9 @@
 
 #include "manifold_uv/map/condition_split.h"
 #include "manifold_uv/map/edge_split.h"
+#include "manifold_uv/map/square_boundary.h"
 
 namespace manifold_uv {
-namespace {
-
-// The point at perimeter parameter p in [0, 4) of the unit square, counter-clockwise from
-// (0,0): side 0 along v = 0, side 1 along u = 1, ...
-Eigen::Vector2d square_point(int side, double f) {
-  switch (side) {
-    case 0:
-      return {f, 0};
-    case 1:
-      return {1, f};
-    case 2:
-      return {1 - f, 1};
-    default:
-      return {0, 1 - f};
-  }
-}
-
-}  // namespace
-
 PlaneMap build_plane_map(DiskMesh input, LinearSolver solver) {
   PlaneMap out;
   out.disk = std::move(input);  // by value: a caller's temporary disk is moved, not copied
@@ -63,13 +45,9 @@ PlaneMap build_plane_map(DiskMesh input, LinearSolver solver) {
     out.corners[k] = std::clamp(best, out.corners[k - 1] + 1, nb - (4 - k));
   }
 
-  Eigen::MatrixX2d boundary_uv(nb, 2);
-  for (int s = 0; s < 4; ++s) {
-    const int from = out.corners[s], to = s < 3 ? out.corners[s + 1] : nb;
-    const double a = arc[from], span = arc[to] - a;
-    for (int i = from; i < to; ++i)
-      boundary_uv.row(i) = square_point(s, (arc[i] - a) / span).transpose();
-  }
+  // The boundary placement (square_boundary.h): by arc length, bent at the corners after
+  // their surface angles.
+  const Eigen::MatrixX2d boundary_uv = square_boundary(out.disk, out.corners, arc);
 
   ConditionSplit split = condition_split(
       std::move(out.disk), {out.corners[0], out.corners[1], out.corners[2], out.corners[3]});

@@ -30,7 +30,13 @@ struct EmbedOptions {
   int rbf_centres = kRbfReducedCentres;
   /// Compare with OpenSubdiv's limit surface (the `opensubdiv` fields).
   bool compare_limit = true;
+  /// Components without a surface are embedded again through a midpoint refinement of up to
+  /// this many levels (coarse_embedding.h; 0: never) and this many refined triangles.
+  int refine_max_levels = 3;
+  int refine_max_triangles = 20000;
 };
+
+struct MeshRefinement;
 
 struct ComponentEmbedding {
   ComponentMap map;
@@ -44,6 +50,9 @@ struct ComponentEmbedding {
   double area = 0;
   std::optional<LimitComparison> opensubdiv;
   double seconds = 0;
+  /// Set when the component was too coarse for its charts and is embedded through a refined
+  /// copy (coarse_embedding.h): map is then the induced map, and mesh points go through this.
+  std::shared_ptr<const MeshRefinement> refinement;
 
   /// The surface at barycentric coordinates `bary` of the component's triangle t (an index
   /// into map.triangles), evaluated in map.triangle_chart[t]. Throws InputError for a triangle

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "manifold_uv/embed/embedding.h"
+#include "manifold_uv/embed/mesh_refinement.h"
 #include "manifold_uv/map/parameterization.h"
 
 namespace manifold_uv {
@@ -17,8 +18,11 @@ struct Tessellation {
   std::vector<std::array<int, 3>> triangles;
 };
 
-/// k ≥ 1 segments per mesh edge. Cost: about #T·k²/2 surface evaluations. Throws InputError
-/// for k < 1 or a triangle no chart holds.
-Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k);
+/// k ≥ 1 segments per mesh edge. refinement: a coarse component's (ComponentEmbedding::
+/// refinement), through which the points of map's triangles are evaluated; null otherwise.
+/// Cost: about #T·k²/2 surface evaluations. Throws InputError for k < 1 or, without a
+/// refinement, a triangle no chart holds.
+Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k,
+                        const MeshRefinement* refinement = nullptr);
 
 }  // namespace manifold_uv

@@ -1,7 +1,8 @@
 #pragma once
 /// \file The plane builder of §5.4.1: a disk mapped onto the plane's single chart, the unit
 /// square [0,1]² (canonical point (u, v, 0)). The boundary loop goes onto the square's sides
-/// by arc length, the four corners on boundary vertices; then Floater's projection.
+/// by arc length bent at the corners after their surface angles (square_boundary.h), the four
+/// corners on boundary vertices; then Floater's projection.
 #include <Eigen/Core>
 #include <array>
 
@@ -32,8 +33,8 @@ struct PlaneMap {
 /// Maps the disk onto the unit square. Corner 0 is boundary[0]; corners 1-3 are the
 /// boundary vertices nearest to a quarter, half and three quarters of the loop's arc
 /// length, moved where needed so that every side has at least one edge. Positions along a
-/// side follow arc length (every edge counts at least 1e-6 of the loop's mean edge, so
-/// zero-length edges still get distinct positions). Cost: O(#T log #T) plus one sparse solve.
+/// side follow square_boundary() of arc length (every edge counts at least 1e-6 of the loop's
+/// mean edge, so zero-length edges still get distinct positions). Cost: O(#T log #T) plus one sparse solve.
 PlaneMap build_plane_map(DiskMesh disk, LinearSolver solver = LinearSolver::umfpack);
 
 }  // namespace manifold_uv

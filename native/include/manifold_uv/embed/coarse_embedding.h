@@ -1,0 +1,20 @@
+#pragma once
+/// \file Components too coarse for their atlas's charts (faces in no single chart, mesh points
+/// outside every chart holding their triangle, or a map of a few faces that does not verify)
+/// are embedded through a midpoint refinement (mesh_refinement.h): 1, 2, … levels until the
+/// refined copy maps, fits and evaluates, and then reported in the input's terms.
+#include "manifold_uv/embed/component_embedding.h"
+
+namespace manifold_uv {
+
+/// The unrefined attempt `unrefined` (its map is the input's, its failure why it has no
+/// surface) embedded again through a refinement of at most options.refine_max_levels levels
+/// and options.refine_max_triangles refined triangles. On success: map is the induced map
+/// (mesh_refinement.h induced_map), `refinement` is set, vertex errors are measured at the
+/// input vertices and the area over the refined triangles. Otherwise `unrefined` comes back
+/// with a failure naming a triangle without a chart where there is one, what refinement was
+/// tried, and what the user can do. Cost: per level one map and one fit of #T·4^level triangles.
+ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unrefined,
+                                 const EmbedOptions& options);
+
+}  // namespace manifold_uv

@@ -1,0 +1,254 @@
+// Coarse meshes (issue #6): components whose triangles are too large for the atlas's charts
+// are embedded through a midpoint refinement and reported on the input's triangles.
+#include <Eigen/Geometry>
+#include <cmath>
+#include <fstream>
+#include <map>
+#include <sstream>
+
+#include "embed_test_support.h"
+#include "manifold_uv/embed/coarse_embedding.h"
+#include "manifold_uv/embed/mesh_refinement.h"
+#include "manifold_uv/embed/tessellation.h"
+#include "manifold_uv/error.h"
+#include "manifold_uv/io/mesh_io.h"
+#include "map/map_test_support.h"
+
+namespace manifold_uv::testing {
+namespace {
+
+PolygonMesh from_triangles(std::vector<Eigen::Vector3d> positions,
+                           const std::vector<std::array<int, 3>>& triangles) {
+  PolygonMesh m;
+  m.positions = std::move(positions);
+  for (const auto& t : triangles) m.add_face({t[0], t[1], t[2]});
+  return m;
+}
+
+PolygonMesh tetrahedron() {
+  return from_triangles({{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}},
+                        {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}});
+}
+
+PolygonMesh octahedron() {
+  return from_triangles({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
+                        {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5},
+                         {3, 1, 5}, {0, 3, 5}});
+}
+
+// Six quads, wound outward.
+PolygonMesh cube() {
+  PolygonMesh m;
+  for (int i = 0; i < 8; ++i) m.positions.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
+  for (const auto& f : std::vector<std::vector<int>>{
+           {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}})
+    m.add_face(f);
+  return m;
+}
+
+PolygonMesh torus_24x12() { return torus_surface(3.0, 1.0, 24, 12).mesh; }
+
+PolygonMesh cgal(const std::string& name) {
+  const std::string dir = cgal_meshes_dir();
+  EXPECT_FALSE(dir.empty()) << "tests/cgal_data.py could not extract CGAL's meshes";
+  return read_mesh(dir + "/" + name);
+}
+
+double mesh_area(const PolygonMesh& m) {
+  double a = 0;
+  for (const auto& t : triangulate(m).triangles)
+    a += 0.5 * (m.positions[t[1]] - m.positions[t[0]])
+                   .cross(m.positions[t[2]] - m.positions[t[0]])
+                   .norm();
+  return a;
+}
+
+// Every edge of the tessellation in exactly two triangles, once each way.
+int open_edges(const Tessellation& t) {
+  std::map<std::pair<int, int>, int> count;
+  for (const auto& f : t.triangles)
+    for (int k = 0; k < 3; ++k) ++count[{f[k], f[(k + 1) % 3]}];
+  int open = 0;
+  for (const auto& [e, n] : count) open += n != 1 || count.count({e.second, e.first}) == 0;
+  return open;
+}
+
+struct CoarseFigures {
+  double vertex_error_max, area_ratio, gauss_bonnet, seam_gap;
+  int levels;
+};
+
+// The embedded component's figures: vertex error, area against the mesh's, ∫K dA / 2πχ over
+// a k = 8 tessellation (K at each small triangle's corners, its flat area), and the largest
+// gap between the two sides of an input edge evaluated from each of its triangles.
+CoarseFigures measure_coarse(const PolygonMesh& mesh, const ComponentEmbedding& e, int euler) {
+  CoarseFigures f{};
+  f.vertex_error_max = e.vertex_error_max;
+  f.area_ratio = e.area / mesh_area(mesh);
+  f.levels = e.refinement ? e.refinement->levels : 0;
+  const Tessellation t = tessellate(*e.surface, e.map, 8, e.refinement.get());
+  EXPECT_EQ(open_edges(t), 0);
+  EXPECT_EQ(t.triangles.size(), 64 * e.map.triangles.size());
+  double integral = 0;
+  // K at the tessellation's points: one evaluation per triangle corner through the mesh point.
+  const int k = 8;
+  for (std::size_t tri = 0; tri < e.map.triangles.size(); ++tri)
+    for (int j = 0; j < k; ++j)
+      for (int i = 0; i + j < k; ++i)
+        for (int up = 0; up < 2; ++up) {
+          if (up && i + j + 1 >= k) continue;
+          std::array<Eigen::Vector3d, 3> b;
+          if (!up)
+            b = {Eigen::Vector3d(k - i - j, i, j), Eigen::Vector3d(k - i - j - 1, i + 1, j),
+                 Eigen::Vector3d(k - i - j - 1, i, j + 1)};
+          else
+            b = {Eigen::Vector3d(k - i - j - 1, i + 1, j), Eigen::Vector3d(k - i - j - 2, i + 1, j + 1),
+                 Eigen::Vector3d(k - i - j - 1, i, j + 1)};
+          const Eigen::Vector3d centre = (b[0] + b[1] + b[2]) / (3.0 * k);
+          std::array<Eigen::Vector3d, 3> p;
+          for (int q = 0; q < 3; ++q) p[q] = e.evaluate(static_cast<int>(tri), b[q] / k).position;
+          const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+          integral += area * e.evaluate(static_cast<int>(tri), centre).gaussian;
+        }
+  f.gauss_bonnet = euler ? integral / (2 * M_PI * euler) : integral;
+  // Both sides of every input edge: the same surface points.
+  std::map<std::pair<int, int>, std::pair<int, int>> edge;  // (lo, hi) -> (triangle, corner)
+  const double diagonal = bounding_diagonal(mesh);
+  for (std::size_t tri = 0; tri < e.map.triangles.size(); ++tri)
+    for (int c = 0; c < 3; ++c) {
+      const int a = e.map.triangles[tri][c], b = e.map.triangles[tri][(c + 1) % 3];
+      const auto other = edge.find({b, a});
+      if (other == edge.end()) {
+        edge[{a, b}] = {static_cast<int>(tri), c};
+        continue;
+      }
+      const auto [u, cu] = other->second;
+      for (double s : {0.1, 0.37, 0.5, 0.83}) {
+        Eigen::Vector3d here = Eigen::Vector3d::Zero(), there = Eigen::Vector3d::Zero();
+        here[c] = 1 - s, here[(c + 1) % 3] = s;          // a → b
+        there[cu] = s, there[(cu + 1) % 3] = 1 - s;      // b → a on the neighbour
+        const double gap = (e.evaluate(static_cast<int>(tri), here).position -
+                            e.evaluate(u, there).position)
+                               .norm() /
+                           diagonal;
+        f.seam_gap = std::max(f.seam_gap, gap);
+      }
+    }
+  return f;
+}
+
+void expect_embeds(const char* name, const PolygonMesh& mesh, int euler) {
+  const MeshEmbedding m = embed_with(mesh, EmbedMethod::spline);
+  ASSERT_EQ(m.components.size(), 1u) << name;
+  const ComponentEmbedding& e = m.components[0];
+  ASSERT_TRUE(e.surface) << name << ": " << e.failure;
+  const CoarseFigures f = measure_coarse(mesh, e, euler);
+  std::printf(
+      "[ figures  ] %s (%zu triangles, %s): refinement levels %d, vertex error max %.3e, area / "
+      "mesh area %.4f, Gauss-Bonnet %.4f, seam gap %.1e, %.2f s\n",
+      name, e.map.triangles.size(), to_string(e.map.manifold).c_str(), f.levels,
+      f.vertex_error_max, f.area_ratio, f.gauss_bonnet, f.seam_gap, e.seconds);
+  EXPECT_TRUE(std::isfinite(f.vertex_error_max)) << name;
+  EXPECT_LT(f.seam_gap, 1e-9) << name;
+  EXPECT_GT(f.area_ratio, 0.5) << name;
+  EXPECT_LT(f.area_ratio, 1.5) << name;
+  if (euler)
+    EXPECT_NEAR(f.gauss_bonnet, 1.0, 0.1) << name;
+  else
+    EXPECT_LT(std::abs(f.gauss_bonnet), 0.1 * f.area_ratio * mesh_area(mesh)) << name;
+  ASSERT_NE(e.opensubdiv, std::nullopt) << name;
+  EXPECT_LT(e.opensubdiv->distance_max, 0.2) << name;
+}
+
+TEST(CoarseEmbedding, PlatonicSolidsEmbed) {
+  expect_embeds("tetrahedron", tetrahedron(), 2);
+  expect_embeds("octahedron", octahedron(), 2);
+  expect_embeds("cube (quads)", cube(), 2);
+  expect_embeds("icosahedron", icosphere(0), 2);
+}
+
+TEST(CoarseEmbedding, CoarseTorusEmbeds) { expect_embeds("torus 24 x 12", torus_24x12(), 0); }
+
+TEST(CoarseEmbedding, CgalCubeAndOblongEmbed) {
+  expect_embeds("cube.off", cgal("cube.off"), 2);
+  expect_embeds("oblong.off", cgal("oblong.off"), 2);
+}
+
+// Without refinement the cube has faces in no chart; the refinement is what embeds it.
+TEST(CoarseEmbedding, RefinementIsWhatEmbedsTheCube) {
+  EmbedOptions o;
+  o.refine_max_levels = 0;
+  const MeshEmbedding plain = embed(cgal("cube.off"), o);
+  ASSERT_EQ(plain.components.size(), 1u);
+  EXPECT_EQ(plain.components[0].surface, nullptr);
+  EXPECT_EQ(plain.components[0].refinement, nullptr);
+  const MeshEmbedding refined = embed(cgal("cube.off"));
+  ASSERT_TRUE(refined.components[0].surface) << refined.components[0].failure;
+  EXPECT_GE(refined.components[0].refinement->levels, 1);
+}
+
+// A refinement that is not allowed enough triangles fails with a message that names a
+// triangle and what the user can do.
+TEST(CoarseEmbedding, FailureNamesTheTriangleAndTheRemedy) {
+  EmbedOptions o;
+  o.refine_max_levels = 0;
+  const PolygonMesh mesh = cgal("cube.off");
+  MeshEmbedding plain = embed(mesh, o);
+  o.refine_max_levels = 3;
+  o.refine_max_triangles = 20;  // 12 triangles: not even one level
+  const ComponentEmbedding e = embed_refined(mesh, std::move(plain.components[0]), o);
+  EXPECT_EQ(e.surface, nullptr);
+  EXPECT_NE(e.failure.find("no single chart"), std::string::npos) << e.failure;
+  EXPECT_NE(e.failure.find("(the first: triangle "), std::string::npos) << e.failure;
+  EXPECT_NE(e.failure.find("subdivide or remesh"), std::string::npos) << e.failure;
+  EXPECT_THROW(e.evaluate(0, Eigen::Vector3d::Constant(1.0 / 3)), InputError);
+}
+
+// locate() takes a point of an input triangle to the refined triangle holding it: the same
+// point in space, with barycentric coordinates in [0, 1].
+TEST(MeshRefinement, LocateKeepsThePoint) {
+  const PolygonMesh mesh = cgal("cube.off");
+  EmbedOptions o;
+  o.refine_max_levels = 0;
+  const ComponentMap input = embed(mesh, o).components[0].map;
+  std::string why;
+  const auto r = refine_component(mesh, input, 2, o.map, &why);
+  ASSERT_TRUE(r) << why;
+  EXPECT_EQ(r->mesh.face_count(), 16 * static_cast<int>(input.triangles.size()));
+  double worst = 0, lowest = 1;
+  for (std::size_t t = 0; t < input.triangles.size(); ++t)
+    for (int i = 0; i <= 10; ++i)
+      for (int j = 0; i + j <= 10; ++j) {
+        const Eigen::Vector3d b(0.1 * (10 - i - j), 0.1 * i, 0.1 * j);
+        Eigen::Vector3d p = Eigen::Vector3d::Zero(), q = Eigen::Vector3d::Zero();
+        for (int k = 0; k < 3; ++k) p += b[k] * mesh.positions[input.triangles[t][k]];
+        const auto [row, rb] = r->locate(static_cast<int>(t), b);
+        for (int k = 0; k < 3; ++k) q += rb[k] * r->mesh.positions[r->map.triangles[row][k]];
+        worst = std::max(worst, (p - q).norm());
+        lowest = std::min(lowest, rb.minCoeff());
+        EXPECT_NEAR(rb.sum(), 1.0, 1e-12);
+      }
+  EXPECT_LT(worst, 1e-12);
+  EXPECT_GE(lowest, -1e-12);
+}
+
+TEST(MeshRefinement, RejectsBadInput) {
+  const PolygonMesh mesh = tetrahedron();
+  const std::vector<std::array<int, 3>> tris = {{0, 1, 2}};
+  EXPECT_THROW(refine_triangles(tris, {0, 1, 2}, mesh.positions, 0), InputError);
+  EXPECT_THROW(refine_triangles(tris, {0, 1}, mesh.positions, 1), InputError);
+  EXPECT_THROW(refine_triangles(tris, {0, 1, 7}, mesh.positions, 1), InputError);
+  const PolygonMesh one = refine_triangles(tris, {0, 1, 2}, mesh.positions, 1);
+  EXPECT_EQ(one.face_count(), 4);
+  EXPECT_EQ(one.vertex_count(), 6);
+  MeshRefinement r;
+  r.levels = 1;
+  r.mesh = one;
+  r.map_triangle = {0, 1, 2, 3};
+  EXPECT_THROW(r.locate(1, Eigen::Vector3d::Constant(1.0 / 3)), InputError);
+  EXPECT_THROW(r.locate(-1, Eigen::Vector3d::Constant(1.0 / 3)), InputError);
+  EXPECT_THROW(r.locate(0, Eigen::Vector3d(NAN, 0, 1)), InputError);
+}
+
+}  // namespace
+}  // namespace manifold_uv::testing

@@ -1,0 +1,70 @@
+"""Coarse meshes through `manifold-uv embed` and core.embed (issue #6): components too coarse
+for their charts are embedded through a midpoint refinement and reported on the input's
+triangles; with --refine-levels 0 they are refused, naming a triangle and the remedy."""
+import json
+import subprocess
+
+import numpy as np
+import pytest
+
+import cgal_data
+from manifold_uv import _native, core
+
+COARSE = ["cube.off", "oblong.off", "tetrahedron.off", "octahedron.off", "icosahedron.off"]
+
+
+def run(cli, *args):
+    return subprocess.run([cli, *args], capture_output=True, text=True)
+
+
+def read_obj(path):
+    V, F = [], []
+    for line in open(path):
+        w = line.split()
+        if w and w[0] == "v":
+            V.append([float(x) for x in w[1:4]])
+        elif w and w[0] == "f":
+            F.append([int(x.split("/")[0]) - 1 for x in w[1:]])
+    return np.array(V), np.array(F)
+
+
+@pytest.mark.parametrize("name", COARSE)
+def test_coarse_mesh_embeds_with_a_closed_tessellation(cli, tmp_path, name):
+    path = cgal_data.mesh_path(name)
+    p = run(cli, "embed", path, "--json", "--out", str(tmp_path / "smooth"), "--density", "3")
+    assert p.returncode == 0, p.stdout + p.stderr
+    (c,) = json.loads(p.stdout)["components"]
+    assert c["refinement_levels"] >= 1 and np.isfinite([c["area"], c["vertex_error_max"]]).all()
+    P, T = read_obj(str(tmp_path / "smooth.obj"))
+    V, loops, sizes = _native.read_mesh(path)
+    assert len(T) == 9 * int(np.sum(np.asarray(sizes) - 2))  # k² per input triangle
+    # Closed: every directed edge once, and its reverse once.
+    edges = np.concatenate([T[:, [0, 1]], T[:, [1, 2]], T[:, [2, 0]]])
+    keys = set(map(tuple, edges))
+    assert len(keys) == len(edges) and all((b, a) in keys for a, b in keys)
+    area = 0.5 * np.linalg.norm(np.cross(P[T[:, 1]] - P[T[:, 0]], P[T[:, 2]] - P[T[:, 0]]), axis=1).sum()
+    assert abs(area / c["area"] - 1) < 0.05
+
+
+def test_refusal_without_refinement_names_the_triangle(cli):
+    p = run(cli, "embed", cgal_data.mesh_path("cube.off"), "--json", "--refine-levels", "0")
+    (c,) = json.loads(p.stdout)["components"]
+    assert p.returncode == 3 and c["area"] is None and c["refinement_levels"] == 0
+    assert "triangle" in c["failure"], c["failure"]
+    p = run(cli, "embed", cgal_data.mesh_path("cube.off"), "--refine-levels", "-1")
+    assert p.returncode != 0
+
+
+def test_core_evaluates_a_refined_cube_on_the_input_triangles():
+    V, loops, sizes = _native.read_mesh(cgal_data.mesh_path("cube.off"))
+    (c,) = core.embed(V, (loops, sizes)).components
+    T = np.asarray(c.triangles)
+    assert len(T) == 12 and not c.failure
+    # Each input vertex from every triangle holding it: one point of the surface.
+    for v in range(len(V)):
+        holders = [(t, list(T[t]).index(v)) for t in range(len(T)) if v in T[t]]
+        bary = np.eye(3)[[k for _, k in holders]]
+        q = c.evaluate([t for t, _ in holders], bary)
+        assert np.ptp(q.position, axis=0).max() < 1e-9
+    with pytest.raises(ValueError, match="refine_levels"):
+        core.embed(V, (loops, sizes), refine_levels=-1)
