@@ -53,6 +53,11 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
       e.area = surface_area(*e.surface, refinement->map);
       if (!std::isfinite(e.area) || !std::isfinite(e.vertex_error_max))
         throw InputError("the refined surface is not finite");
+      // A refinement only helps when the fit follows the mesh: a surface that misses the
+      // input's own vertices is not reported as one.
+      if (e.vertex_error_max > kRefinedVertexErrorMax)
+        throw InputError("the surface fitted to the refined copy misses the input's vertices by " +
+                         std::to_string(e.vertex_error_max) + " of the bounding diagonal");
     } catch (const InputError& error) {
       last = error.what();
       continue;

@@ -1,6 +1,8 @@
 #include "manifold_uv/embed/mesh_point.h"
 
 #include <cmath>
+#include <cstdio>
+#include <string>
 
 #include "manifold_uv/error.h"
 
@@ -38,8 +40,12 @@ MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int
       if (atlas.in_chart(c, st)) return {c, corners, st};
     }
   }
-  throw InputError("the point at barycentric coordinates of triangle " + std::to_string(triangle) +
-                   " lies outside every chart that holds the triangle's corners");
+  char where[96];
+  std::snprintf(where, sizeof where, "(%.3g, %.3g, %.3g)", bary[0], bary[1], bary[2]);
+  throw InputError("the point at barycentric coordinates " + std::string(where) + " of triangle " +
+                   std::to_string(triangle) +
+                   " lies outside every chart that holds the triangle's corners (the triangle "
+                   "spans too much of the manifold)");
 }
 
 }  // namespace manifold_uv

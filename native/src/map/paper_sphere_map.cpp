@@ -189,7 +189,10 @@ PaperSphereMap paper_sphere_map(const std::vector<std::array<int, 3>>& triangles
   for (int t = 0; t < nt; ++t) (cap.in_disk[t] ? cap_tris : rest_tris).push_back(triangles[t]);
 
   // The cap onto the square of the top face (Gnomonic (x, y) = (2u - 1, 2v - 1)).
-  const PlaneMap cap_map = build_plane_map(make_disk(positions, cap_tris));
+  // Arc length: the rest of the sphere takes the cap's boundary spacing, and the paper's
+  // construction was measured with it.
+  const PlaneMap cap_map = build_plane_map(make_disk(positions, cap_tris), LinearSolver::umfpack,
+                                           BoundaryPlacement::arc_length);
   if (cap_map.boundary_splits > 0 || !check_unit_square_map(cap_map.disk, cap_map.uv).bijective) {
     out.failure = "the grown cap did not map onto its square";
     return out;

@@ -9,7 +9,7 @@
 #include "manifold_uv/map/square_boundary.h"
 
 namespace manifold_uv {
-PlaneMap build_plane_map(DiskMesh input, LinearSolver solver) {
+PlaneMap build_plane_map(DiskMesh input, LinearSolver solver, BoundaryPlacement placement) {
   PlaneMap out;
   out.disk = std::move(input);  // by value: a caller's temporary disk is moved, not copied
   // Four corners need four boundary vertices: split the longest boundary edge until there are.
@@ -47,7 +47,7 @@ PlaneMap build_plane_map(DiskMesh input, LinearSolver solver) {
 
   // The boundary placement (square_boundary.h): by arc length, bent at the corners after
   // their surface angles.
-  const Eigen::MatrixX2d boundary_uv = square_boundary(out.disk, out.corners, arc);
+  const Eigen::MatrixX2d boundary_uv = square_boundary(out.disk, out.corners, arc, placement);
 
   ConditionSplit split = condition_split(
       std::move(out.disk), {out.corners[0], out.corners[1], out.corners[2], out.corners[3]});

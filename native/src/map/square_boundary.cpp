@@ -56,20 +56,25 @@ std::array<double, 4> corner_exponents(const DiskMesh& disk, const std::array<in
   std::array<double, 4> out;
   for (int c = 0; c < 4; ++c)
     out[c] = angle[c] > 0 ? std::clamp(M_PI / 2 / angle[c], 0.25, 2.0) : 1.0;
+  for (double& a : out)
+    if (std::abs(a - 1) < 1e-6) a = 1;
   return out;
 }
 
 double side_position(double u, double a, double b) {
   if (u <= 0) return 0;
   if (u >= 1) return 1;
+  if (a == 1 && b == 1) return u;
   const double p = a / 2, q = b / 2, s = std::sin(M_PI * u / 2);
   return incomplete_beta(s * s, p, q) / incomplete_beta(1, p, q);
 }
 
 Eigen::MatrixX2d square_boundary(const DiskMesh& disk, const std::array<int, 4>& corners,
-                                 const std::vector<double>& arc) {
+                                 const std::vector<double>& arc, BoundaryPlacement placement) {
   const int nb = static_cast<int>(disk.boundary.size());
-  const std::array<double, 4> exponent = corner_exponents(disk, corners);
+  const std::array<double, 4> exponent = placement == BoundaryPlacement::corner_angles
+                                             ? corner_exponents(disk, corners)
+                                             : std::array<double, 4>{1, 1, 1, 1};
   Eigen::MatrixX2d uv(nb, 2);
   for (int s = 0; s < 4; ++s) {
     const int from = corners[s], to = s < 3 ? corners[s + 1] : nb;

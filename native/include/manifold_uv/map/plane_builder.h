@@ -9,6 +9,7 @@
 #include "manifold_uv/map/disk_mesh.h"
 #include "manifold_uv/map/floater_weights.h"
 #include "manifold_uv/map/project.h"
+#include "manifold_uv/map/square_boundary.h"
 
 namespace manifold_uv {
 
@@ -35,6 +36,7 @@ struct PlaneMap {
 /// length, moved where needed so that every side has at least one edge. Positions along a
 /// side follow square_boundary() of arc length (every edge counts at least 1e-6 of the loop's
 /// mean edge, so zero-length edges still get distinct positions). Cost: O(#T log #T) plus one sparse solve.
-PlaneMap build_plane_map(DiskMesh disk, LinearSolver solver = LinearSolver::umfpack);
+PlaneMap build_plane_map(DiskMesh disk, LinearSolver solver = LinearSolver::umfpack,
+                         BoundaryPlacement placement = BoundaryPlacement::corner_angles);
 
 }  // namespace manifold_uv

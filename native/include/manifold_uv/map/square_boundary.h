@@ -17,19 +17,25 @@
 
 namespace manifold_uv {
 
+/// corner_angles: as above (the plane map's default); arc_length: plain arc length along every
+/// side (the paper's sphere cap, whose boundary spacing the rest of the sphere then shares).
+enum class BoundaryPlacement { corner_angles, arc_length };
+
 /// The exponent (π/2)/α at each loop position in `corners` (indices into disk.boundary), α
 /// the sum of the disk's triangle angles at that vertex, clamped to [1/4, 2] (degenerate
-/// angles). Cost O(#T).
+/// angles; within 1e-6 of 1 it is 1, so that a right angle gives arc length exactly). Cost
+/// O(#T).
 std::array<double, 4> corner_exponents(const DiskMesh& disk, const std::array<int, 4>& corners);
 
 /// f(u) above for u in [0, 1] and exponents a, b > 0; f(0) = 0, f(1) = 1, increasing. Cost:
-/// a fixed 2 × 64-interval Simpson rule.
+/// a fixed 2 × 64-interval Simpson rule (exactly u for a = b = 1).
 double side_position(double u, double a, double b);
 
 /// #B by 2: the loop's positions on the perimeter, counter-clockwise from (0,0), corner k of
 /// the square ((0,0), (1,0), (1,1), (0,1)) at loop position corners[k] (ascending, corners[0]
 /// = 0). arc: #B + 1 cumulative edge lengths along the loop. Cost O(#B + #T).
 Eigen::MatrixX2d square_boundary(const DiskMesh& disk, const std::array<int, 4>& corners,
-                                 const std::vector<double>& arc);
+                                 const std::vector<double>& arc,
+                                 BoundaryPlacement placement = BoundaryPlacement::corner_angles);
 
 }  // namespace manifold_uv
