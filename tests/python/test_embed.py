@@ -155,13 +155,14 @@ def test_cgal_meshes_report_finite_fields(name):
 
 def test_faces_in_no_chart_exit_3(cli, tmp_path):
     # The coarse genus-2 slab maps bijectively, but some of its stretched faces lie in no
-    # single chart of the n-torus atlas, so no smooth surface can be evaluated on them.
+    # single chart of the n-torus atlas, so no smooth surface can be evaluated on them
+    # (without the coarse-mesh refinement, test_embed_coarse.py).
     V, F = meshgen.holed_slab(2)
     path = str(tmp_path / "slab.obj")
     write_obj(path, V, F)
     mapped = json.loads(run(cli, "map", path, "--json").stdout)["components"][0]
     assert mapped["bijective"] and mapped["faces_without_chart"] > 0
-    p = run(cli, "embed", path, "--json")
+    p = run(cli, "embed", path, "--json", "--refine-levels", "0")
     c = json.loads(p.stdout)["components"][0]
     assert p.returncode == 3 and "no single chart" in c["failure"] and c["area"] is None
 
@@ -192,9 +193,10 @@ def test_n_torus_surface_area_is_the_meshs():
 
 
 def test_a_component_without_surface_refuses_evaluation(cli):
-    # CGAL's 12-triangle cube: its triangles are too large for the sphere's charts.
+    # CGAL's 12-triangle cube: its triangles are too large for the sphere's charts (without
+    # the coarse-mesh refinement, test_embed_coarse.py).
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path("cube.off"))
-    (c,) = core.embed(V, (loops, sizes)).components
+    (c,) = core.embed(V, (loops, sizes), refine_levels=0).components
     assert c.failure and c.area is None and c.opensubdiv is None
     with pytest.raises(ValueError, match="no smooth surface"):
         c.evaluate([0], [[1, 0, 0]])

@@ -9,8 +9,8 @@ namespace manifold_uv {
 
 /// A refined embedding is kept only if it passes within this fraction of the bounding
 /// diagonal of every input vertex: smooth surfaces through the corners of CGAL's cubes and
-/// tetrahedra cut them by up to 0.058 (tet-shuffled.off); one fitted to a distorted map misses by a diagonal
-/// (oblong.off).
+/// tetrahedra cut them by up to 0.058 (tet-shuffled.off); one fitted to a distorted map
+/// misses by a diagonal (oblong.off).
 constexpr double kRefinedVertexErrorMax = 0.1;
 
 /// The unrefined attempt `unrefined` (its map is the input's, its failure why it has no
