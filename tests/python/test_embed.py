@@ -202,7 +202,8 @@ def test_a_component_without_surface_refuses_evaluation(cli):
         c.evaluate([0], [[1, 0, 0]])
     with pytest.raises(ValueError, match="no smooth surface"):
         c.tessellate(2)
-    assert run(cli, "embed", cgal_data.mesh_path("cube.off"), "--json").returncode == 3
+    assert run(cli, "embed", cgal_data.mesh_path("cube.off"), "--json",
+               "--refine-levels", "0").returncode == 3
 
 
 def test_rbf_exact_refuses_large_charts(cli, tmp_path):

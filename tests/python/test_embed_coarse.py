@@ -10,7 +10,7 @@ import pytest
 import cgal_data
 from manifold_uv import _native, core
 
-COARSE = ["cube.off", "oblong.off", "tetrahedron.off", "octahedron.off", "icosahedron.off"]
+COARSE = ["cube.off", "hedra.off", "octahedron.off", "icosahedron.off"]
 
 
 def run(cli, *args):
@@ -31,19 +31,20 @@ def read_obj(path):
 @pytest.mark.parametrize("name", COARSE)
 def test_coarse_mesh_embeds_with_a_closed_tessellation(cli, tmp_path, name):
     path = cgal_data.mesh_path(name)
-    p = run(cli, "embed", path, "--json", "--out", str(tmp_path / "smooth"), "--density", "3")
+    p = run(cli, "embed", path, "--json", "--out", str(tmp_path / "smooth"), "--density", "12")
     assert p.returncode == 0, p.stdout + p.stderr
     (c,) = json.loads(p.stdout)["components"]
     assert c["refinement_levels"] >= 1 and np.isfinite([c["area"], c["vertex_error_max"]]).all()
     P, T = read_obj(str(tmp_path / "smooth.obj"))
     V, loops, sizes = _native.read_mesh(path)
-    assert len(T) == 9 * int(np.sum(np.asarray(sizes) - 2))  # k² per input triangle
+    assert len(T) == 144 * int(np.sum(np.asarray(sizes) - 2))  # k² per input triangle
     # Closed: every directed edge once, and its reverse once.
     edges = np.concatenate([T[:, [0, 1]], T[:, [1, 2]], T[:, [2, 0]]])
     keys = set(map(tuple, edges))
     assert len(keys) == len(edges) and all((b, a) in keys for a, b in keys)
     area = 0.5 * np.linalg.norm(np.cross(P[T[:, 1]] - P[T[:, 0]], P[T[:, 2]] - P[T[:, 0]]), axis=1).sum()
-    assert abs(area / c["area"] - 1) < 0.05
+    # The flat tessellation's area tends to the quadrature area (O(1/k²)).
+    assert abs(area / c["area"] - 1) < 0.03
 
 
 def test_refusal_without_refinement_names_the_triangle(cli):
@@ -59,7 +60,7 @@ def test_core_evaluates_a_refined_cube_on_the_input_triangles():
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path("cube.off"))
     (c,) = core.embed(V, (loops, sizes)).components
     T = np.asarray(c.triangles)
-    assert len(T) == 12 and not c.failure
+    assert len(T) == 12 and "failure" not in c.to_dict() and c.refinement_levels >= 1
     # Each input vertex from every triangle holding it: one point of the surface.
     for v in range(len(V)):
         holders = [(t, list(T[t]).index(v)) for t in range(len(T)) if v in T[t]]

@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 
+#include "manifold_uv/embed/mesh_point.h"
 #include "manifold_uv/embed/mesh_refinement.h"
 #include "manifold_uv/embed/surface_area.h"
 #include "manifold_uv/error.h"
@@ -58,6 +59,23 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
       if (e.vertex_error_max > kRefinedVertexErrorMax)
         throw InputError("the surface fitted to the refined copy misses the input's vertices by " +
                          std::to_string(e.vertex_error_max) + " of the bounding diagonal");
+      // Nor one that leaves the polyhedron between the vertices: the refined triangles'
+      // centroids and a point near each corner, against the flat triangles.
+      double gap = 0;
+      const Eigen::Vector3d probes[4] = {
+          {1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
+      const ComponentMap& rm = refinement->map;
+      for (std::size_t t = 0; t < rm.triangles.size(); ++t)
+        for (const Eigen::Vector3d& b : probes) {
+          Eigen::Vector3d flat = Eigen::Vector3d::Zero();
+          for (int k = 0; k < 3; ++k) flat += b[k] * refinement->mesh.positions[rm.triangles[t][k]];
+          const MeshPointChart q =
+              mesh_point_chart(e.surface->atlas(), rm, static_cast<int>(t), b);
+          gap = std::max(gap, (e.surface->point(q.chart, q.st).position - flat).norm() / diagonal);
+        }
+      if (gap > kRefinedVertexErrorMax)
+        throw InputError("the surface fitted to the refined copy leaves the mesh by " +
+                         std::to_string(gap) + " of the bounding diagonal between its vertices");
     } catch (const InputError& error) {
       last = error.what();
       continue;

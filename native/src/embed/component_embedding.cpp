@@ -196,6 +196,18 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
   for (ComponentMap& map : p.components) {
     ComponentEmbedding e = embed_component(mesh, std::move(map), options);
     if (!e.surface && options.refine_max_levels > 0) e = embed_refined(mesh, std::move(e), options);
+    // Some points of a coarse component's triangles may leave its charts between the points
+    // checked: a refinement then replaces the surface where one succeeds.
+    if (e.surface && !e.refinement && options.refine_max_levels > 0) {
+      std::string gap = chart_coverage_gap(e.surface->atlas(), e.map, 16);
+      if (!gap.empty()) {
+        ComponentEmbedding attempt = e;
+        attempt.surface = nullptr;
+        attempt.failure = std::move(gap);
+        ComponentEmbedding refined = embed_refined(mesh, std::move(attempt), options);
+        if (refined.surface) e = std::move(refined);
+      }
+    }
     result.components.push_back(std::move(e));
   }
   if (options.compare_limit) {

@@ -48,4 +48,20 @@ MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int
                    "spans too much of the manifold)");
 }
 
+std::string chart_coverage_gap(const Atlas& atlas, const ComponentMap& map, int k) {
+  for (std::size_t t = 0; t < map.triangles.size(); ++t) {
+    if (map.triangle_chart[t] < 0) continue;
+    for (int j = 0; j <= k; ++j)
+      for (int i = 0; i + j <= k; ++i) {
+        try {
+          mesh_point_chart(atlas, map, static_cast<int>(t),
+                           Eigen::Vector3d(double(k - i - j) / k, double(i) / k, double(j) / k));
+        } catch (const InputError& error) {
+          return error.what();
+        }
+      }
+  }
+  return {};
+}
+
 }  // namespace manifold_uv

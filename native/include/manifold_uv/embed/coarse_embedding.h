@@ -8,7 +8,7 @@
 namespace manifold_uv {
 
 /// A refined embedding is kept only if it passes within this fraction of the bounding
-/// diagonal of every input vertex: smooth surfaces through the corners of CGAL's cubes and
+/// diagonal of every input vertex and of the refined flat triangles (4 points each): smooth surfaces through the corners of CGAL's cubes and
 /// tetrahedra cut them by up to 0.058 (tet-shuffled.off); one fitted to a distorted map
 /// misses by a diagonal (oblong.off).
 constexpr double kRefinedVertexErrorMax = 0.1;

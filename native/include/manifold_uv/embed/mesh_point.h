@@ -3,6 +3,7 @@
 /// triangle's own chart first, and where a large triangle's image leaves that chart between
 /// its corners, another chart that holds all three corners.
 #include <array>
+#include <string>
 
 #include "manifold_uv/atlas/atlas.h"
 #include "manifold_uv/map/parameterization.h"
@@ -21,5 +22,11 @@ struct MeshPointChart {
 /// only on the fallback.
 MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int triangle,
                                 const Eigen::Vector3d& bary);
+
+/// The message of mesh_point_chart's refusal for the first point of a barycentric grid of k
+/// steps per edge over the triangles (in order) that it refuses, empty when it holds them all:
+/// whether a coarse component's triangles are too large for its charts (coarse_embedding.h).
+/// Triangles in no single chart are skipped. Cost O(#T·k²) triangle_point calls.
+std::string chart_coverage_gap(const Atlas& atlas, const ComponentMap& map, int k);
 
 }  // namespace manifold_uv
