@@ -1,14 +1,14 @@
 """Renders what the §7 operators of the add-on make (surface_ops.py) into docs/images/, for
 docs/surface_algorithms.md: points on Blender's torus and on CGAL's eight.off (genus 2),
-equal-area regions on the torus, curvature lines on the torus, curvature segments on CGAL's
-knot.off.
+equal-area regions on the torus and on a sphere, curvature lines on the torus, curvature
+segments on CGAL's knot.off.
 
 Run from the repository root, after building the native module:
 
     blender -b --factory-startup --python-exit-code 1 --python scripts/render_surface.py -- [OUTDIR [PICTURE...]]
 
-PICTURE is one of points_torus, points_eight, regions_torus, lines_torus, segments_knot
-(default: all), written as surface_<PICTURE>.png.
+PICTURE is one of points_torus, points_eight, regions_torus, regions_sphere, lines_torus,
+segments_knot (default: all), written as surface_<PICTURE>.png.
 
 Workbench engine, no dithering, no stamps: the same input gives the same bytes. The CGAL
 meshes need tests/data/cgal (tests/cgal_data.py extracts them). eight.off's points take a few
@@ -113,15 +113,42 @@ def write(scene, outdir, name):
     print("wrote " + scene.render.filepath)
 
 
-def colour_faces(obj, attribute):
-    """A corner colour attribute from the INT face attribute `attribute` (palette by id)."""
+def neighbour_colours(mesh, ids):
+    """A palette index per id such that ids of faces sharing an edge differ where the palette
+    allows (greedy, in id order, so the same ids give the same colours)."""
+    sizes = np.empty(len(mesh.polygons), dtype=np.int32)
+    mesh.polygons.foreach_get("loop_total", sizes)
+    edges = np.empty(len(mesh.loops), dtype=np.int32)
+    mesh.loops.foreach_get("edge_index", edges)
+    loop_id = np.repeat(ids, sizes)
+    order = np.argsort(edges, kind="stable")
+    e, i = edges[order], loop_id[order]
+    pair = e[1:] == e[:-1]  # the two loops of an interior edge, side by side
+    a, b = i[:-1][pair], i[1:][pair]
+    touching = {}
+    for x, y in zip(a.tolist(), b.tolist()):
+        if x != y:
+            touching.setdefault(x, set()).add(y)
+            touching.setdefault(y, set()).add(x)
+    colour = {}
+    for x in sorted(set(ids.tolist())):
+        used = {colour[y] for y in touching.get(x, ()) if y in colour}
+        free = [c for c in range(len(PALETTE)) if c not in used]
+        colour[x] = free[0] if free else x % len(PALETTE)
+    return np.array([colour[x] for x in ids.tolist()], dtype=np.int64)
+
+
+def colour_faces(obj, attribute, neighbours_differ=False):
+    """A corner colour attribute from the INT face attribute `attribute` (palette by id, or
+    with neighbours_differ by a colouring in which touching ids differ)."""
     from manifold_uv import mesh_io
     mesh = obj.data
     ids = mesh_io.read_face_values(mesh, attribute, np.int32)
     sizes = np.empty(len(mesh.polygons), dtype=np.int32)
     mesh.polygons.foreach_get("loop_total", sizes)
+    index = neighbour_colours(mesh, ids) if neighbours_differ else ids % len(PALETTE)
     rgba = np.ones((len(mesh.loops), 4), dtype=np.float32)
-    rgba[:, :3] = PALETTE[np.repeat(ids, sizes) % len(PALETTE)]
+    rgba[:, :3] = PALETTE[np.repeat(index, sizes)]
     colours = mesh.color_attributes.new("id_colour", 'FLOAT_COLOR', 'CORNER')
     colours.data.foreach_set("color", rgba.ravel())
     mesh.color_attributes.active_color = colours
@@ -160,9 +187,21 @@ def regions_torus(scene, outdir):
     torus = add_torus(96, 48)  # faces take one region each: finer faces, rounder regions
     scene.manifold_uv.regions_spacing = 0.15
     assert bpy.ops.manifold_uv.equal_area_regions() == {'FINISHED'}
-    colour_faces(torus, "muv_region")
+    colour_faces(torus, "muv_region", neighbours_differ=True)
     scene_camera.look_at(scene, torus, (0, -1, 0.9))
     write(scene, outdir, "surface_regions_torus.png")
+
+
+def regions_sphere(scene, outdir):
+    setup(scene, 'VERTEX')
+    bpy.ops.mesh.primitive_uv_sphere_add(segments=128, ring_count=64, radius=1.0)
+    sphere = bpy.context.active_object
+    bpy.ops.object.shade_smooth()
+    scene.manifold_uv.regions_spacing = 0.15
+    assert bpy.ops.manifold_uv.equal_area_regions() == {'FINISHED'}
+    colour_faces(sphere, "muv_region", neighbours_differ=True)
+    scene_camera.look_at(scene, sphere, (0.6, -1, 0.5))
+    write(scene, outdir, "surface_regions_sphere.png")
 
 
 def lines_torus(scene, outdir):
@@ -195,6 +234,7 @@ PICTURES = {
         scene, outdir, add_cgal("eight.off"), 0.1, "surface_points_eight.png", (0.25, -1, 0.35),
         on_smooth=True),
     "regions_torus": regions_torus,
+    "regions_sphere": regions_sphere,
     "lines_torus": lines_torus,
     "segments_knot": segments_knot,
 }

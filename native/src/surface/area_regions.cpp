@@ -4,7 +4,8 @@
 #include <cmath>
 #include <limits>
 #include <queue>
-#include <set>
+#include <sstream>
+#include <tuple>
 
 #include "manifold_uv/error.h"
 #include "manifold_uv/surface/surface_distance.h"
@@ -14,42 +15,78 @@ namespace manifold_uv {
 
 namespace {
 
-struct Link {
-  int cell;
-  double length;
-};
-
 constexpr double kInf = std::numeric_limits<double>::infinity();
 
-// Flood fill by surface distance from `sources` over cells where `open` allows, up to `reach`:
-// each reached cell gets the index (into sources) of its nearest source.
-std::vector<int> grow(const std::vector<std::vector<Link>>& links, const std::vector<int>& sources,
-                      double reach, const std::vector<char>* open = nullptr) {
-  const int n = static_cast<int>(links.size());
-  std::vector<double> dist(n, kInf);
-  std::vector<int> owner(n, -1);
-  using Item = std::pair<double, int>;
+// The cells and which of them touch: the paper keeps each square's closest neighbours in the
+// eight directions (several where the neighbour was split further, across charts through the
+// transitions); here every cell whose centre lies within the two cells' radii, on the surface,
+// which holds those and, at chart borders, the cells of the neighbouring chart.
+struct CellGraph {
+  const std::vector<PartitionCell>& cells;
+  const SurfaceDistance& distance;
+  std::vector<std::vector<int>> links;
+
+  CellGraph(const std::vector<PartitionCell>& c, const SurfaceDistance& d)
+      : cells(c), distance(d), links(c.size()) {
+    const int n = static_cast<int>(cells.size());
+    double widest = 0;
+    for (const auto& cell : cells) widest = std::max(widest, cell.radius);
+    detail::PointGrid grid(std::max(2.2 * widest, 1e-12));
+    for (int i = 0; i < n; ++i) grid.insert(i, cells[i].centre.position);
+    for (int i = 0; i < n; ++i)
+      for (int j : grid.within(cells[i].centre.position, 2.2 * widest)) {
+        if (j <= i) continue;
+        // 1.1: the radii are read at the centres, the area element varies over a cell.
+        const double reach = 1.1 * (cells[i].radius + cells[j].radius);
+        // The chord bounds the surface distance from below; the surface distance keeps out
+        // cells close in space across a fold.
+        if ((cells[i].centre.position - cells[j].centre.position).norm() > reach) continue;
+        if (distance(cells[i].centre, cells[j].centre) > reach) continue;
+        links[i].push_back(j);
+        links[j].push_back(i);
+      }
+  }
+  int size() const { return static_cast<int>(cells.size()); }
+};
+
+struct Flood {
+  /// Per cell: the index (into the sources) of the region that claimed it, or −1, and its
+  /// surface distance from that source.
+  std::vector<int> owner;
+  std::vector<double> distance;
+};
+
+// Flood fill from `sources` over the links (and the cells `open` allows), claiming cells in the
+// order of their surface distance from the source whose flood reached them, up to `reach`: the
+// circles grow together and stop where they bump. Measuring each cell from the centre, not
+// summing link lengths, keeps the disks round on anisotropic cells.
+Flood flood(const CellGraph& g, const std::vector<int>& sources, double reach,
+            const std::vector<char>* open = nullptr) {
+  const int n = g.size();
+  Flood f{std::vector<int>(n, -1), std::vector<double>(n, kInf)};
+  using Item = std::tuple<double, int, int>;  // distance, cell, source
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+  std::vector<std::vector<int>> measured(n);  // sources already measured to each cell
   for (int k = 0; k < static_cast<int>(sources.size()); ++k) {
-    dist[sources[k]] = 0;
-    owner[sources[k]] = k;
-    queue.push({0.0, sources[k]});
+    queue.push({0.0, sources[k], k});
+    measured[sources[k]].push_back(k);
   }
   while (!queue.empty()) {
-    const auto [d, c] = queue.top();
+    const auto [d, c, k] = queue.top();
     queue.pop();
-    if (d > dist[c]) continue;
-    for (const Link& l : links[c]) {
-      const double e = d + l.length;
-      if (e > reach || (open && !(*open)[l.cell])) continue;
-      if (e < dist[l.cell] || (e == dist[l.cell] && owner[c] < owner[l.cell])) {
-        dist[l.cell] = e;
-        owner[l.cell] = owner[c];
-        queue.push({e, l.cell});
-      }
+    if (f.owner[c] >= 0) continue;
+    f.owner[c] = k;
+    f.distance[c] = d;
+    for (int x : g.links[c]) {
+      if (f.owner[x] >= 0 || (open && !(*open)[x])) continue;
+      std::vector<int>& m = measured[x];
+      if (std::find(m.begin(), m.end(), k) != m.end()) continue;
+      m.push_back(k);
+      const double e = g.distance(g.cells[sources[k]].centre, g.cells[x].centre);
+      if (e <= reach) queue.push({e, x, k});
     }
   }
-  return owner;
+  return f;
 }
 
 // The cell of `members` nearest to their area-weighted centroid in space.
@@ -70,19 +107,21 @@ int middle(const std::vector<PartitionCell>& cells, const std::vector<int>& memb
   return best;
 }
 
-// Greedy seeds: cells in order, each a centre unless one lies within `spacing` (by surface
-// distance over the links), so that disks of radius spacing/2 around them touch but do not
-// overlap, and every cell is within `spacing` of a centre.
-std::vector<int> spaced_seeds(const std::vector<std::vector<Link>>& links, double spacing) {
-  const int n = static_cast<int>(links.size());
-  std::vector<char> is_centre(n, 0);
+// Cells in order, each a centre unless one lies within `spacing` on the surface, so that disks
+// of radius spacing/2 around them touch but do not overlap.
+std::vector<int> spaced_seeds(const CellGraph& g, double spacing) {
+  detail::PointGrid grid(spacing);
   std::vector<int> centres;
-  for (int c = 0; c < n; ++c) {
-    const std::vector<int> owner = grow(links, {c}, spacing);
+  for (int c = 0; c < g.size(); ++c) {
     bool near = false;
-    for (int x = 0; x < n && !near; ++x) near = owner[x] == 0 && is_centre[x];
+    // Chords are no longer than surface distances: only centres within the ball can be near.
+    for (int k : grid.within(g.cells[c].centre.position, spacing))
+      if (g.distance(g.cells[centres[k]].centre, g.cells[c].centre) < spacing) {
+        near = true;
+        break;
+      }
     if (near) continue;
-    is_centre[c] = 1;
+    grid.insert(static_cast<int>(centres.size()), g.cells[c].centre.position);
     centres.push_back(c);
   }
   return centres;
@@ -93,39 +132,40 @@ std::vector<int> spaced_seeds(const std::vector<std::vector<Link>>& links, doubl
 // from there; the next start is the first free cell that touches a region (the first free
 // cell at all when the rest is cut off), until every cell is held. Cost: two bounded flood
 // fills per region and a scan for the next start.
-std::vector<int> grown_seeds(const std::vector<PartitionCell>& cells,
-                             const std::vector<std::vector<Link>>& links, double radius) {
-  const int n = static_cast<int>(links.size());
+std::vector<int> grown_seeds(const CellGraph& g, double radius) {
+  const int n = g.size();
   std::vector<char> free(n, 1);
   std::vector<int> centres;
   int left = n;
   auto reached = [&](int source, double reach) {
     std::vector<int> members;
-    const std::vector<int> owner = grow(links, {source}, reach, &free);
+    const Flood f = flood(g, {source}, reach, &free);
     for (int c = 0; c < n; ++c)
-      if (owner[c] == 0) members.push_back(c);
+      if (f.owner[c] == 0) members.push_back(c);
     return members;
   };
   std::vector<int> last;  // the cells of the region grown last
+  int scan = 0;           // cells before it are held, or have no held neighbour
   while (left > 0) {
     // The paper starts the next region at a point touching the one just grown; when that one
     // has no free neighbour left, at one touching any region, else anywhere free.
     int start = -1;
     for (int c : last)
-      for (const Link& l : links[c])
-        if (free[l.cell] && (start < 0 || l.cell < start)) start = l.cell;
+      for (int x : g.links[c])
+        if (free[x] && (start < 0 || x < start)) start = x;
     for (int c = 0; c < n && start < 0; ++c) {
       if (!free[c]) continue;
-      for (const Link& l : links[c])
-        if (!free[l.cell]) {
+      for (int x : g.links[c])
+        if (!free[x]) {
           start = c;
           break;
         }
     }
-    if (start < 0) start = static_cast<int>(std::find(free.begin(), free.end(), 1) - free.begin());
+    while (start < 0 && scan < n)
+      if (free[scan]) start = scan; else ++scan;
     // The start lies on the regions' border, so the free cells within a diameter of it have
     // their middle about a radius inside: the centre of a disk that just touches the border.
-    const int centre = middle(cells, reached(start, 2 * radius));
+    const int centre = middle(g.cells, reached(start, 2 * radius));
     std::vector<int> members = reached(centre, radius);
     if (std::find(members.begin(), members.end(), start) == members.end())
       members.push_back(start);  // so that every round frees the start and the loop ends
@@ -137,107 +177,166 @@ std::vector<int> grown_seeds(const std::vector<PartitionCell>& cells,
   return centres;
 }
 
+// One relaxation round: grow from all centres up to the radius; drop regions below `drop`
+// (smallest first, never two neighbours in a round, so that a crowded patch loses one region,
+// not all); move the others to their middles; seed unclaimed pieces of at least `fresh` area.
+std::vector<int> relax(const CellGraph& g, const std::vector<int>& centres, double radius,
+                       double drop, double fresh) {
+  const int n = g.size(), regions = static_cast<int>(centres.size());
+  const Flood f = flood(g, centres, radius);
+  std::vector<std::vector<int>> members(regions);
+  std::vector<double> area(regions, 0.0);
+  for (int c = 0; c < n; ++c)
+    if (f.owner[c] >= 0) {
+      members[f.owner[c]].push_back(c);
+      area[f.owner[c]] += g.cells[c].area;
+    }
+  std::vector<std::vector<int>> touching(regions);
+  for (int c = 0; c < n; ++c)
+    for (int x : g.links[c])
+      if (f.owner[c] >= 0 && f.owner[x] >= 0 && f.owner[c] != f.owner[x])
+        touching[f.owner[c]].push_back(f.owner[x]);
+  std::vector<int> small;
+  for (int k = 0; k < regions; ++k)
+    if (area[k] < drop) small.push_back(k);
+  std::sort(small.begin(), small.end(),
+            [&](int a, int b) { return std::tie(area[a], a) < std::tie(area[b], b); });
+  std::vector<char> dropped(regions, 0);
+  for (int k : small) {
+    bool beside = false;
+    for (int j : touching[k]) beside = beside || dropped[j];
+    if (!beside) dropped[k] = 1;
+  }
+  std::vector<int> moved;
+  for (int k = 0; k < regions; ++k)
+    if (!dropped[k] && !members[k].empty()) moved.push_back(middle(g.cells, members[k]));
+  // Unclaimed pieces big enough for a region get a centre.
+  std::vector<char> unclaimed(n);
+  for (int c = 0; c < n; ++c) unclaimed[c] = f.owner[c] < 0;
+  for (int c = 0; c < n; ++c) {
+    if (!unclaimed[c]) continue;
+    std::vector<int> piece{c}, stack{c};
+    unclaimed[c] = 0;
+    double piece_area = 0;
+    while (!stack.empty()) {
+      const int x = stack.back();
+      stack.pop_back();
+      piece_area += g.cells[x].area;
+      for (int y : g.links[x])
+        if (unclaimed[y]) {
+          unclaimed[y] = 0;
+          piece.push_back(y);
+          stack.push_back(y);
+        }
+    }
+    if (piece_area >= fresh) moved.push_back(middle(g.cells, piece));
+  }
+  std::sort(moved.begin(), moved.end());
+  moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
+  return moved;
+}
+
 }  // namespace
+
+std::pair<double, double> median_and_p90(std::vector<double> v) {
+  if (v.empty()) return {0.0, 0.0};
+  std::sort(v.begin(), v.end());
+  const auto rank = [&](double q) {
+    return v[std::min(v.size() - 1, static_cast<std::size_t>(std::ceil(q * v.size())) - 1)];
+  };
+  return {rank(0.5), rank(0.9)};
+}
 
 AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
   if (!(o.spacing > 0))
     throw InputError("the region diameter must be positive, got " + std::to_string(o.spacing));
-  if (o.iterations < 0) throw InputError("the region iteration count must not be negative");
+  if (o.iterations < 0 || o.centroid_rounds < 0)
+    throw InputError("the region iteration and centroid round counts must not be negative, got " +
+                     std::to_string(o.iterations) + " and " + std::to_string(o.centroid_rounds));
   if (!(o.drop_fraction >= 0 && o.drop_fraction < o.new_fraction))
     throw InputError("regions need 0 <= drop_fraction < new_fraction, got " +
                      std::to_string(o.drop_fraction) + " and " + std::to_string(o.new_fraction));
+  if (!(o.cells_per_disk >= 2.5))
+    throw InputError("regions need cells_per_disk >= 2.5 (cells below pi d^2 / 10), got " +
+                     std::to_string(o.cells_per_disk));
+  if (o.max_cells < 1) throw InputError("regions need max_cells >= 1");
   const double d = o.spacing, radius = d / 2, disk = M_PI * radius * radius;
+  // The surface's area from a coarse grid, to refuse a diameter too large for it and to keep
+  // the cell count within max_cells.
+  double surface_area = 0;
+  for (const PartitionCell& c : partition_grid(surface, 16)) surface_area += c.area;
+  if (disk > surface_area) {
+    std::ostringstream m;
+    m << "the region diameter " << d << " gives disks of area pi (d/2)^2 = " << disk
+      << ", larger than the whole surface (" << surface_area << "): ask for a smaller diameter";
+    throw InputError(m.str());
+  }
+  // Quadtree leaves hold between a quarter of the bound and the bound, about half on average.
+  const double cell_area = std::max(disk / o.cells_per_disk, 2 * surface_area / o.max_cells);
   AreaRegions r;
-  // Cells below π d² / 10: a side of 0.9 · d √(π/10) leaves room for the area element's spread.
-  r.cells =
-      partition_grid(surface, partition_resolution(surface, 0.9 * d * std::sqrt(M_PI / 10), 600));
-  const int n = static_cast<int>(r.cells.size());
-
-  // Neighbours: cells whose centres lie within 1.5 cell sides (the eight directions of the
-  // grid, and the cells across a partition border).
-  double widest = 0;
-  for (const auto& c : r.cells) widest = std::max(widest, std::sqrt(c.area));
-  detail::PointGrid grid(1.5 * widest);
-  for (int i = 0; i < n; ++i) grid.insert(i, r.cells[i].centre.position);
+  r.cells = partition_cells(surface, cell_area);
   const SurfaceDistance distance(surface);
-  std::vector<std::vector<Link>> links(n);
-  for (int i = 0; i < n; ++i) {
-    const double side_i = std::sqrt(r.cells[i].area);
-    for (int j : grid.within(r.cells[i].centre.position, 1.5 * widest)) {
-      if (j <= i) continue;
-      const double reach = 1.5 * std::max(side_i, std::sqrt(r.cells[j].area));
-      if ((r.cells[i].centre.position - r.cells[j].centre.position).norm() > reach) continue;
-      const double l = distance(r.cells[i].centre, r.cells[j].centre);
-      links[i].push_back({j, l});
-      links[j].push_back({i, l});
-    }
+  const CellGraph g(r.cells, distance);
+  const int n = g.size();
+
+  std::vector<int> centres =
+      o.seeding == RegionSeeding::spaced ? spaced_seeds(g, d) : grown_seeds(g, radius);
+  std::sort(centres.begin(), centres.end());
+  for (int iter = 0; iter < o.iterations; ++iter) {
+    std::vector<int> moved = relax(g, centres, radius, o.drop_fraction * disk,
+                                   o.new_fraction * disk);
+    if (moved == centres) break;
+    centres = std::move(moved);
   }
 
-  // Seeds d apart, whose disks of radius d/2 just touch, or the paper's greedy growth.
-  std::vector<int> centres = o.seeding == RegionSeeding::spaced
-                                 ? spaced_seeds(links, d)
-                                 : grown_seeds(r.cells, links, radius);
-
-  for (int iter = 0; iter < o.iterations; ++iter) {
-    const std::vector<int> owner = grow(links, centres, radius);
+  // The final regions are not capped at d/2: centre them on those too (Lloyd's step of a
+  // centroidal Voronoi tessellation), which evens out their areas and shapes.
+  for (int round = 0; round < o.centroid_rounds; ++round) {
+    const Flood v = flood(g, centres, kInf);
     std::vector<std::vector<int>> members(centres.size());
-    std::vector<double> area(centres.size(), 0.0);
     for (int c = 0; c < n; ++c)
-      if (owner[c] >= 0) {
-        members[owner[c]].push_back(c);
-        area[owner[c]] += r.cells[c].area;
-      }
-    std::vector<int> moved_centres;
-    for (std::size_t k = 0; k < centres.size(); ++k)
-      if (area[k] >= o.drop_fraction * disk) moved_centres.push_back(middle(r.cells, members[k]));
-    // Unclaimed pieces big enough for a region get covered afresh (a large one by several).
-    std::vector<char> unclaimed(n);
-    for (int c = 0; c < n; ++c) unclaimed[c] = owner[c] < 0;
-    for (int c = 0; c < n; ++c) {
-      if (!unclaimed[c]) continue;
-      std::vector<char> piece(n, 0);
-      std::vector<int> stack{c};
-      unclaimed[c] = 0;
-      piece[c] = 1;
-      double piece_area = 0;
-      while (!stack.empty()) {
-        const int x = stack.back();
-        stack.pop_back();
-        piece_area += r.cells[x].area;
-        for (const Link& l : links[x])
-          if (unclaimed[l.cell]) {
-            unclaimed[l.cell] = 0;
-            piece[l.cell] = 1;
-            stack.push_back(l.cell);
-          }
-      }
-      if (piece_area >= o.new_fraction * disk) {
-        std::vector<int> members;
-        for (int x = 0; x < n; ++x)
-          if (piece[x]) members.push_back(x);
-        moved_centres.push_back(middle(r.cells, members));
-      }
-    }
-    std::sort(moved_centres.begin(), moved_centres.end());
-    moved_centres.erase(std::unique(moved_centres.begin(), moved_centres.end()),
-                        moved_centres.end());
-    std::vector<int> previous = centres;
-    std::sort(previous.begin(), previous.end());
-    centres = moved_centres;
-    if (centres == previous) break;
+      if (v.owner[c] >= 0) members[v.owner[c]].push_back(c);
+    std::vector<int> moved;
+    for (const std::vector<int>& m : members)
+      if (!m.empty()) moved.push_back(middle(r.cells, m));
+    std::sort(moved.begin(), moved.end());
+    moved.erase(std::unique(moved.begin(), moved.end()), moved.end());
+    if (moved == centres) break;
+    centres = std::move(moved);
   }
 
   // Every cell to its nearest centre; a piece no centre reaches (a part of the surface the
   // cells do not link to the rest) gets a centre of its own.
+  Flood f;
   for (;;) {
-    r.cell_region = grow(links, centres, kInf);
-    const auto lost = std::find(r.cell_region.begin(), r.cell_region.end(), -1);
-    if (lost == r.cell_region.end()) break;
-    centres.push_back(static_cast<int>(lost - r.cell_region.begin()));
+    f = flood(g, centres, kInf);
+    const auto lost = std::find(f.owner.begin(), f.owner.end(), -1);
+    if (lost == f.owner.end()) break;
+    centres.push_back(static_cast<int>(lost - f.owner.begin()));
   }
+  r.cell_region = f.owner;
   r.centre = centres;
-  r.area.assign(centres.size(), 0.0);
-  for (int c = 0; c < n; ++c) r.area[r.cell_region[c]] += r.cells[c].area;
+  const int regions = static_cast<int>(centres.size());
+  r.area.assign(regions, 0.0);
+  std::vector<double> outer(regions, 0.0), inner(regions, kInf);
+  for (int c = 0; c < n; ++c) {
+    r.area[r.cell_region[c]] += r.cells[c].area;
+    outer[r.cell_region[c]] = std::max(outer[r.cell_region[c]], f.distance[c]);
+  }
+  // The nearest cell of another region, measured from this region's centre.
+  std::vector<std::vector<int>> measured(regions);
+  for (int c = 0; c < n; ++c)
+    for (int x : g.links[c]) {
+      const int k = r.cell_region[c];
+      if (r.cell_region[x] == k) continue;
+      if (std::find(measured[k].begin(), measured[k].end(), x) != measured[k].end()) continue;
+      measured[k].push_back(x);
+      inner[k] = std::min(inner[k], distance(r.cells[centres[k]].centre, r.cells[x].centre));
+    }
+  r.roundness.resize(regions);
+  for (int k = 0; k < regions; ++k)
+    r.roundness[k] = std::isfinite(inner[k]) && inner[k] > 0 ? outer[k] / inner[k] : 1.0;
+  std::tie(r.roundness_median, r.roundness_p90) = median_and_p90(r.roundness);
   if (!r.area.empty()) {
     double mean = 0, var = 0;
     for (double a : r.area) mean += a;
@@ -252,7 +351,7 @@ AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
 
 std::vector<int> region_of(const AreaRegions& regions, const std::vector<Eigen::Vector3d>& points) {
   double widest = 0;
-  for (const auto& c : regions.cells) widest = std::max(widest, std::sqrt(c.area));
+  for (const auto& c : regions.cells) widest = std::max(widest, c.radius);
   detail::PointGrid grid(std::max(widest, 1e-12));
   for (int i = 0; i < static_cast<int>(regions.cells.size()); ++i)
     grid.insert(i, regions.cells[i].centre.position);

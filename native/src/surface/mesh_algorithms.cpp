@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "manifold_uv/error.h"
 
@@ -84,7 +85,9 @@ MeshRegions mesh_regions(const PolygonMesh& mesh, const MeshEmbedding& embedding
     const int offset = static_cast<int>(r.area.size());
     for (std::size_t k = 0; k < faces.size(); ++k) r.face_region[faces[k]] = offset + ids[k];
     r.area.insert(r.area.end(), a.area.begin(), a.area.end());
+    r.roundness.insert(r.roundness.end(), a.roundness.begin(), a.roundness.end());
   }
+  std::tie(r.roundness_median, r.roundness_p90) = median_and_p90(r.roundness);
   if (!r.area.empty()) {
     double mean = 0, var = 0;
     for (double a : r.area) mean += a;
@@ -139,6 +142,8 @@ nlohmann::ordered_json to_json(const MeshRegions& r) {
           {"spacing", r.spacing},
           {"area_spread", r.area_spread},
           {"area_cv", r.area_cv},
+          {"roundness_median", r.roundness_median},
+          {"roundness_p90", r.roundness_p90},
           {"seconds", r.seconds}};
 }
 

@@ -34,9 +34,10 @@ MeshPoints mesh_points(const PolygonMesh& mesh, const MeshEmbedding& embedding,
 struct MeshRegions {
   /// #F region of each input face (ids numbered over all components).
   std::vector<int> face_region;
-  /// #regions area on the smooth surface.
-  std::vector<double> area;
-  double area_spread = 0, area_cv = 0, spacing = 0, seconds = 0;
+  /// #regions area on the smooth surface, and roundness (AreaRegions::roundness).
+  std::vector<double> area, roundness;
+  double area_spread = 0, area_cv = 0, roundness_median = 0, roundness_p90 = 0, spacing = 0,
+         seconds = 0;
 };
 MeshRegions mesh_regions(const PolygonMesh& mesh, const MeshEmbedding& embedding,
                          RegionOptions options);
