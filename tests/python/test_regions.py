@@ -14,6 +14,9 @@ def diagonal(V):
     return float(np.linalg.norm(V.max(axis=0) - V.min(axis=0)))
 
 
+# Roundness 1 is a disk, 1.155 a regular hexagon, 1.414 a square; the uniform grid's strips of
+# the earlier regions were about 3:1 (over 3). Counts: touching disks of diameter d packed
+# hexagonally give 0.907 · area / disk, 1.2 allows centres about 0.87 d apart.
 def check(r, area, d, name, cv, median, p90):
     disk = np.pi * d * d / 4
     print(f"\n{name}: {r.regions} regions (area / disk {area / disk:.1f}), area mean "
@@ -31,14 +34,17 @@ def test_regions_on_quad_tori(nu, nv):
     V, F = meshgen.quad_grid(nu, nv, wrap_u=True, wrap_v=True)
     r = core.regions(V, F, spacing=0.1)
     (component,) = core.embed(V, F).components
-    check(r, component.area, 0.1 * diagonal(V), f"{nu} x {nv} torus", 1, 10, 10)
+    # Measured: cv 0.103 and 0.108, roundness median 1.40 and 1.39, p90 1.59 and 1.59.
+    check(r, component.area, 0.1 * diagonal(V), f"{nu} x {nv} torus", 0.15, 1.55, 1.8)
 
 
 def test_regions_on_the_genus_2_mesh():
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path("eight.off"))
     r = core.regions(V, (loops, sizes), spacing=0.1)
     (component,) = core.embed(V, (loops, sizes)).components
-    check(r, component.area, 0.1 * diagonal(V), "eight.off", 1, 10, 10)
+    # Measured: cv 0.149, roundness median 1.52, p90 1.81: less even than on the tori, on a
+    # surface that folds where issue 6 is open (see test_surface_algorithms.py).
+    check(r, component.area, 0.1 * diagonal(V), "eight.off", 0.2, 1.65, 2.0)
 
 
 def test_regions_are_deterministic():

@@ -162,7 +162,10 @@ std::vector<int> grown_seeds(const CellGraph& g, double radius) {
         }
     }
     while (start < 0 && scan < n)
-      if (free[scan]) start = scan; else ++scan;
+      if (free[scan])
+        start = scan;
+      else
+        ++scan;
     // The start lies on the regions' border, so the free cells within a diameter of it have
     // their middle about a radius inside: the centre of a disk that just touches the border.
     const int centre = middle(g.cells, reached(start, 2 * radius));
@@ -283,8 +286,8 @@ AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
       o.seeding == RegionSeeding::spaced ? spaced_seeds(g, d) : grown_seeds(g, radius);
   std::sort(centres.begin(), centres.end());
   for (int iter = 0; iter < o.iterations; ++iter) {
-    std::vector<int> moved = relax(g, centres, radius, o.drop_fraction * disk,
-                                   o.new_fraction * disk);
+    std::vector<int> moved =
+        relax(g, centres, radius, o.drop_fraction * disk, o.new_fraction * disk);
     if (moved == centres) break;
     centres = std::move(moved);
   }

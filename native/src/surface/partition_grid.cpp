@@ -20,7 +20,8 @@ PartitionCell make_cell(const Embedding& surface, int c, const Eigen::Vector2d& 
   cell.area = jet.d.col(0).cross(jet.d.col(1)).norm() * h * h;
   cell.side = h;
   cell.radius =
-      0.5 * h * std::max((jet.d.col(0) + jet.d.col(1)).norm(), (jet.d.col(0) - jet.d.col(1)).norm());
+      0.5 * h *
+      std::max((jet.d.col(0) + jet.d.col(1)).norm(), (jet.d.col(0) - jet.d.col(1)).norm());
   return cell;
 }
 
@@ -96,8 +97,8 @@ std::vector<PartitionCell> partition_grid(const Embedding& surface, int n) {
   return cells;
 }
 
-std::vector<PartitionCell> partition_cells(const Embedding& surface, double max_area,
-                                           int branching, int max_depth) {
+std::vector<PartitionCell> partition_cells(const Embedding& surface, double max_area, int branching,
+                                           int max_depth) {
   if (!(max_area > 0))
     throw InputError("a partition cell's area bound must be positive, got " +
                      std::to_string(max_area));

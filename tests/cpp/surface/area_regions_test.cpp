@@ -51,8 +51,8 @@ AreaRegions expect_regions(const Embedding& surface, double d, double area, cons
       "(area / disk %.1f), area mean %.3f disk, min %.2f max %.2f disk, spread %.2f, cv %.3f, "
       "roundness median %.3f p90 %.3f max %.3f, farthest cell %.2f d\n",
       name, seeding == RegionSeeding::grown ? "grown" : "spaced", d, r.cells.size(),
-      largest_cell / (M_PI * d * d / 10), regions, area / disk, total / regions / disk,
-      *lo / disk, *hi / disk, r.area_spread, r.area_cv, r.roundness_median, r.roundness_p90,
+      largest_cell / (M_PI * d * d / 10), regions, area / disk, total / regions / disk, *lo / disk,
+      *hi / disk, r.area_spread, r.area_cv, r.roundness_median, r.roundness_p90,
       *std::max_element(r.roundness.begin(), r.roundness.end()), reach / d);
   EXPECT_LT(largest_cell, M_PI * d * d / 10);
   EXPECT_NEAR(total, area, 0.02 * area);  // the cells tile the surface once (midpoint areas)

@@ -38,11 +38,11 @@ void expect_adaptive(ManifoldKind kind, double area, double bound, const char* n
   // A uniform grid with the same largest cell: its smallest cell, for comparison.
   const int n = static_cast<int>(std::ceil(1 / f.smallest_side));
   const Figures uniform = figures(partition_grid(*surface, n));
-  std::printf("%s: %zu cells, area %.4f of %.4f, cells %.3f..%.3f of the bound, sides 1/%.0f..1/%.0f;"
-              " a %d x %d grid: cells %.3f..%.3f of the bound\n",
-              name, cells.size(), f.total, area, f.smallest / bound, f.largest / bound,
-              1 / f.largest_side, 1 / f.smallest_side, n, n, uniform.smallest / bound,
-              uniform.largest / bound);
+  std::printf(
+      "%s: %zu cells, area %.4f of %.4f, cells %.3f..%.3f of the bound, sides 1/%.0f..1/%.0f;"
+      " a %d x %d grid: cells %.3f..%.3f of the bound\n",
+      name, cells.size(), f.total, area, f.smallest / bound, f.largest / bound, 1 / f.largest_side,
+      1 / f.smallest_side, n, n, uniform.smallest / bound, uniform.largest / bound);
   EXPECT_LE(f.largest, bound);
   EXPECT_GT(f.smallest, 0.15 * bound);
   EXPECT_NEAR(f.total, area, 0.01 * area);
