@@ -212,7 +212,7 @@ class RegionsTest(unittest.TestCase):
     def setUp(self):
         reset()
 
-    def check_regions(self, obj):
+    def check_regions(self, obj, roundness_bound):
         mesh = obj.data
         attribute = mesh.attributes[surface_ops.REGION]
         self.assertEqual((attribute.data_type, attribute.domain), ('INT', 'FACE'))
@@ -221,6 +221,11 @@ class RegionsTest(unittest.TestCase):
         text = summary("equal_area_regions", obj.name)
         count = int(text.split(": ")[1].split(" regions")[0])
         spread = float(text.split("area spread ")[1].split(",")[0])
+        # Roughly circular: the summary's median roundness (farthest over nearest boundary
+        # distance from the centre; 1.155 for a hexagon, over 3 for the old grid's strips).
+        roundness = float(text.split("roundness ")[1].split(" ")[0])
+        self.assertGreaterEqual(roundness, 1.0)
+        self.assertLess(roundness, roundness_bound)
         # Every face has a region, and every region holds faces.
         self.assertTrue(np.all((region >= 0) & (region < count)))
         self.assertEqual(len(np.unique(region)), count)
@@ -235,7 +240,8 @@ class RegionsTest(unittest.TestCase):
     def test_torus_regions(self):
         add_torus()
         run("equal_area_regions")
-        areas, on_mesh = self.check_regions(bpy.data.objects["Torus"])
+        # Measured: 30 regions, roundness median 1.39.
+        areas, on_mesh = self.check_regions(bpy.data.objects["Torus"], 1.55)
         # The regions tile the smooth surface, the analytic torus (area 4π²Rr) up to the fit.
         self.assertAlmostEqual(areas.sum() / (4 * np.pi ** 2 * TORUS_R * TORUS_r), 1.0,
                                delta=0.01)
@@ -249,7 +255,9 @@ class RegionsTest(unittest.TestCase):
     def test_cgal_mesh(self):
         test_parameterize.load_cgal("knot.off")
         run("equal_area_regions")
-        areas, _ = self.check_regions(bpy.data.objects["knot"])
+        # Measured: 29 regions, roundness median 1.65: a diameter of 0.2 of the diagonal (0.30)
+        # spans most of the way round the knot's thin tube (area 2.08), so regions wrap around it.
+        areas, _ = self.check_regions(bpy.data.objects["knot"], 1.85)
         print(f"\n  knot regions: {len(areas)}, spread {np.ptp(areas) / areas.mean():.3f}",
               end=" ")
 

@@ -211,7 +211,8 @@ def _summary_points(name, r, seconds):
 
 def _summary_regions(name, r, seconds):
     return (f"{name}: {r.regions} regions, area spread {r.area_spread:.3g}, cv "
-            f"{r.area_cv:.3g}, {seconds:.2f} s")
+            f"{r.area_cv:.3g}, roundness {r.roundness_median:.3g} (p90 {r.roundness_p90:.3g}), "
+            f"{seconds:.2f} s")
 
 
 def _summary_lines(name, r, seconds):
