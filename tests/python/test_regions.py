@@ -2,12 +2,15 @@
 the farthest cell of a region over the nearest cell of another, measured on the surface from
 the region's centre), of similar area, as many as the surface holds disks of diameter d, the
 same on every run, and a clear refusal of a diameter the surface cannot hold."""
+import subprocess
+
 import numpy as np
 import pytest
 
 import cgal_data
 import meshgen
 from manifold_uv import _native, core
+from test_surface_algorithms import write_obj
 
 
 def diagonal(V):
@@ -55,8 +58,23 @@ def test_regions_are_deterministic():
     assert a.roundness_median == b.roundness_median
 
 
-@pytest.mark.parametrize("spacing", [0, -0.1, float("nan"), 2.0])
+@pytest.mark.parametrize("spacing", [0, -0.1, float("nan")])
 def test_regions_refuse_a_diameter_out_of_range(spacing):
     V, F = meshgen.quad_grid(24, 12, wrap_u=True, wrap_v=True)
-    with pytest.raises(ValueError, match="diameter|spacing"):
+    with pytest.raises(ValueError, match="spacing should be positive"):
         core.regions(V, F, spacing=spacing)
+
+
+def test_regions_refuse_a_diameter_larger_than_the_surface(cli, tmp_path):
+    # Twice the diagonal: a disk of area 170 on a torus of area 59.
+    V, F = meshgen.quad_grid(24, 12, wrap_u=True, wrap_v=True)
+    with pytest.raises(ValueError, match="region diameter 2 of the bounding diagonal .* larger "
+                       "than component 0's whole surface"):
+        core.regions(V, F, spacing=2.0)
+    # Once the surface holds one disk, there are regions.
+    assert core.regions(V, F, spacing=0.9).regions >= 1
+    mesh = tmp_path / "torus.obj"
+    write_obj(mesh, V, F)
+    p = subprocess.run([cli, "regions", str(mesh), "--json", "--out", str(tmp_path / "r"),
+                        "--spacing", "2"], capture_output=True, text=True)
+    assert p.returncode == 2 and "larger than component 0's whole surface" in p.stderr

@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
 #include <tuple>
 
 #include "manifold_uv/error.h"
@@ -68,7 +69,16 @@ MeshRegions mesh_regions(const PolygonMesh& mesh, const MeshEmbedding& embedding
   r.spacing = o.spacing;
   o.spacing *= bounding_diagonal(mesh);
   r.face_region.assign(mesh.face_count(), -1);
-  for (const ComponentEmbedding& e : embedding.components) {
+  for (std::size_t c = 0; c < embedding.components.size(); ++c) {
+    const ComponentEmbedding& e = embedding.components[c];
+    const double disk = M_PI * o.spacing * o.spacing / 4;
+    if (disk > e.area) {
+      std::ostringstream m;
+      m << "the region diameter " << r.spacing << " of the bounding diagonal (" << o.spacing
+        << ") gives disks of area pi (d/2)^2 = " << disk << ", larger than component " << c
+        << "'s whole surface (" << e.area << "): ask for a smaller diameter";
+      throw InputError(m.str());
+    }
     const AreaRegions a = area_regions(*e.surface, o);
     // Each face goes to the region of its first triangle's centroid on the smooth surface.
     std::vector<Eigen::Vector3d> points;
