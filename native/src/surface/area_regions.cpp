@@ -2,10 +2,13 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 #include <limits>
 #include <queue>
+#include <set>
 #include <sstream>
 #include <tuple>
+#include <unordered_map>
 
 #include "manifold_uv/error.h"
 #include "manifold_uv/surface/surface_distance.h"
@@ -21,7 +24,8 @@ constexpr double kInf = std::numeric_limits<double>::infinity();
 // eight directions (several where the neighbour was split further, across charts through the
 // transitions); here every cell whose centre lies within the two cells' radii, on the surface,
 // which holds those and, at chart borders, the cells of the neighbouring chart.
-struct CellGraph {
+class CellGraph {
+ public:
   const std::vector<PartitionCell>& cells;
   const SurfaceDistance& distance;
   std::vector<std::vector<int>> links;
@@ -47,6 +51,20 @@ struct CellGraph {
       }
   }
   int size() const { return static_cast<int>(cells.size()); }
+
+  // The surface distance from cell `centre` to cell `c`. Remembered: most centres stay put
+  // over the last rounds, and their disks are measured again (a lookup never depends on the
+  // map's order, only its cost does).
+  double from(int centre, int c) const {
+    const std::uint64_t key =
+        static_cast<std::uint64_t>(centre) << 32 | static_cast<std::uint32_t>(c);
+    const auto [it, fresh] = measured.try_emplace(key, 0.0);
+    if (fresh) it->second = distance(cells[centre].centre, cells[c].centre);
+    return it->second;
+  }
+
+ private:
+  mutable std::unordered_map<std::uint64_t, double> measured;
 };
 
 struct Flood {
@@ -54,23 +72,39 @@ struct Flood {
   /// surface distance from that source.
   std::vector<int> owner;
   std::vector<double> distance;
+  /// The cells a fill measured (to reset them for the next fill: bounded fills touch few), and
+  /// per cell the source that measured it last.
+  std::vector<int> touched, measured_by;
 };
 
 // Flood fill from `sources` over the links (and the cells `open` allows), claiming cells in the
 // order of their surface distance from the source whose flood reached them, up to `reach`: the
 // circles grow together and stop where they bump. Measuring each cell from the centre, not
-// summing link lengths, keeps the disks round on anisotropic cells.
-Flood flood(const CellGraph& g, const std::vector<int>& sources, double reach,
-            const std::vector<char>* open = nullptr) {
+// summing link lengths, keeps the disks round on anisotropic cells. `f` is reused: only the
+// cells of its previous fill are reset.
+void flood(const CellGraph& g, const std::vector<int>& sources, double reach, Flood& f,
+           const std::vector<char>* open = nullptr) {
   const int n = g.size();
-  Flood f{std::vector<int>(n, -1), std::vector<double>(n, kInf)};
+  if (static_cast<int>(f.owner.size()) != n) {
+    f.owner.assign(n, -1);
+    f.distance.assign(n, kInf);
+    f.measured_by.assign(n, -1);
+    f.touched.clear();
+  }
+  for (int c : f.touched) {
+    f.owner[c] = -1;
+    f.distance[c] = kInf;
+    f.measured_by[c] = -1;
+  }
+  f.touched.clear();
   using Item = std::tuple<double, int, int>;  // distance, cell, source
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  std::vector<std::vector<int>> measured(n);  // sources already measured to each cell
-  for (int k = 0; k < static_cast<int>(sources.size()); ++k) {
-    queue.push({0.0, sources[k], k});
-    measured[sources[k]].push_back(k);
-  }
+  auto measure = [&](int x, int k, double e) {
+    if (f.measured_by[x] < 0) f.touched.push_back(x);
+    f.measured_by[x] = k;
+    queue.push({e, x, k});
+  };
+  for (int k = 0; k < static_cast<int>(sources.size()); ++k) measure(sources[k], k, 0.0);
   while (!queue.empty()) {
     const auto [d, c, k] = queue.top();
     queue.pop();
@@ -78,14 +112,17 @@ Flood flood(const CellGraph& g, const std::vector<int>& sources, double reach,
     f.owner[c] = k;
     f.distance[c] = d;
     for (int x : g.links[c]) {
-      if (f.owner[x] >= 0 || (open && !(*open)[x])) continue;
-      std::vector<int>& m = measured[x];
-      if (std::find(m.begin(), m.end(), k) != m.end()) continue;
-      m.push_back(k);
-      const double e = g.distance(g.cells[sources[k]].centre, g.cells[x].centre);
-      if (e <= reach) queue.push({e, x, k});
+      // A source measures a cell once per run of its claims (a repeat would give the same item).
+      if (f.owner[x] >= 0 || (open && !(*open)[x]) || f.measured_by[x] == k) continue;
+      const double e = g.from(sources[k], x);
+      if (e <= reach) measure(x, k, e);
     }
   }
+}
+
+Flood flood(const CellGraph& g, const std::vector<int>& sources, double reach) {
+  Flood f;
+  flood(g, sources, reach, f);
   return f;
 }
 
@@ -131,19 +168,24 @@ std::vector<int> spaced_seeds(const CellGraph& g, double spacing) {
 // holds yet, put the region's centre in the middle of what it reached and grow the disk again
 // from there; the next start is the first free cell that touches a region (the first free
 // cell at all when the rest is cut off), until every cell is held. Cost: two bounded flood
-// fills per region and a scan for the next start.
+// fills per region.
 std::vector<int> grown_seeds(const CellGraph& g, double radius) {
   const int n = g.size();
   std::vector<char> free(n, 1);
   std::vector<int> centres;
   int left = n;
+  Flood f;
   auto reached = [&](int source, double reach) {
+    flood(g, {source}, reach, f, &free);
     std::vector<int> members;
-    const Flood f = flood(g, {source}, reach, &free);
-    for (int c = 0; c < n; ++c)
+    for (int c : f.touched)
       if (f.owner[c] == 0) members.push_back(c);
+    std::sort(members.begin(), members.end());
     return members;
   };
+  // Free cells touching a held one; the first is the next start when the last region has no
+  // free neighbour left.
+  std::set<int> frontier;
   std::vector<int> last;  // the cells of the region grown last
   int scan = 0;           // cells before it are held, or have no held neighbour
   while (left > 0) {
@@ -153,14 +195,7 @@ std::vector<int> grown_seeds(const CellGraph& g, double radius) {
     for (int c : last)
       for (int x : g.links[c])
         if (free[x] && (start < 0 || x < start)) start = x;
-    for (int c = 0; c < n && start < 0; ++c) {
-      if (!free[c]) continue;
-      for (int x : g.links[c])
-        if (!free[x]) {
-          start = c;
-          break;
-        }
-    }
+    if (start < 0 && !frontier.empty()) start = *frontier.begin();
     while (start < 0 && scan < n)
       if (free[scan])
         start = scan;
@@ -172,7 +207,13 @@ std::vector<int> grown_seeds(const CellGraph& g, double radius) {
     std::vector<int> members = reached(centre, radius);
     if (std::find(members.begin(), members.end(), start) == members.end())
       members.push_back(start);  // so that every round frees the start and the loop ends
-    for (int c : members) free[c] = 0;
+    for (int c : members) {
+      free[c] = 0;
+      frontier.erase(c);
+    }
+    for (int c : members)
+      for (int x : g.links[c])
+        if (free[x]) frontier.insert(x);
     left -= static_cast<int>(members.size());
     centres.push_back(centre);
     last = std::move(members);
@@ -334,7 +375,7 @@ AreaRegions area_regions(const Embedding& surface, const RegionOptions& o) {
       if (r.cell_region[x] == k) continue;
       if (std::find(measured[k].begin(), measured[k].end(), x) != measured[k].end()) continue;
       measured[k].push_back(x);
-      inner[k] = std::min(inner[k], distance(r.cells[centres[k]].centre, r.cells[x].centre));
+      inner[k] = std::min(inner[k], g.from(centres[k], x));
     }
   r.roundness.resize(regions);
   for (int k = 0; k < regions; ++k)
