@@ -69,8 +69,7 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
         for (const Eigen::Vector3d& b : probes) {
           Eigen::Vector3d flat = Eigen::Vector3d::Zero();
           for (int k = 0; k < 3; ++k) flat += b[k] * refinement->mesh.positions[rm.triangles[t][k]];
-          const MeshPointChart q =
-              mesh_point_chart(e.surface->atlas(), rm, static_cast<int>(t), b);
+          const MeshPointChart q = mesh_point_chart(e.surface->atlas(), rm, static_cast<int>(t), b);
           gap = std::max(gap, (e.surface->point(q.chart, q.st).position - flat).norm() / diagonal);
         }
       if (gap > kRefinedVertexErrorMax)

@@ -116,8 +116,7 @@ std::optional<MeshRefinement> refine_component(const PolygonMesh& mesh, const Co
                 " components, expected 1");
   r.map = std::move(p.components[0]);
   const std::string split = "with each triangle split into " + std::to_string(1 << (2 * levels));
-  if (!r.map.bijective)
-    return fail("the map is not bijective " + split + ": " + r.map.failure);
+  if (!r.map.bijective) return fail("the map is not bijective " + split + ": " + r.map.failure);
   if (r.map.manifold != map.manifold || r.map.genus != map.genus)
     return fail("the refined copy maps onto " + to_string(r.map.manifold) + " of genus " +
                 std::to_string(r.map.genus) + ", the input onto " + to_string(map.manifold) +

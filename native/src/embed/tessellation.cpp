@@ -52,9 +52,9 @@ Tessellation tessellate(const Embedding& surface, const ComponentMap& map, int k
           continue;
         }
         const Eigen::Vector3d bary(double(b[0]) / k, double(b[1]) / k, double(b[2]) / k);
-        const MeshPointChart q =
-            refinement ? refinement->chart_point(atlas, static_cast<int>(t), bary)
-                       : mesh_point_chart(atlas, map, static_cast<int>(t), bary);
+        const MeshPointChart q = refinement
+                                     ? refinement->chart_point(atlas, static_cast<int>(t), bary)
+                                     : mesh_point_chart(atlas, map, static_cast<int>(t), bary);
         const SurfacePoint p = surface.point(q.chart, q.st);
         const int index = static_cast<int>(out.positions.size());
         out.positions.push_back(p.position);

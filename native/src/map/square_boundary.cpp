@@ -80,8 +80,8 @@ Eigen::MatrixX2d square_boundary(const DiskMesh& disk, const std::array<int, 4>&
     const int from = corners[s], to = s < 3 ? corners[s + 1] : nb;
     const double start = arc[from], span = arc[to] - start;
     for (int i = from; i < to; ++i)
-      uv.row(i) = square_point(s, side_position((arc[i] - start) / span, exponent[s],
-                                                exponent[(s + 1) % 4]))
+      uv.row(i) = square_point(
+                      s, side_position((arc[i] - start) / span, exponent[s], exponent[(s + 1) % 4]))
                       .transpose();
   }
   return uv;

@@ -1,5 +1,7 @@
 // Coarse meshes (issue #6): components whose triangles are too large for the atlas's charts
 // are embedded through a midpoint refinement and reported on the input's triangles.
+#include "manifold_uv/embed/coarse_embedding.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 #include <fstream>
@@ -8,7 +10,6 @@
 #include <sstream>
 
 #include "embed_test_support.h"
-#include "manifold_uv/embed/coarse_embedding.h"
 #include "manifold_uv/embed/mesh_refinement.h"
 #include "manifold_uv/embed/tessellation.h"
 #include "manifold_uv/error.h"
@@ -32,15 +33,16 @@ PolygonMesh tetrahedron() {
 }
 
 PolygonMesh octahedron() {
-  return from_triangles({{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
-                        {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5},
-                         {3, 1, 5}, {0, 3, 5}});
+  return from_triangles(
+      {{1, 0, 0}, {-1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}, {0, 0, -1}},
+      {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}});
 }
 
 // Six quads, wound outward.
 PolygonMesh cube() {
   PolygonMesh m;
-  for (int i = 0; i < 8; ++i) m.positions.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
+  for (int i = 0; i < 8; ++i)
+    m.positions.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
   for (const auto& f : std::vector<std::vector<int>>{
            {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}})
     m.add_face(f);
@@ -58,9 +60,9 @@ PolygonMesh cgal(const std::string& name) {
 double mesh_area(const PolygonMesh& m) {
   double a = 0;
   for (const auto& t : triangulate(m).triangles)
-    a += 0.5 * (m.positions[t[1]] - m.positions[t[0]])
-                   .cross(m.positions[t[2]] - m.positions[t[0]])
-                   .norm();
+    a +=
+        0.5 *
+        (m.positions[t[1]] - m.positions[t[0]]).cross(m.positions[t[2]] - m.positions[t[0]]).norm();
   return a;
 }
 
@@ -103,7 +105,8 @@ CoarseFigures measure_coarse(const PolygonMesh& mesh, const ComponentEmbedding& 
             b = {Eigen::Vector3d(k - i - j, i, j), Eigen::Vector3d(k - i - j - 1, i + 1, j),
                  Eigen::Vector3d(k - i - j - 1, i, j + 1)};
           else
-            b = {Eigen::Vector3d(k - i - j - 1, i + 1, j), Eigen::Vector3d(k - i - j - 2, i + 1, j + 1),
+            b = {Eigen::Vector3d(k - i - j - 1, i + 1, j),
+                 Eigen::Vector3d(k - i - j - 2, i + 1, j + 1),
                  Eigen::Vector3d(k - i - j - 1, i, j + 1)};
           const Eigen::Vector3d centre = (b[0] + b[1] + b[2]) / (3.0 * k);
           std::array<Eigen::Vector3d, 3> p;
@@ -126,12 +129,12 @@ CoarseFigures measure_coarse(const PolygonMesh& mesh, const ComponentEmbedding& 
       const auto [u, cu] = other->second;
       for (double s : {0.1, 0.37, 0.5, 0.83}) {
         Eigen::Vector3d here = Eigen::Vector3d::Zero(), there = Eigen::Vector3d::Zero();
-        here[c] = 1 - s, here[(c + 1) % 3] = s;          // a → b
-        there[cu] = s, there[(cu + 1) % 3] = 1 - s;      // b → a on the neighbour
-        const double gap = (e.evaluate(static_cast<int>(tri), here).position -
-                            e.evaluate(u, there).position)
-                               .norm() /
-                           diagonal;
+        here[c] = 1 - s, here[(c + 1) % 3] = s;      // a → b
+        there[cu] = s, there[(cu + 1) % 3] = 1 - s;  // b → a on the neighbour
+        const double gap =
+            (e.evaluate(static_cast<int>(tri), here).position - e.evaluate(u, there).position)
+                .norm() /
+            diagonal;
         f.seam_gap = std::max(f.seam_gap, gap);
       }
     }
@@ -147,8 +150,8 @@ void expect_embeds(const char* name, const PolygonMesh& mesh, int euler) {
   std::printf(
       "[ figures  ] %s (%zu triangles, %s): refinement levels %d, vertex error max %.3e, area / "
       "mesh area %.4f, Gauss-Bonnet %.4f, seam gap %.1e, %.2f s\n",
-      name, e.map.triangles.size(), to_string(e.map.manifold).c_str(), f.levels,
-      f.vertex_error_max, f.area_ratio, f.gauss_bonnet, f.seam_gap, e.seconds);
+      name, e.map.triangles.size(), to_string(e.map.manifold).c_str(), f.levels, f.vertex_error_max,
+      f.area_ratio, f.gauss_bonnet, f.seam_gap, e.seconds);
   EXPECT_TRUE(std::isfinite(f.vertex_error_max)) << name;
   EXPECT_LT(f.seam_gap, 1e-9) << name;
   EXPECT_GT(f.area_ratio, 0.5) << name;
@@ -319,7 +322,8 @@ TEST(CoarseEmbedding, CgalMeshesUnderAHundredTriangles) {
                 name.c_str(), triangles, all ? "embedded" : "refused", levels, error);
     if (all) EXPECT_LT(error, kRefinedVertexErrorMax) << name;
   }
-  std::printf("[ figures  ] %d of %d embedded, %d through a refinement\n", embedded, meshes, refined);
+  std::printf("[ figures  ] %d of %d embedded, %d through a refinement\n", embedded, meshes,
+              refined);
   for (const auto& r : refused) std::printf("[ refused  ] %s\n", r.c_str());
   EXPECT_GE(meshes, 40);
   // Refused, each with a failure naming a triangle and the remedy (a strict expected failure:

@@ -36,7 +36,8 @@ TEST(SquareBoundary, SidePositionIsArcLengthAtRightAnglesAndConformalOnARoundDis
     const double u = i / 100.0;
     EXPECT_EQ(side_position(u, 1, 1), u);
     // a = b = 2: I_z(1, 1) = z, so f(u) = sin²(πu/2) (the quadrature, checked analytically).
-    worst_arc = std::max(worst_arc, std::abs(side_position(u, 2, 2) - std::pow(std::sin(M_PI * u / 2), 2)));
+    worst_arc =
+        std::max(worst_arc, std::abs(side_position(u, 2, 2) - std::pow(std::sin(M_PI * u / 2), 2)));
     worst_sc = std::max(worst_sc, std::abs(side_position(u, 0.5, 0.5) - schwarz_christoffel(u)));
     const double f = side_position(u, 0.5, 1.5);
     EXPECT_GT(f, previous) << "increasing at u = " << u;
@@ -59,7 +60,8 @@ TEST(SquareBoundary, CornerExponentsFollowTheSurfaceAngle) {
   const PlaneMap round = build_plane_map(make_disk(disk.mesh.positions, triangle_list(disk.mesh)));
   for (double a : corner_exponents(round.disk, round.corners)) EXPECT_NEAR(a, 0.5, 0.01);
   const PolygonMesh grid = quad_grid(6, 4, false, false);
-  const PlaneMap square = build_plane_map(make_disk(grid.positions, triangle_list(triangulated(grid))));
+  const PlaneMap square =
+      build_plane_map(make_disk(grid.positions, triangle_list(triangulated(grid))));
   for (double a : corner_exponents(square.disk, square.corners)) EXPECT_NEAR(a, 1.0, 1e-12);
 }
 

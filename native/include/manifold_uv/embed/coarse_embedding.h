@@ -8,18 +8,19 @@
 namespace manifold_uv {
 
 /// A refined embedding is kept only if it passes within this fraction of the bounding
-/// diagonal of every input vertex and of the refined flat triangles (4 points each): smooth surfaces through the corners of CGAL's cubes and
-/// tetrahedra cut them by up to 0.058 (tet-shuffled.off); one fitted to a distorted map
-/// misses by a diagonal (oblong.off).
+/// diagonal of every input vertex and of the refined flat triangles (4 points each): smooth
+/// surfaces through the corners of CGAL's cubes and tetrahedra cut them by up to 0.058
+/// (tet-shuffled.off); one fitted to a distorted map misses by a diagonal (oblong.off).
 constexpr double kRefinedVertexErrorMax = 0.1;
 
 /// The unrefined attempt `unrefined` (its map is the input's, its failure why it has no
 /// surface) embedded again through a refinement of at most options.refine_max_levels levels
 /// and options.refine_max_triangles refined triangles. On success: map is the induced map
 /// (mesh_refinement.h induced_map), `refinement` is set, vertex errors are measured at the
-/// input vertices (at most kRefinedVertexErrorMax) and the area over the refined triangles. Otherwise `unrefined` comes back
-/// with a failure naming a triangle without a chart where there is one, what refinement was
-/// tried, and what the user can do. Cost: per level one map and one fit of #T·4^level triangles.
+/// input vertices (at most kRefinedVertexErrorMax) and the area over the refined triangles.
+/// Otherwise `unrefined` comes back with a failure naming a triangle without a chart where there is
+/// one, what refinement was tried, and what the user can do. Cost: per level one map and one fit of
+/// #T·4^level triangles.
 ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unrefined,
                                  const EmbedOptions& options);
 
