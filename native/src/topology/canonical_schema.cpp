@@ -20,6 +20,9 @@ Edge key(int a, int b) { return std::minmax(a, b); }
 
 // The refined surface with its cut graph K (a set of edges whose complement is one disk),
 // and the disk's boundary read off K.
+// Refinements around the cut before a path may cross triangles.
+constexpr int kLaneRounds = 3;
+
 class CutSurface {
  public:
   CutSurface(CanonicalSchema& s, std::set<Edge> cut, int base)
@@ -81,7 +84,26 @@ class CutSurface {
   // it cannot (a corner with no interior vertex, a gap between cut edges) it passes through
   // triangle centroids and edge midpoints, which refines those triangles.
   void cut_and_paste(int p, int q, const std::vector<int>& side) {
+    // Cut edges are never split, so the walk halfedges are found again by their ends after
+    // the surface is refined.
+    std::vector<Edge> side_edges;
+    for (int h : side) side_edges.push_back({he_->tail(h), he_->head(h)});
+    const Edge pe{he_->tail(p), he_->head(p)}, qe{he_->tail(q), he_->head(q)};
     std::vector<Step> path = find_path(p, q, true);
+    // Where the path has to cross triangles (no interior vertex between two parts of the
+    // cut), the cut vertices there get lanes and the path is searched again.
+    for (int round = 0; round < kLaneRounds; ++round) {
+      std::vector<char> crowded(s_.positions.size(), 0);
+      bool any = false;
+      for (const Step& st : path)
+        if (st.face >= 0)
+          for (int v : s_.triangles[st.face])
+            if (degree_[v] > 0) crowded[v] = 1, any = true;
+      if (!any) break;
+      add_lanes(crowded);
+      p = halfedge(pe), q = halfedge(qe);
+      path = find_path(p, q, true);
+    }
     std::set<Edge> along, crossed;
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
       if (path[i].vertex >= 0 && path[i + 1].vertex >= 0)
@@ -110,7 +132,7 @@ class CutSurface {
       centre[st.face] = add_vertex(centroid(st.face));
       curve.push_back(centre[st.face]);
     }
-    for (int h : side) cut_.erase(key(m.tail(h), m.head(h)));
+    for (const auto& [a, b] : side_edges) cut_.erase(key(a, b));
     for (std::size_t i = 0; i + 1 < curve.size(); ++i) cut_.insert(key(curve[i], curve[i + 1]));
     // A path along edges leaves the triangles as they are: only the cut is read again.
     if (centre.empty()) {
@@ -148,6 +170,33 @@ class CutSurface {
     s_.triangles = std::move(tris);
     s_.triangle_origin = std::move(origin);
     rebuild();
+  }
+
+  // Splits every edge off the cut that touches a marked cut vertex: the cut there gets a row
+  // of interior vertices (the midpoints) beside it on every side, and each of its corners
+  // an interior neighbour, so a path can run beside it along edges. Paths through the
+  // triangles instead refine them, and a later path beside such a path crosses its twice as
+  // many triangles again (helmet: 16k -> 4M triangles in 22 moves).
+  void add_lanes(const std::vector<char>& marked) {
+    const HalfedgeMesh& m = *he_;
+    std::vector<std::array<int, 2>> edges;
+    for (int h = 0; h < m.halfedge_count(); ++h)
+      if (!in_cut_[h] && (marked[m.tail(h)] || marked[m.head(h)]) && h < m.twin(h))
+        edges.push_back({m.tail(h), m.head(h)});
+    if (edges.empty()) return;
+    split_edges(s_, edges);
+    rebuild();
+  }
+
+  // The halfedge from a to b.
+  int halfedge(const Edge& e) const {
+    const int h0 = he_->vertex_halfedge(e.first);
+    int h = h0;
+    do {
+      if (he_->head(h) == e.second) return h;
+      h = he_->rotate(h);
+    } while (h != h0);
+    throw std::logic_error("canonical_schema: a cut edge was lost in refinement");
   }
 
   void rebuild() {
@@ -409,20 +458,28 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     const Word w = read_word(cs);
     const int L = static_cast<int>(w.sides.size());
     if (corners.size() > 1) {
-      const int keep = s.base_vertex;
-      int drop = -1;
-      for (int v : corners)
-        if (v != keep && (drop < 0 || cs.degree(v) < cs.degree(drop))) drop = v;
-      // A side a from Q != P into P = drop and the side b after it: cut from the corner
-      // before a to the corner after b, glue along b. P loses one corner.
+      // A side a from Q into a corner vertex P != Q, P not the base, and the side b after
+      // it: cut from the corner before a to the corner after b, glue along b. P loses one
+      // corner. The new side runs beside a and b, so the cut grows by about a: the
+      // shortest a is taken (contracting the cut graph's shortest edge first).
+      auto length = [&](const std::vector<int>& side) {
+        double l = 0;
+        for (int h : side) l += (s.positions[m.head(h)] - s.positions[m.tail(h)]).norm();
+        return l;
+      };
+      int best = -1;
+      double best_length = std::numeric_limits<double>::infinity();
       for (int i = 0; i < L; ++i) {
         const auto& a = w.sides[i];
-        const auto& b = w.sides[(i + 1) % L];
-        if (m.head(a.back()) != drop || m.tail(a.front()) == drop) continue;
-        cs.cut_and_paste(w.sides[(i + L - 1) % L].back(), b.back(), b);
-        ++s.vertex_moves;
-        break;
+        const int P = m.head(a.back());
+        if (P == s.base_vertex || m.tail(a.front()) == P) continue;
+        const double l = length(a);
+        if (l < best_length) best_length = l, best = i;
       }
+      if (best < 0) throw std::logic_error("canonical_schema: no side into a corner to merge");
+      cs.cut_and_paste(w.sides[(best + L - 1) % L].back(), w.sides[(best + 1) % L].back(),
+                       w.sides[(best + 1) % L]);
+      ++s.vertex_moves;
       cs.prune();
       continue;
     }
