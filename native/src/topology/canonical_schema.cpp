@@ -89,21 +89,22 @@ class CutSurface {
     std::vector<Edge> side_edges;
     for (int h : side) side_edges.push_back({he_->tail(h), he_->head(h)});
     const Edge pe{he_->tail(p), he_->head(p)}, qe{he_->tail(q), he_->head(q)};
-    std::vector<Step> path = find_path(p, q, true);
-    // Where the path has to cross triangles (no interior vertex between two parts of the
-    // cut), the cut vertices there get lanes and the path is searched again.
-    for (int round = 0; round < kLaneRounds; ++round) {
+    std::vector<Step> path = find_path(p, q, true, false);
+    // Where no edge path is left (no interior vertex between two parts of the cut), the cut
+    // vertices on the way through triangles get lanes and the path is searched again.
+    for (int round = 0; path.empty() && round < kLaneRounds; ++round) {
       std::vector<char> crowded(s_.positions.size(), 0);
-      bool any = false;
-      for (const Step& st : path)
+      for (const Step& st : find_path(p, q, true, true))
         if (st.face >= 0)
           for (int v : s_.triangles[st.face])
-            if (degree_[v] > 0) crowded[v] = 1, any = true;
-      if (!any) break;
+            if (degree_[v] > 0) crowded[v] = 1;
       add_lanes(crowded);
       p = halfedge(pe), q = halfedge(qe);
-      path = find_path(p, q, true);
+      path = find_path(p, q, true, false);
     }
+    if (path.empty()) path = find_path(p, q, true, true);
+    if (path.empty())
+      throw std::logic_error("canonical_schema: no path inside the disk between two corners");
     std::set<Edge> along, crossed;
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
       if (path[i].vertex >= 0 && path[i + 1].vertex >= 0)
@@ -112,7 +113,7 @@ class CutSurface {
     bool conflict = false;
     for (const Step& st : path)
       if (st.via >= 0) conflict = conflict || along.count(key(m.tail(st.via), m.head(st.via)));
-    if (conflict) path = find_path(p, q, false);
+    if (conflict) path = find_path(p, q, false, true);
 
     std::map<int, int> centre;  // face -> centroid vertex
     std::map<int, int> mid;     // halfedge (both sides) -> midpoint vertex
@@ -212,16 +213,15 @@ class CutSurface {
     const int nh = he_->halfedge_count();
     in_cut_.assign(nh, 0);
     degree_.assign(s_.positions.size(), 0);
-    int first = -1;
-    for (int h = 0; h < nh; ++h) {
+    for (int h = 0; h < nh; ++h)
       if (he_->is_boundary(h))
         throw std::logic_error("canonical_schema: refined surface has a boundary");
-      in_cut_[h] = cut_.count(key(he_->tail(h), he_->head(h))) > 0;
-      if (in_cut_[h]) {
-        ++degree_[he_->tail(h)];
-        if (first < 0) first = h;
-      }
+    int first = nh;
+    for (const Edge& e : cut_) {
+      const int h = halfedge(e);
+      for (int g : {h, he_->twin(h)}) in_cut_[g] = 1, ++degree_[he_->tail(g)], first = std::min(first, g);
     }
+    if (first == nh) first = -1;
     walk_.clear();
     if (first < 0) return;
     int h = first;
@@ -248,9 +248,9 @@ class CutSurface {
   }
 
   // Shortest path from corner p to corner q inside the disk over interior vertices (edges,
-  // when `vertices`) and face centroids (weighted 1000x, so they are used only where no edge path
-  // is left).
-  std::vector<Step> find_path(int p, int q, bool vertices) const {
+  // when `vertices`) and face centroids (when `faces`, weighted 1000x, so they are used only
+  // where no edge path is left). Empty when there is none.
+  std::vector<Step> find_path(int p, int q, bool vertices, bool faces) const {
     const HalfedgeMesh& m = *he_;
     const int V = m.vertex_count(), F = m.face_count(), END = V + F, START = V + F + 1;
     const int from = m.head(p), to = m.head(q);
@@ -258,8 +258,11 @@ class CutSurface {
     std::vector<char> end_face(F, 0), end_halfedge(m.halfedge_count(), 0);
     for (int f : corner_faces(q)) end_face[f] = 1;
     for (int g : corner_halfedges(q)) end_halfedge[g] = 1;
-    std::vector<double> dist(V + F + 2, std::numeric_limits<double>::infinity());
-    std::vector<int> parent(V + F + 2, -1), via(V + F + 2, -1);
+    dist_.assign(V + F + 2, std::numeric_limits<double>::infinity());
+    parent_.assign(V + F + 2, -1);
+    via_.assign(V + F + 2, -1);
+    std::vector<double>& dist = dist_;
+    std::vector<int>&parent = parent_, &via = via_;
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
     auto pos = [&](int node) {
@@ -280,23 +283,22 @@ class CutSurface {
       if (d > dist[x]) continue;
       if (x == END) break;
       if (x == START || x < V) {
-        const std::vector<int> out = x == START ? corner_halfedges(p) : [&] {
-          std::vector<int> all;
-          const int h0 = m.vertex_halfedge(x);
-          int h = h0;
-          do all.push_back(h), h = m.rotate(h);
-          while (h != h0);
-          return all;
-        }();
-        for (int h : out) {
+        auto step = [&](int h) {
           const int w = m.head(h);
           if (vertices && interior(w)) relax(x, w, 1.0, -1);
           if (vertices && w == to && end_halfedge[m.twin(h)]) relax(x, END, 1.0, -1);
+          if (faces && x != START) relax(x, V + m.face(h), kFace, -1);
+        };
+        if (x == START) {
+          for (int h : corner_halfedges(p)) step(h);
+          if (faces)
+            for (int f : corner_faces(p)) relax(x, V + f, kFace, -1);
+        } else {
+          const int h0 = m.vertex_halfedge(x);
+          int h = h0;
+          do step(h), h = m.rotate(h);
+          while (h != h0);
         }
-        if (x == START)
-          for (int f : corner_faces(p)) relax(x, V + f, kFace, -1);
-        else
-          for (int h : out) relax(x, V + m.face(h), kFace, -1);
         continue;
       }
       const int f = x - V;
@@ -310,9 +312,8 @@ class CutSurface {
         h = m.next(h);
       } while (h != h0);
     }
-    if (parent[END] < 0)
-      throw std::logic_error("canonical_schema: no path inside the disk between two corners");
     std::vector<Step> path;
+    if (parent[END] < 0) return path;
     path.push_back({to, -1, -1});
     for (int x = parent[END]; x != START; x = parent[x]) {
       Step st;
@@ -337,6 +338,9 @@ class CutSurface {
   }
 
   CanonicalSchema& s_;
+  // find_path's node arrays, kept between searches.
+  mutable std::vector<double> dist_;
+  mutable std::vector<int> parent_, via_;
   std::set<Edge> cut_;
   int base_;
   std::unique_ptr<HalfedgeMesh> he_;
