@@ -5,6 +5,7 @@
 #include <map>
 #include <set>
 
+#include "canonical_checks.h"
 #include "generated_meshes.h"
 #include "manifold_uv/error.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
@@ -20,56 +21,11 @@ std::pair<std::vector<Eigen::Vector3d>, std::vector<std::array<int, 3>>> surface
   return {m.positions, testing::triangle_list(m)};
 }
 
-// The properties of a canonical system, read back from the refined surface alone.
-void expect_canonical(const CanonicalSchema& s, int genus, int input_vertices,
-                      int input_triangles) {
-  ASSERT_EQ(s.genus, genus);
-  ASSERT_EQ(s.sides.size(), static_cast<std::size_t>(4 * genus));
-  // Refined triangles lie in input triangles; input vertices keep their places.
-  ASSERT_EQ(s.triangles.size(), s.triangle_origin.size());
-  for (int o : s.triangle_origin) ASSERT_TRUE(o >= 0 && o < input_triangles);
-  // Word a b ā b̄: side 4k+2 is side 4k reversed, 4k+3 is 4k+1 reversed.
-  for (int i = 0; i < 4 * genus; ++i) {
-    const auto& side = s.sides[i];
-    ASSERT_GE(side.size(), 2u);
-    EXPECT_EQ(side.front(), s.base_vertex);
-    EXPECT_EQ(side.back(), s.base_vertex);
-    if (i % 4 < 2) {
-      std::vector<int> rev(s.sides[i + 2].rbegin(), s.sides[i + 2].rend());
-      EXPECT_EQ(side, rev) << "side " << i;
-    }
-  }
-  // The 2n loops are simple and meet only at the base.
-  std::map<int, int> seen;
-  std::set<std::pair<int, int>> loop_edges;
-  for (int i = 0; i < 4 * genus; ++i) {
-    if (i % 4 >= 2) continue;
-    for (std::size_t k = 1; k + 1 < s.sides[i].size(); ++k) {
-      EXPECT_FALSE(seen.count(s.sides[i][k]))
-          << "vertex " << s.sides[i][k] << " on two loops or twice";
-      seen[s.sides[i][k]] = i;
-    }
-    for (std::size_t k = 0; k + 1 < s.sides[i].size(); ++k)
-      loop_edges.insert(std::minmax(s.sides[i][k], s.sides[i][k + 1]));
-  }
-  // Cutting along them leaves one disk: V − E + F = 1 on the cut surface.
-  const CutDisk d = cut_disk(s);
-  std::set<std::pair<int, int>> edges;
-  for (const auto& t : d.triangles)
-    for (int k = 0; k < 3; ++k) edges.insert(std::minmax(t[k], t[(k + 1) % 3]));
-  EXPECT_EQ(static_cast<long>(d.vertex_of.size()) - static_cast<long>(edges.size()) +
-                static_cast<long>(d.triangles.size()),
-            1);
-  EXPECT_EQ(d.boundary.size(), 2 * loop_edges.size());
-  // Every edge of the surface was an edge, the loop ones on the disk's boundary twice.
-  (void)input_vertices;
-}
-
-TEST(CanonicalSchema, GeneratedGenus2To4) {
-  for (int genus = 2; genus <= 4; ++genus) {
+TEST(CanonicalSchema, GeneratedGenus2To6) {
+  for (int genus = 2; genus <= 6; ++genus) {
     const auto [p, t] = surface(genus, 1);
     const CanonicalSchema s = canonical_schema(p, t);
-    expect_canonical(s, genus, static_cast<int>(p.size()), static_cast<int>(t.size()));
+    testing::expect_canonical(s, genus, static_cast<int>(t.size()));
     EXPECT_GT(s.loops_length, 0);
     std::printf("genus %d: %zu -> %zu triangles, %d + %d moves, loops %.3f\n", genus, t.size(),
                 s.triangles.size(), s.vertex_moves, s.word_moves, s.loops_length);
@@ -83,7 +39,7 @@ TEST(CanonicalSchema, Torus) {
     t.push_back({torus.corner_vertex[3 * f], torus.corner_vertex[3 * f + 1],
                  torus.corner_vertex[3 * f + 2]});
   const CanonicalSchema s = canonical_schema(torus.positions, t);
-  expect_canonical(s, 1, torus.vertex_count(), torus.face_count());
+  testing::expect_canonical(s, 1, torus.face_count());
 }
 
 TEST(CanonicalSchema, RejectsBadInput) {
@@ -127,7 +83,7 @@ TEST(CanonicalSchema, SplitEdgesKeepsLoops) {
   EXPECT_EQ(chain.back(), e[1]);
   EXPECT_NEAR((s.positions[chain[1]] - 0.5 * (s.positions[e[0]] + s.positions[e[1]])).norm(), 0,
               1e-15);
-  expect_canonical(s, 2, static_cast<int>(p.size()), static_cast<int>(t.size()));
+  testing::expect_canonical(s, 2, static_cast<int>(t.size()));
 }
 
 }  // namespace
