@@ -22,6 +22,8 @@ Edge key(int a, int b) { return std::minmax(a, b); }
 // and the disk's boundary read off K.
 // Refinements around the cut before a path may cross triangles.
 constexpr int kLaneRounds = 3;
+// Base vertices tried for the shortest greedy system.
+constexpr int kBaseCandidates = 16;
 
 class CutSurface {
  public:
@@ -421,6 +423,25 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     if (s.genus < 1)
       throw InputError("canonical_schema needs a surface of genus >= 1, this one has genus 0");
     s.base_vertex = probe.base_vertex;
+    // Erickson & Whittlesey's shortest system tries every base; a few spread over the surface
+    // (farthest-point samples from the one nearest the centroid) already find a shorter
+    // greedy system than the centroid's, and the moves' sides grow from it.
+    const int nv = static_cast<int>(s.positions.size());
+    std::vector<double> far(nv, std::numeric_limits<double>::infinity());
+    double best = probe.total_length;
+    for (int k = 0, v = probe.base_vertex; k < kBaseCandidates; ++k) {
+      if (k > 0) {
+        const double length = homology_basis(he, s.positions, v).total_length;
+        if (length < best) best = length, s.base_vertex = v;
+      }
+      int next = -1;
+      for (int u = 0; u < nv; ++u) {
+        if (he.vertex_halfedge(u) < 0) continue;
+        far[u] = std::min(far[u], (s.positions[u] - s.positions[v]).squaredNorm());
+        if (next < 0 || far[u] > far[next]) next = u;
+      }
+      v = next;
+    }
   }
   // A coarse surface leaves the moves' paths no interior vertices to run through, so they
   // would cut through triangles again and again: subdivide it first (1 -> 4, midpoints).
