@@ -52,6 +52,7 @@ def main():
     parser.add_argument("--loops-binary",
                         default=os.path.join(ROOT, "build", "bin", "bench_canonical_schema"),
                         help="the loops stage alone (skipped when missing)")
+    parser.add_argument("--skip", nargs="*", default=[], help="mesh files to leave out")
     args = parser.parse_args()
     census = cgal_data.census()
     meshes = [args.mesh]
@@ -62,9 +63,14 @@ def main():
                          and not r["nonmanifold_vertices"]
                          and (r["boundary_loops"] == 0 or n == "double-torus-3-holes.off")),
                         key=lambda n: census[n]["triangles"])
+    if args.skip:
+        meshes = [m for m in meshes if m not in args.skip]
     for mesh in meshes:
         try:
             row(args, census, mesh)
+        except RuntimeError as error:  # the map stage refused the mesh: a result, one row
+            print(f"{mesh}\ttriangles {census[mesh]['triangles']}\tgenus {census[mesh]['genus']}"
+                  f"\terror {str(error).splitlines()[-1]}", flush=True)
         except subprocess.TimeoutExpired:
             print(f"{mesh}\ttriangles {census[mesh]['triangles']}\tgenus {census[mesh]['genus']}"
                   f"\ttimeout {args.timeout:.0f}", flush=True)
