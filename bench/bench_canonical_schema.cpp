@@ -3,8 +3,8 @@
 // length in bounding diagonals, CPU and wall seconds (CPU is the figure on a shared machine).
 //   build/bin/bench_canonical_schema tests/data/cgal/data/meshes/anchor.off ...
 #include <chrono>
-#include <ctime>
 #include <cstdio>
+#include <ctime>
 
 #include "manifold_uv/io/mesh_io.h"
 #include "manifold_uv/mesh/triangulation.h"
@@ -30,9 +30,10 @@ int main(int argc, char** argv) {
     const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%s\tgenus %d\ttriangles %zu\trefined %zu\tmoves %d+%d\tloops %.2f\tcpu %.2f\twall %.2f\n",
-                argv[i], s.genus, cap.triangles.size(), s.triangles.size(), s.vertex_moves,
-                s.word_moves, s.loops_length / (hi - lo).norm(), cpu, seconds);
+    std::printf(
+        "%s\tgenus %d\ttriangles %zu\trefined %zu\tmoves %d+%d\tloops %.2f\tcpu %.2f\twall %.2f\n",
+        argv[i], s.genus, cap.triangles.size(), s.triangles.size(), s.vertex_moves, s.word_moves,
+        s.loops_length / (hi - lo).norm(), cpu, seconds);
     std::fflush(stdout);
   }
   return 0;

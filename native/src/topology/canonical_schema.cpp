@@ -221,7 +221,8 @@ class CutSurface {
     int first = nh;
     for (const Edge& e : cut_) {
       const int h = halfedge(e);
-      for (int g : {h, he_->twin(h)}) in_cut_[g] = 1, ++degree_[he_->tail(g)], first = std::min(first, g);
+      for (int g : {h, he_->twin(h)})
+        in_cut_[g] = 1, ++degree_[he_->tail(g)], first = std::min(first, g);
     }
     if (first == nh) first = -1;
     walk_.clear();
