@@ -184,8 +184,8 @@ def test_n_torus_components_embed(cli):
     assert c["opensubdiv"]["scheme"] == "loop"
 
 
-@pytest.mark.xfail(strict=True, reason="issue 6: the n-torus spline surface is 29% larger than "
-                   "the mesh on eight.off (vertex error 0.1 of the diagonal)")
+# Was a strict xfail (29% larger, vertex error 0.1): passes since main's canonical-schema
+# change of the n-torus loops (#5), with vertex error 0.030 of the diagonal.
 def test_n_torus_surface_area_is_the_meshs():
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path("eight.off"))
     (c,) = core.embed(V, (loops, sizes)).components
