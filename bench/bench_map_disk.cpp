@@ -20,6 +20,7 @@
 #include "manifold_uv/map/condition_split.h"
 #include "manifold_uv/map/distortion.h"
 #include "manifold_uv/map/floater_weights.h"
+#include "manifold_uv/map/multigrid.h"
 #include "manifold_uv/map/plane_builder.h"
 #include "manifold_uv/map/project.h"
 #include "manifold_uv/map/stretch_relax.h"
@@ -128,6 +129,12 @@ int main(int argc, char** argv) {
   std::printf("plane builder, all stages     %.3f s (CPU %.3f s) (%d dividing edges split)\n",
               t0.wall_seconds(), t0.cpu_seconds_(), map.dividing_edges);
   std::printf("peak resident memory so far    %.0f MiB\n", peak_mib());
+  {
+    Stopwatch t;
+    const PlaneMap mg = build_plane_map(disk, LinearSolver::multigrid);
+    std::printf("plane builder, multigrid      %.3f s (CPU %.3f s), largest |uv difference| %.2e\n",
+                t.wall_seconds(), t.cpu_seconds_(), (mg.uv - map.uv).cwiseAbs().maxCoeff());
+  }
 
   Eigen::MatrixX2d boundary_uv(map.disk.boundary.size(), 2);
   for (std::size_t i = 0; i < map.disk.boundary.size(); ++i)
@@ -173,9 +180,26 @@ int main(int argc, char** argv) {
     return Eigen::MatrixX2d(lu.solve(rhs));
   });
   const char* names[] = {"UMFPACK LU, symmetric", "Eigen SparseLU", "BiCGSTAB + ILUT",
-                         "BiCGSTAB + CHOLMOD(sym.)"};
-  for (LinearSolver solver : {LinearSolver::umfpack, LinearSolver::cholmod_bicgstab,
-                              LinearSolver::sparse_lu, LinearSolver::bicgstab})
+                         "BiCGSTAB + CHOLMOD(sym.)", "BiCGSTAB + multigrid"};
+  {
+    const RowSparseMatrix row_major = a;
+    MultigridSolveStats stats;
+    Stopwatch t;
+    const AggregationMultigrid hierarchy(row_major);
+    const double setup = t.cpu_seconds_();
+    solve_multigrid_bicgstab(row_major, rhs, kIterativeTolerance, kIterativeMaxIterations, {},
+                             &stats);
+    std::printf("multigrid: %d levels (", hierarchy.levels());
+    for (int l = 0; l < hierarchy.levels(); ++l)
+      std::printf("%s%d", l ? ", " : "", hierarchy.size(l));
+    std::printf(" unknowns), operator complexity %.2f, setup CPU %.3f s, %d + %d iterations, "
+                "relative residuals %.1e %.1e\n",
+                hierarchy.operator_complexity(), setup, stats.iterations[0], stats.iterations[1],
+                stats.residual[0], stats.residual[1]);
+  }
+  for (LinearSolver solver : {LinearSolver::multigrid, LinearSolver::umfpack,
+                              LinearSolver::cholmod_bicgstab, LinearSolver::sparse_lu,
+                              LinearSolver::bicgstab})
     timed(names[static_cast<int>(solver)], [&] { return solve_floater_system(a, rhs, solver); });
 
   t0 = Stopwatch();

@@ -14,7 +14,10 @@ ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int co
                            const Triangulation& triangulation, const LocalSurface& s,
                            const MapOptions& options) {
   ComponentImage b;
-  PlaneMap plane = build_plane_map(make_disk(mesh, topo, component, triangulation));
+  // Multigrid, not the LU: 3x faster on the 442k-triangle disk, the same map within 1e-11
+  // (README "Speed notes").
+  PlaneMap plane =
+      build_plane_map(make_disk(mesh, topo, component, triangulation), LinearSolver::multigrid);
   PlanarValidity validity = check_unit_square_map(plane.disk, plane.uv);
   if (!validity.bijective && validity.flipped_faces > 0) {
     // The square's loop runs counter-clockwise, so a valid map is positive.
@@ -26,7 +29,8 @@ ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int co
       plane.disk.triangle_count() <= options.relax_max_triangles ? options.relax_resolves : 0;
   if (validity.bijective && (resolves > 0 || options.relax_sweeps > 0)) {
     Eigen::MatrixX2d uv = plane.uv;
-    stretch_relax(plane.disk, plane.weights, {resolves, options.relax_sweeps}, uv);
+    stretch_relax(plane.disk, plane.weights, {resolves, options.relax_sweeps}, uv,
+                  LinearSolver::multigrid);
     // Valid by construction; the check has the last word.
     if (check_unit_square_map(plane.disk, uv).bijective) plane.uv = std::move(uv);
   }

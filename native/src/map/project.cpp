@@ -4,12 +4,15 @@
 #include <Eigen/IterativeLinearSolvers>
 #include <Eigen/SparseLU>
 #include <Eigen/UmfPackSupport>
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
 #include <string>
+#include <utility>
 
 #include "manifold_uv/error.h"
+#include "manifold_uv/map/multigrid.h"
 
 namespace manifold_uv {
 namespace {
@@ -131,7 +134,8 @@ Eigen::MatrixX2d cholmod_bicgstab(const SparseMatrix& a, const Eigen::MatrixX2d&
 }  // namespace
 
 Eigen::MatrixX2d solve_floater_system(const SparseMatrix& a, const Eigen::MatrixX2d& rhs,
-                                      LinearSolver solver, int max_iterations) {
+                                      LinearSolver solver, int max_iterations,
+                                      const Eigen::MatrixX2d& guess) {
   if (a.rows() != a.cols() || rhs.rows() != a.rows())
     throw InputError(
         "the Floater system needs a square matrix and one right-hand side row per "
@@ -140,7 +144,15 @@ Eigen::MatrixX2d solve_floater_system(const SparseMatrix& a, const Eigen::Matrix
         std::to_string(rhs.rows()) + " rows");
   if (max_iterations < 1)
     throw InputError("the iteration limit must be positive, got " + std::to_string(max_iterations));
+  if (guess.size() > 0 && guess.rows() != a.rows())
+    throw InputError("the guess has " + std::to_string(guess.rows()) + " rows, expected " +
+                     std::to_string(a.rows()));
   if (a.rows() == 0) return Eigen::MatrixX2d(0, 2);
+  if (solver == LinearSolver::multigrid) {
+    RowSparseMatrix row_major = a;
+    row_major.makeCompressed();
+    return solve_multigrid_bicgstab(row_major, rhs, kIterativeTolerance, max_iterations, guess);
+  }
   if (solver == LinearSolver::umfpack) {
     Eigen::UmfPackLU<SparseMatrix> lu;
     lu.umfpackControl()(UMFPACK_STRATEGY) = UMFPACK_STRATEGY_SYMMETRIC;
@@ -174,9 +186,53 @@ void solve_free(const DiskMesh& disk, const FloaterWeights& weights, const std::
       row[v] = n++;
     }
   if (n == 0) return;
+  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
+  if (solver == LinearSolver::multigrid) {
+    // Row by row straight into compressed storage: no triplets, no sort of 1.5M entries.
+    RowSparseMatrix a(n, n);
+    std::vector<std::pair<int, double>> entries;
+    Eigen::MatrixX2d guess(n, 2);
+    int* start = a.outerIndexPtr();
+    std::vector<int> column;
+    std::vector<double> value;
+    column.reserve(weights.neighbour.size() + n);
+    value.reserve(weights.neighbour.size() + n);
+    start[0] = 0;
+    for (int v = 0; v < nv; ++v) {
+      if (row[v] < 0) continue;
+      guess.row(row[v]) = uv.row(v);
+      entries.assign(1, {row[v], 1.0});
+      for (int k = weights.start[v]; k < weights.start[v + 1]; ++k) {
+        const int j = weights.neighbour[k];
+        if (row[j] >= 0)
+          entries.emplace_back(row[j], -weights.weight[k]);
+        else
+          rhs.row(row[v]) += weights.weight[k] * uv.row(j);
+      }
+      std::sort(entries.begin(), entries.end(),
+                [](const auto& x, const auto& y) { return x.first < y.first; });
+      for (std::size_t e = 0; e < entries.size(); ++e) {
+        // A neighbour listed twice (a degenerate ring) adds up, as the triplets would.
+        if (e > 0 && entries[e].first == entries[e - 1].first) {
+          value.back() += entries[e].second;
+          continue;
+        }
+        column.push_back(entries[e].first);
+        value.push_back(entries[e].second);
+      }
+      start[row[v] + 1] = static_cast<int>(column.size());
+    }
+    a.resizeNonZeros(static_cast<Eigen::Index>(column.size()));
+    std::copy(column.begin(), column.end(), a.innerIndexPtr());
+    std::copy(value.begin(), value.end(), a.valuePtr());
+    const Eigen::MatrixX2d x =
+        solve_multigrid_bicgstab(a, rhs, kIterativeTolerance, kIterativeMaxIterations, guess);
+    for (int v = 0; v < nv; ++v)
+      if (row[v] >= 0) uv.row(v) = x.row(row[v]);
+    return;
+  }
   std::vector<Eigen::Triplet<double>> entries;
   entries.reserve(weights.neighbour.size() + n);
-  Eigen::MatrixX2d rhs = Eigen::MatrixX2d::Zero(n, 2);
   for (int v = 0; v < nv; ++v) {
     if (row[v] < 0) continue;
     entries.emplace_back(row[v], row[v], 1.0);

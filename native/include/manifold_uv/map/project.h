@@ -23,7 +23,10 @@ namespace manifold_uv {
 ///   M-matrix of the same sparsity (see solve_floater_system), started from that matrix's
 ///   solution; 8 to 9 iterations per right-hand side to a relative residual of 1e-12 on the
 ///   bear disk, but CHOLMOD's factor alone costs about what UMFPACK's does, so it is not faster.
-enum class LinearSolver { umfpack, sparse_lu, bicgstab, cholmod_bicgstab };
+/// - multigrid: BiCGSTAB preconditioned by a smoothed-aggregation V-cycle (map/multigrid.h),
+///   both right-hand sides in lockstep, started from the free vertices' current positions;
+///   no factorization of the fine matrix at all. The map's solver for disks (plane_component).
+enum class LinearSolver { umfpack, sparse_lu, bicgstab, cholmod_bicgstab, multigrid };
 
 /// Relative residual ||a x − b|| / ||b|| every right-hand side must reach with the iterative
 /// solvers, and their iteration limit per right-hand side.
@@ -42,17 +45,22 @@ constexpr int kIterativeMaxIterations = 200;
 /// positive definite (a free set with no weight on a fixed vertex), or an iteration that
 /// did not reach kIterativeTolerance within max_iterations (the residual it reached). Cost:
 /// one sparse factorization and two solves (direct), or one factorization and 2 solves per
-/// iteration (cholmod_bicgstab).
+/// iteration (cholmod_bicgstab), or a multigrid hierarchy (O(nnz)) and two V-cycles per
+/// iteration (multigrid). guess  #n by 2 (or empty: zero) starts multigrid's iteration; the
+/// other solvers ignore it.
 Eigen::MatrixX2d solve_floater_system(const Eigen::SparseMatrix<double>& a,
                                       const Eigen::MatrixX2d& rhs, LinearSolver solver,
-                                      int max_iterations = kIterativeMaxIterations);
+                                      int max_iterations = kIterativeMaxIterations,
+                                      const Eigen::MatrixX2d& guess = Eigen::MatrixX2d());
 
 /// Solves x_v = sum_j weight_vj x_j for every vertex v with free[v] set (all interior),
 /// the others held at uv. uv  #V by 2, read for the fixed vertices and overwritten for the
 /// free ones. Throws InputError for sizes that do not match the disk or a free vertex
 /// without weights (a boundary vertex), std::runtime_error if the solver fails (an invariant:
 /// positive weights with a fixed vertex in every component make the matrix non-singular). Cost: one
-/// sparse LU of the #free by #free matrix with O(#corners) entries.
+/// sparse LU of the #free by #free matrix with O(#corners) entries, or for multigrid O(#corners)
+/// per iteration, started from the free vertices' positions in uv (a re-solve after a small
+/// change of the weights starts close).
 void solve_free(const DiskMesh& disk, const FloaterWeights& weights, const std::vector<char>& free,
                 Eigen::MatrixX2d& uv, LinearSolver solver = LinearSolver::umfpack);
 
