@@ -14,8 +14,8 @@ ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int co
                            const Triangulation& triangulation, const LocalSurface& s,
                            const MapOptions& options) {
   ComponentImage b;
-  // Multigrid, not the LU: 3x faster on the 442k-triangle disk, the same map within 1e-11
-  // (README "Speed notes").
+  // Multigrid, not the LU: 4x faster on the 442k-triangle disk, never slower on CGAL's disks,
+  // the same map within 2e-11 (README "Speed notes").
   PlaneMap plane =
       build_plane_map(make_disk(mesh, topo, component, triangulation), LinearSolver::multigrid);
   PlanarValidity validity = check_unit_square_map(plane.disk, plane.uv);
@@ -42,6 +42,10 @@ ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int co
     const int d = disk_of_input[s.input_vertex[v]];
     b.vertex[v] = {plane.uv(d, 0), plane.uv(d, 1), 0};
   }
+  // Reserved: grown by doubling, the corners (72 bytes a triangle) pass glibc's 32 MB mmap
+  // threshold at 442k triangles, and every doubling maps and zeroes fresh pages.
+  b.corners.reserve(s.mesh.face_count());
+  b.corner_st.reserve(s.mesh.face_count());
   for (int f = 0; f < s.mesh.face_count(); ++f) {
     std::array<Eigen::Vector3d, 3> p;
     for (int k = 0; k < 3; ++k) p[k] = b.vertex[s.mesh.corner_vertex[3 * f + k]];
