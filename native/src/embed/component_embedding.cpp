@@ -92,21 +92,41 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
         samples[c].position.push_back(positions[v]);
       }
   }
-  for (auto& s : samples) s.spacing.assign(s.st.size(), INFINITY);
-  // Each sample's shortest edge in the chart, for the spline's parameter corrections.
+  for (auto& s : samples) {
+    s.spacing.assign(s.st.size(), INFINITY);
+    s.area.assign(s.st.size(), 0.0);
+  }
+  // Each sample's shortest edge and its share of the triangles' areas in the chart: the
+  // spline's local density.
   for (const auto& tri : map.triangles)
-    for (int k = 0; k < 3; ++k)
-      for (int c = 0; c < charts; ++c) {
-        const int a = sample_of[c][tri[k]], b = sample_of[c][tri[(k + 1) % 3]];
+    for (int c = 0; c < charts; ++c) {
+      int id[3];
+      for (int k = 0; k < 3; ++k) id[k] = sample_of[c][tri[k]];
+      for (int k = 0; k < 3; ++k) {
+        const int a = id[k], b = id[(k + 1) % 3];
         if (a < 0 || b < 0) continue;
         const double d = (samples[c].st[a] - samples[c].st[b]).norm();
         samples[c].spacing[a] = std::min(samples[c].spacing[a], d);
         samples[c].spacing[b] = std::min(samples[c].spacing[b], d);
       }
+      if (id[0] < 0 || id[1] < 0 || id[2] < 0) continue;
+      samples[c].triangles.push_back({id[0], id[1], id[2]});
+      const Eigen::Vector2d e1 = samples[c].st[id[1]] - samples[c].st[id[0]],
+                            e2 = samples[c].st[id[2]] - samples[c].st[id[0]];
+      const double third = std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 6;
+      for (int k = 0; k < 3; ++k) samples[c].area[id[k]] += third;
+    }
+  // The refinement's tolerance is relative to the component's size, as vertex_error_max is.
+  SplineOptions options = spline;
+  if (options.reference_length <= 0) {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+    for (int v : map.vertex_ids) lo = lo.cwiseMin(positions[v]), hi = hi.cwiseMax(positions[v]);
+    if (!map.vertex_ids.empty()) options.reference_length = (hi - lo).norm();
+  }
   // One chart after another: CHOLMOD's BLAS threads inside each fit, and no two fits sharing
   // the BLAS at once, whose thread split would then depend on timing and change the rounding.
   std::vector<std::unique_ptr<ChartEmbedding>> fitted(charts);
-  for (int c = 0; c < charts; ++c) fitted[c] = fit_chart(samples[c], method, spline, rbf_centres);
+  for (int c = 0; c < charts; ++c) fitted[c] = fit_chart(samples[c], method, options, rbf_centres);
   return std::make_shared<Embedding>(atlas, std::move(fitted), chart_orientation(map));
 }
 
