@@ -47,6 +47,13 @@ std::unique_ptr<ChartEmbedding> fit_chart(const ChartSamples& samples, EmbedMeth
   return nullptr;
 }
 
+// What the user can do about faces larger than a chart (a 12-triangle cube on the sphere).
+std::string too_coarse(ManifoldKind kind) {
+  return "; the mesh is too coarse for the " + to_string(kind) +
+         " atlas's charts: subdivide it (split every triangle into four until no face spans more "
+         "than a chart, once for a 12-triangle cube) and embed again";
+}
+
 }  // namespace
 
 std::string to_string(EmbedMethod method) {
@@ -116,6 +123,48 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
       const double third = std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 6;
       for (int k = 0; k < 3; ++k) samples[c].area[id[k]] += third;
     }
+  // Triangles that straddle a chart's border: the chart holds some of their corners, and the
+  // blend gives it weight over part of them, so it gets points of the flat triangle there
+  // (a barycentric grid of 8 steps, mapped through the triangle's own chart).
+  constexpr int kSteps = 8, kPoints = (kSteps + 1) * (kSteps + 2) / 2;
+  for (std::size_t t = 0; t < map.triangles.size(); ++t) {
+    if (map.triangle_chart[t] < 0) continue;
+    const auto& tri = map.triangles[t];
+    std::vector<int> partial;
+    for (int c = 0; c < charts; ++c) {
+      const int held =
+          (sample_of[c][tri[0]] >= 0) + (sample_of[c][tri[1]] >= 0) + (sample_of[c][tri[2]] >= 0);
+      if (held > 0 && held < 3) partial.push_back(c);
+    }
+    if (partial.empty()) continue;
+    const auto& q = map.corner_st[t];
+    const Eigen::Vector2d e1 = q[1] - q[0], e2 = q[2] - q[0];
+    const double share = std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 2 / kPoints;
+    for (int j = 0; j <= kSteps; ++j)
+      for (int i = 0; i + j <= kSteps; ++i) {
+        const Eigen::Vector3d bary(double(kSteps - i - j) / kSteps, double(i) / kSteps,
+                                   double(j) / kSteps);
+        MeshPointChart p;
+        try {
+          p = mesh_point_chart(*atlas, map, static_cast<int>(t), bary);
+        } catch (const InputError&) {
+          continue;
+        }
+        const Eigen::Vector3d position =
+            bary[0] * positions[tri[0]] + bary[1] * positions[tri[1]] + bary[2] * positions[tri[2]];
+        for (int c : partial) {
+          std::optional<Eigen::Vector2d> st;
+          if (c == p.chart)
+            st = p.st;
+          else if (const auto psi = atlas->transition(p.chart, c, p.st))
+            st = psi->value;
+          if (!st) continue;
+          samples[c].extra_st.push_back(*st);
+          samples[c].extra_position.push_back(position);
+          samples[c].extra_area.push_back(share);
+        }
+      }
+  }
   // The refinement's tolerance is relative to the component's size, as vertex_error_max is.
   SplineOptions options = spline;
   if (options.reference_length <= 0) {
@@ -153,7 +202,8 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
   }
   if (e.map.faces_without_chart > 0) {
     e.failure = std::to_string(e.map.faces_without_chart) +
-                " faces lie in no single chart: the smooth surface cannot be evaluated on them";
+                " faces lie in no single chart: the smooth surface cannot be evaluated on them" +
+                too_coarse(e.map.manifold);
     return e;
   }
   e.surface =
@@ -185,7 +235,7 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
     e.area = surface_area(*e.surface, e.map);
   } catch (const InputError& error) {
     e.surface = nullptr;
-    e.failure = error.what();
+    e.failure = error.what() + too_coarse(e.map.manifold);
   }
   e.seconds = seconds_since(start) + e.map.seconds;
   return e;

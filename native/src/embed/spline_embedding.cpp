@@ -35,6 +35,12 @@ std::pair<Index, double> locate(double x, double lo, double h, Index n) {
   return {static_cast<Index>(cell), q - cell};
 }
 
+// A refinement level's cell (i, j), −3 ≤ i, j < intervals + 3 (cells beyond the square that
+// its border control points reach).
+std::int64_t level_cell_key(std::int64_t i, std::int64_t j, std::int64_t intervals) {
+  return (j + 3) * (intervals + 6) + i + 3;
+}
+
 // Adds Σ_ab S_a T_b c(a, b) and its derivatives (scaled by ih = 1/h) to r.
 template <typename Control>
 void add_patch(const Basis& S, const Basis& T, double ih, const Control& c, ChartJet<3>& r) {
@@ -114,8 +120,7 @@ void SplineEmbedding::add_level(
     const std::int64_t ci = key % stride, cj = key / stride;
     for (int b = 0; b < 4; ++b)
       for (int a = 0; a < 4; ++a) {
-        const std::int64_t i = ci - a, j = cj - b;
-        if (i >= 0 && j >= 0 && i < intervals && j < intervals) cells.push_back(j * intervals + i);
+        cells.push_back(level_cell_key(ci - a, cj - b, intervals));
       }
   }
   std::sort(cells.begin(), cells.end());
@@ -129,9 +134,7 @@ void SplineEmbedding::add_level(
     const std::int64_t ci = key % stride, cj = key / stride;
     for (int b = 0; b < 4; ++b)
       for (int a = 0; a < 4; ++a) {
-        const std::int64_t i = ci - a, j = cj - b;
-        if (i < 0 || j < 0 || i >= intervals || j >= intervals) continue;
-        level.patch[level.cell.at(j * intervals + i)][4 * b + a] += value;
+        level.patch[level.cell.at(level_cell_key(ci - a, cj - b, intervals))][4 * b + a] += value;
       }
   }
   levels_.push_back(std::move(level));
@@ -154,9 +157,15 @@ ChartJet<3> SplineEmbedding::evaluate(const Eigen::Vector2d& st) const {
   const double side = h_ * n_;
   for (const SplineLevel& level : levels_) {
     const double h = side / static_cast<double>(level.intervals);
-    const auto [i, u] = locate(st.x(), lo_.x(), h, level.intervals);
-    const auto [j, v] = locate(st.y(), lo_.y(), h, level.intervals);
-    const auto found = level.cell.find(j * level.intervals + i);
+    // Not clamped: beyond the square a level continues as the spline whose control points
+    // outside the grid are 0, so it vanishes (C²) within 3 cells instead of extrapolating.
+    const double qx = (st.x() - lo_.x()) / h, qy = (st.y() - lo_.y()) / h;
+    const double top = static_cast<double>(level.intervals) + 3;
+    if (!(qx >= -3 && qy >= -3 && qx < top && qy < top)) continue;
+    const std::int64_t i = static_cast<std::int64_t>(std::floor(qx)),
+                       j = static_cast<std::int64_t>(std::floor(qy));
+    const double u = qx - static_cast<double>(i), v = qy - static_cast<double>(j);
+    const auto found = level.cell.find(level_cell_key(i, j, level.intervals));
     if (found == level.cell.end()) continue;
     const auto& patch = level.patch[found->second];
     add_patch(
@@ -192,6 +201,18 @@ void check_samples(const ChartSamples& samples) {
       throw InputError("the area of sample " + std::to_string(i) +
                        " of a spline chart embedding is not a finite number >= 0");
   }
+  const std::size_t extra = samples.extra_st.size();
+  if (samples.extra_position.size() != extra || samples.extra_area.size() != extra)
+    throw InputError(
+        "a spline chart embedding needs one position and one area per extra point, "
+        "got " +
+        std::to_string(extra) + " points, " + std::to_string(samples.extra_position.size()) +
+        " positions and " + std::to_string(samples.extra_area.size()) + " areas");
+  for (std::size_t i = 0; i < extra; ++i)
+    if (!samples.extra_st[i].allFinite() || !samples.extra_position[i].allFinite() ||
+        !(samples.extra_area[i] >= 0 && std::isfinite(samples.extra_area[i])))
+      throw InputError("extra point " + std::to_string(i) +
+                       " of a spline chart embedding is not finite or has a negative area");
   for (std::size_t t = 0; t < samples.triangles.size(); ++t)
     for (int k : samples.triangles[t])
       if (k < 0 || k >= static_cast<int>(count))
@@ -290,7 +311,8 @@ void triangle_targets(const ChartSamples& samples, const std::array<int, 3>& tri
 }
 
 // Triangles that span cells of size h: their points on a barycentric grid of about h, so that
-// cells between distant vertices follow the flat mesh instead of the weak thin-plate term.
+// cells between distant vertices follow the flat mesh instead of the weak thin-plate term;
+// and the points of triangles the chart holds in part (ChartSamples::extra_*).
 std::vector<Target> large_triangle_targets(const ChartSamples& samples, double h,
                                            double mean_area) {
   std::vector<Target> targets;
@@ -305,6 +327,12 @@ std::vector<Target> large_triangle_targets(const ChartSamples& samples, double h
     triangle_targets(samples, tri, m, std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 2 / mean_area,
                      targets);
   }
+  // Weak: they only have to hold up cells no vertex reaches; with full weight their flat
+  // positions (the sagitta below a curved surface) would bend the border of smooth charts.
+  constexpr double kBorderWeight = 1e-2;
+  for (std::size_t i = 0; i < samples.extra_st.size(); ++i)
+    targets.push_back({samples.extra_st[i], samples.extra_position[i],
+                       kBorderWeight * samples.extra_area[i] / mean_area});
   return targets;
 }
 
@@ -420,6 +448,36 @@ double bending(const SplineEmbedding& fit) {
   return sum * step * step;
 }
 
+// A miss counts when the point is off the surface (along the normal) by more than
+// `tolerance`, or anywhere by more than `slip_tolerance` from E(st): the parameter corrections
+// slide the vertices along the surface on purpose, and refitting that slip would bring the
+// map's jitter back.
+bool off_surface(const SplineEmbedding& fit, const Eigen::Vector2d& st,
+                 const Eigen::Vector3d& position, double tolerance, double slip_tolerance,
+                 Eigen::Vector3d* residual) {
+  const ChartJet<3> E = fit.evaluate(st);
+  const Eigen::Vector3d r = position - E.value;
+  if (residual) *residual = r;
+  const Eigen::Vector3d normal = E.d.col(0).cross(E.d.col(1));
+  const double off = normal.norm() > 0 ? std::abs(r.dot(normal)) / normal.norm() : r.norm();
+  return off > tolerance || r.norm() > slip_tolerance;
+}
+
+// Whether a vertex or a triangle centroid misses the fit (off_surface).
+bool misses_somewhere(const SplineEmbedding& fit, const ChartSamples& samples, double tolerance,
+                      double slip_tolerance) {
+  for (std::size_t k = 0; k < samples.st.size(); ++k)
+    if (off_surface(fit, samples.st[k], samples.position[k], tolerance, slip_tolerance, nullptr))
+      return true;
+  for (const auto& tri : samples.triangles) {
+    const Eigen::Vector2d st = (samples.st[tri[0]] + samples.st[tri[1]] + samples.st[tri[2]]) / 3;
+    const Eigen::Vector3d p =
+        (samples.position[tri[0]] + samples.position[tri[1]] + samples.position[tri[2]]) / 3;
+    if (off_surface(fit, st, p, tolerance, slip_tolerance, nullptr)) return true;
+  }
+  return false;
+}
+
 // Hierarchical refinement (Forsey–Bartels): level l halves the cell size of level l − 1 and
 // fits the residuals by the same weighted least squares with the thin-plate term, over the
 // control points of the cells (and their neighbours) where the surface misses a vertex or the
@@ -434,19 +492,14 @@ double bending(const SplineEmbedding& fit) {
 void refine(SplineEmbedding& fit, const ChartSamples& samples, const SampleDensity& density,
             double lambda0, double tolerance, double slip_tolerance, int max_levels) {
   constexpr int kMaxSteps = 64;
+  // Levels fit the flat mesh, whose creases a weakly smoothed fit rings at (area grows).
+  constexpr double kLevelSmoothing = 30;
   const std::size_t count = samples.st.size();
-  // A miss counts when it is off the surface (along the normal) by more than `tolerance`, or
-  // anywhere by more than `slip_tolerance`: the parameter corrections slide the vertices
-  // along the surface on purpose, and refitting that slip would bring the map's jitter back.
   const auto misses = [&](const Eigen::Vector2d& st, const Eigen::Vector3d& position,
                           Eigen::Vector3d* residual) {
-    const ChartJet<3> E = fit.evaluate(st);
-    const Eigen::Vector3d r = position - E.value;
-    if (residual) *residual = r;
-    const Eigen::Vector3d normal = E.d.col(0).cross(E.d.col(1));
-    const double off = normal.norm() > 0 ? std::abs(r.dot(normal)) / normal.norm() : r.norm();
-    return off > tolerance || r.norm() > slip_tolerance;
+    return off_surface(fit, st, position, tolerance, slip_tolerance, residual);
   };
+
   std::vector<Eigen::Vector3d> residual(count);
   std::vector<char> bad_sample(count, 0);
   for (std::size_t k = 0; k < count; ++k)
@@ -531,6 +584,9 @@ void refine(SplineEmbedding& fit, const ChartSamples& samples, const SampleDensi
       targets.push_back({samples.st[k], samples.position[k], density.weight[k]});
     for (std::size_t t = 0; t < samples.triangles.size(); ++t)
       triangle_targets(samples, samples.triangles[t], std::max(1, steps[t]), area[t], targets);
+    for (std::size_t i = 0; i < samples.extra_st.size(); ++i)
+      targets.push_back({samples.extra_st[i], samples.extra_position[i],
+                         samples.extra_area[i] / density.mean_area});
     std::vector<Eigen::Triplet<double>> triplets;
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(N, 3);
     double data_diag = 0;
@@ -561,7 +617,7 @@ void refine(SplineEmbedding& fit, const ChartSamples& samples, const SampleDensi
           triplets.emplace_back(index[p], index[o], target.weight * w[p] * w[o]);
       }
     }
-    const double lambda = lambda0 * std::pow(h / h0, 4);
+    const double lambda = kLevelSmoothing * lambda0 * std::pow(h / h0, 4);
     const double scale[3] = {h, 1 / h, 1 / (h * h * h)};
     const double ridge = 1e-12 * data_diag / N;
     for (int I = 0; I < N; ++I) {
@@ -618,7 +674,15 @@ std::unique_ptr<SplineEmbedding> fit_spline(const ChartSamples& samples,
       correct_parameters(*fit.spline, samples, corrected, base.spline->side() / n);
       fit = fit_once(corrected, density.weight, n, options.smoothness, density.mean_area);
     }
-    if (bending(*fit.spline) <= bending(*base.spline)) base = std::move(fit);
+    // Refinement levels fit the vertices at the map's (s, t): on top of the corrected fit they
+    // would refit the slip, whose vertex-scale noise folds the surface, so a chart that needs
+    // them keeps the plain fit.
+    const double length =
+        options.reference_length > 0 ? options.reference_length : (phi - plo).norm();
+    const bool refines = options.tolerance > 0 && options.levels > 0 &&
+                         misses_somewhere(*fit.spline, samples, options.tolerance * length,
+                                          options.slip_tolerance * length);
+    if (!refines && bending(*fit.spline) <= bending(*base.spline)) base = std::move(fit);
   }
   const double length =
       options.reference_length > 0 ? options.reference_length : (phi - plo).norm();

@@ -25,6 +25,12 @@ struct ChartSamples {
   /// spline's refinement levels fit the flat triangles between the vertices where the
   /// surface strays from them.
   std::vector<std::array<int, 3>> triangles;
+  /// #e (or empty) points of mesh triangles the chart holds only in part (across its border,
+  /// where the blend still gives it weight): chart coordinates, positions on the flat
+  /// triangle, and each point's share of the triangle's area (a weight, like `area`).
+  std::vector<Eigen::Vector2d> extra_st;
+  std::vector<Eigen::Vector3d> extra_position;
+  std::vector<double> extra_area;
 };
 
 /// E_c: (s, t) → R³ with first and second derivatives. Defined (by extension) on the whole

@@ -40,19 +40,20 @@ struct SplineOptions {
   /// longest side spans at most 64 of them (a vertex without triangles: half its spacing √area);
   /// at most `levels` levels. length is reference_length, or the samples' bounding diagonal
   /// when that is 0. tolerance 0 disables refinement. The slip bound is looser because the
-  /// parameter corrections slide vertices along the surface on purpose.
-  double tolerance = 2e-3;
-  double slip_tolerance = 1e-2;
+  /// parameter corrections slide vertices along the surface on purpose; a chart whose
+  /// corrected fit misses either bound is refined on top of the plain fit instead.
+  double tolerance = 5e-3;
+  double slip_tolerance = 5e-2;
   double reference_length = 0;
   int levels = 20;
 };
 
 /// One refinement level: a cubic B-spline of `intervals` cells per side over the base square
 /// whose control points are zero outside a sparse set. Stored per non-zero cell as its 4×4
-/// control points, row t-major.
+/// control points, row t-major; beyond the square it vanishes within 3 cells.
 struct SplineLevel {
   std::int64_t intervals = 0;
-  std::unordered_map<std::int64_t, int> cell;  // j·intervals + i → index into patch
+  std::unordered_map<std::int64_t, int> cell;  // (j+3)·(intervals+6) + i+3 → index into patch
   std::vector<std::array<Eigen::Vector3d, 16>> patch;
 };
 
