@@ -182,6 +182,7 @@ namespace {
 struct SampleDensity {
   std::vector<double> weight, spacing;
   double mean_area = 1;  // the area weight 1 stands for
+  double typical = 1;    // the median spacing
 };
 
 void check_samples(const ChartSamples& samples) {
@@ -228,6 +229,7 @@ SampleDensity sample_density(const ChartSamples& samples, double side) {
     d.weight.assign(count, 1.0);
     d.spacing.assign(count, side / std::sqrt(static_cast<double>(count)));
     d.mean_area = side * side / static_cast<double>(count);
+    d.typical = d.spacing[0];
     return d;
   }
   // A sample none of whose triangles the chart holds whole (at the chart's border) has no
@@ -256,6 +258,9 @@ SampleDensity sample_density(const ChartSamples& samples, double side) {
     d.weight[i] = area[i] / mean;
     d.spacing[i] = std::sqrt(area[i]);
   }
+  std::vector<double> sorted = d.spacing;
+  std::nth_element(sorted.begin(), sorted.begin() + sorted.size() / 2, sorted.end());
+  d.typical = sorted[sorted.size() / 2];
   return d;
 }
 
@@ -310,18 +315,22 @@ void triangle_targets(const ChartSamples& samples, const std::array<int, 3>& tri
     }
 }
 
-// Triangles that span cells of size h: their points on a barycentric grid of about h, so that
-// cells between distant vertices follow the flat mesh instead of the weak thin-plate term;
-// and the points of triangles the chart holds in part (ChartSamples::extra_*).
+// Triangles that span cells of size h and are `far` times the chart's median spacing: their
+// points on a barycentric grid of about h, so that cells between distant vertices follow the
+// flat mesh instead of the weak thin-plate term; and the points of triangles the chart holds in
+// part (ChartSamples::extra_*). Triangles near the median spacing get none: the vertices
+// already hold their cells, and flat points there only pull a coarse smooth mesh onto its
+// facets.
 std::vector<Target> large_triangle_targets(const ChartSamples& samples, double h,
-                                           double mean_area) {
+                                           const SampleDensity& density, double far) {
+  const double mean_area = density.mean_area, typical = density.typical;
   std::vector<Target> targets;
   for (const auto& tri : samples.triangles) {
     double longest = 0;
     for (int k = 0; k < 3; ++k)
       longest = std::max(longest, (samples.st[tri[k]] - samples.st[tri[(k + 1) % 3]]).norm());
     const int m = std::min(64, static_cast<int>(std::ceil(longest / h)));
-    if (m < 2) continue;
+    if (m < 2 || longest <= far * typical) continue;
     const Eigen::Vector2d e1 = samples.st[tri[1]] - samples.st[tri[0]],
                           e2 = samples.st[tri[2]] - samples.st[tri[0]];
     triangle_targets(samples, tri, m, std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 2 / mean_area,
@@ -336,8 +345,10 @@ std::vector<Target> large_triangle_targets(const ChartSamples& samples, double h
   return targets;
 }
 
-Fit fit_once(const ChartSamples& samples, const std::vector<double>& weight, int intervals,
-             double smoothness, double mean_area) {
+Fit fit_once(const ChartSamples& samples, const SampleDensity& density, int intervals,
+             double smoothness, double far) {
+  const std::vector<double>& weight = density.weight;
+  const double mean_area = density.mean_area;
   const std::size_t count = samples.st.size();
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
   for (std::size_t i = 0; i < count; ++i) {
@@ -355,7 +366,7 @@ Fit fit_once(const ChartSamples& samples, const std::vector<double>& weight, int
   // Normal equations AᵀWA of the data term, in 7×7 bands per row: band[I][(dj+3)·7 + di+3].
   std::vector<std::array<double, 49>> band(N, std::array<double, 49>{});
   Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(N, 3);
-  const std::vector<Target> extra = large_triangle_targets(samples, h, mean_area);
+  const std::vector<Target> extra = large_triangle_targets(samples, h, density, far);
   for (std::size_t k = 0; k < count + extra.size(); ++k) {
     const Eigen::Vector2d& st = k < count ? samples.st[k] : extra[k - count].st;
     const Eigen::Vector3d& position = k < count ? samples.position[k] : extra[k - count].position;
@@ -457,15 +468,29 @@ bool off_surface(const SplineEmbedding& fit, const Eigen::Vector2d& st,
                  Eigen::Vector3d* residual) {
   const ChartJet<3> E = fit.evaluate(st);
   const Eigen::Vector3d r = position - E.value;
-  if (residual) *residual = r;
   const Eigen::Vector3d normal = E.d.col(0).cross(E.d.col(1));
   const double off = normal.norm() > 0 ? std::abs(r.dot(normal)) / normal.norm() : r.norm();
+  if (residual) *residual = r;
   return off > tolerance || r.norm() > slip_tolerance;
+}
+
+// How far a flat triangle's centroid may lie off a smooth surface through its corners, beyond
+// the tolerance: its sagitta, about edge²·κ/8, is at most a tenth of the longest edge while an
+// edge turns the normal by less than 0.8 rad (a 24 × 12 torus's turns 0.52). So refinement
+// answers a surface that strays from the mesh, not the facet-vs-smooth gap of a coarse
+// smooth mesh (fitting that gap made such a torus ring).
+double sagitta_allowance(const ChartSamples& samples, const std::array<int, 3>& tri,
+                         double sagitta) {
+  double longest = 0;
+  for (int k = 0; k < 3; ++k)
+    longest = std::max(longest,
+                       (samples.position[tri[k]] - samples.position[tri[(k + 1) % 3]]).norm());
+  return sagitta * longest;
 }
 
 // Whether a vertex or a triangle centroid misses the fit (off_surface).
 bool misses_somewhere(const SplineEmbedding& fit, const ChartSamples& samples, double tolerance,
-                      double slip_tolerance) {
+                      double slip_tolerance, double sagitta) {
   for (std::size_t k = 0; k < samples.st.size(); ++k)
     if (off_surface(fit, samples.st[k], samples.position[k], tolerance, slip_tolerance, nullptr))
       return true;
@@ -473,7 +498,9 @@ bool misses_somewhere(const SplineEmbedding& fit, const ChartSamples& samples, d
     const Eigen::Vector2d st = (samples.st[tri[0]] + samples.st[tri[1]] + samples.st[tri[2]]) / 3;
     const Eigen::Vector3d p =
         (samples.position[tri[0]] + samples.position[tri[1]] + samples.position[tri[2]]) / 3;
-    if (off_surface(fit, st, p, tolerance, slip_tolerance, nullptr)) return true;
+    const double allowance = sagitta_allowance(samples, tri, sagitta);
+    if (off_surface(fit, st, p, tolerance + allowance, slip_tolerance + allowance, nullptr))
+      return true;
   }
   return false;
 }
@@ -490,7 +517,8 @@ bool misses_somewhere(const SplineEmbedding& fit, const ChartSamples& samples, d
 // side spans at most 64 of them, a vertex without triangles while the cells are at least half
 // its spacing.
 void refine(SplineEmbedding& fit, const ChartSamples& samples, const SampleDensity& density,
-            double lambda0, double tolerance, double slip_tolerance, int max_levels) {
+            double lambda0, double tolerance, double slip_tolerance, double sagitta,
+            int max_levels) {
   constexpr int kMaxSteps = 64;
   // Levels fit the flat mesh, whose creases a weakly smoothed fit rings at (area grows).
   constexpr double kLevelSmoothing = 30;
@@ -547,7 +575,9 @@ void refine(SplineEmbedding& fit, const ChartSamples& samples, const SampleDensi
       if (!bad) {
         targets.clear();
         triangle_targets(samples, tri, 1, 0, targets);
-        bad = misses(targets[0].st, targets[0].position, nullptr);
+        const double allowance = sagitta_allowance(samples, tri, sagitta);
+        bad = off_surface(fit, targets[0].st, targets[0].position, tolerance + allowance,
+                          slip_tolerance + allowance, nullptr);
       }
       if (!bad) continue;
       steps[t] = m;
@@ -660,7 +690,7 @@ std::unique_ptr<SplineEmbedding> fit_spline(const ChartSamples& samples,
   const SampleDensity density = sample_density(samples, std::max((hi - lo).maxCoeff(), 1e-300));
   const int n =
       options.intervals > 0 ? options.intervals : intervals_for(count, options.samples_per_cell);
-  Fit base = fit_once(samples, density.weight, n, options.smoothness, density.mean_area);
+  Fit base = fit_once(samples, density, n, options.smoothness, options.flat_far);
   if (options.corrections > 0) {
     // A coarse fit first, smooth enough to average out the map's vertex-scale jitter; then the
     // samples' parameters are corrected onto it and the fine fit repeated. Kept only when it
@@ -668,11 +698,11 @@ std::unique_ptr<SplineEmbedding> fit_spline(const ChartSamples& samples,
     const int coarse = options.intervals > 0
                            ? std::max(4, n / 3)
                            : intervals_for(count, options.coarse_samples_per_cell);
-    Fit fit = fit_once(samples, density.weight, coarse, options.smoothness, density.mean_area);
+    Fit fit = fit_once(samples, density, coarse, options.smoothness, options.flat_far);
     ChartSamples corrected = samples;
     for (int pass = 0; pass < options.corrections; ++pass) {
       correct_parameters(*fit.spline, samples, corrected, base.spline->side() / n);
-      fit = fit_once(corrected, density.weight, n, options.smoothness, density.mean_area);
+      fit = fit_once(corrected, density, n, options.smoothness, options.flat_far);
     }
     // Refinement levels fit the vertices at the map's (s, t): on top of the corrected fit they
     // would refit the slip, whose vertex-scale noise folds the surface, so a chart that needs
@@ -681,14 +711,14 @@ std::unique_ptr<SplineEmbedding> fit_spline(const ChartSamples& samples,
         options.reference_length > 0 ? options.reference_length : (phi - plo).norm();
     const bool refines = options.tolerance > 0 && options.levels > 0 &&
                          misses_somewhere(*fit.spline, samples, options.tolerance * length,
-                                          options.slip_tolerance * length);
+                                          options.slip_tolerance * length, options.sagitta);
     if (!refines && bending(*fit.spline) <= bending(*base.spline)) base = std::move(fit);
   }
   const double length =
       options.reference_length > 0 ? options.reference_length : (phi - plo).norm();
   if (options.tolerance > 0 && options.levels > 0)
     refine(*base.spline, samples, density, base.lambda, options.tolerance * length,
-           options.slip_tolerance * length, options.levels);
+           options.slip_tolerance * length, options.sagitta, options.levels);
   return std::move(base.spline);
 }
 

@@ -46,6 +46,14 @@ struct SplineOptions {
   double slip_tolerance = 5e-2;
   double reference_length = 0;
   int levels = 20;
+  /// A flat triangle's centroid counts as missed only beyond both tolerances plus sagitta ×
+  /// its longest edge (in R³): the gap between a facet and a smooth surface through its
+  /// corners (≈ edge²·κ/8) is what a coarse smooth mesh wants, not a miss.
+  double sagitta = 0.1;
+  /// Points of the flat triangle join the base fit only for triangles wider than a cell and
+  /// than flat_far × the chart's median sample spacing (√area): where the vertices leave
+  /// cells without data, not on an evenly sampled chart.
+  double flat_far = 4;
 };
 
 /// One refinement level: a cubic B-spline of `intervals` cells per side over the base square
