@@ -1,5 +1,6 @@
 #include "manifold_uv/embed/component_embedding.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -125,21 +126,35 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
     }
   // Triangles that straddle a chart's border: the chart holds some of their corners, and the
   // blend gives it weight over part of them, so it gets points of the flat triangle there
-  // (a barycentric grid of 8 steps, mapped through the triangle's own chart).
+  // (a barycentric grid of 8 steps, mapped through the triangle's own chart), when the
+  // triangle is far wider than the chart's median spacing (SplineOptions::flat_far, sizes
+  // compared in the triangle's own chart): on an evenly sampled chart the vertices hold the
+  // border cells, and flat points only pull a coarse smooth mesh onto its facets.
+  std::vector<double> typical(charts, 0.0);
+  for (int c = 0; c < charts; ++c) {
+    std::vector<double> spacing;
+    for (double a : samples[c].area)
+      if (a > 0) spacing.push_back(std::sqrt(a));
+    if (spacing.empty()) continue;
+    std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+    typical[c] = spacing[spacing.size() / 2];
+  }
   constexpr int kSteps = 8, kPoints = (kSteps + 1) * (kSteps + 2) / 2;
   for (std::size_t t = 0; t < map.triangles.size(); ++t) {
     if (map.triangle_chart[t] < 0) continue;
     const auto& tri = map.triangles[t];
+    const auto& q = map.corner_st[t];
+    const Eigen::Vector2d e1 = q[1] - q[0], e2 = q[2] - q[0];
+    const double area = std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 2;
+    const double size = std::max({e1.norm(), e2.norm(), (q[2] - q[1]).norm()});
     std::vector<int> partial;
     for (int c = 0; c < charts; ++c) {
       const int held =
           (sample_of[c][tri[0]] >= 0) + (sample_of[c][tri[1]] >= 0) + (sample_of[c][tri[2]] >= 0);
-      if (held > 0 && held < 3) partial.push_back(c);
+      if (held > 0 && held < 3 && size > spline.flat_far * typical[c]) partial.push_back(c);
     }
     if (partial.empty()) continue;
-    const auto& q = map.corner_st[t];
-    const Eigen::Vector2d e1 = q[1] - q[0], e2 = q[2] - q[0];
-    const double share = std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 2 / kPoints;
+    const double share = area / kPoints;
     for (int j = 0; j <= kSteps; ++j)
       for (int i = 0; i + j <= kSteps; ++i) {
         const Eigen::Vector3d bary(double(kSteps - i - j) / kSteps, double(i) / kSteps,
