@@ -483,8 +483,8 @@ double sagitta_allowance(const ChartSamples& samples, const std::array<int, 3>& 
                          double sagitta) {
   double longest = 0;
   for (int k = 0; k < 3; ++k)
-    longest = std::max(longest,
-                       (samples.position[tri[k]] - samples.position[tri[(k + 1) % 3]]).norm());
+    longest =
+        std::max(longest, (samples.position[tri[k]] - samples.position[tri[(k + 1) % 3]]).norm());
   return sagitta * longest;
 }
 
@@ -680,6 +680,11 @@ void refine(SplineEmbedding& fit, const ChartSamples& samples, const SampleDensi
 std::unique_ptr<SplineEmbedding> fit_spline(const ChartSamples& samples,
                                             const SplineOptions& options) {
   check_samples(samples);
+  if (!(options.sagitta >= 0 && std::isfinite(options.sagitta)) ||
+      !(options.flat_far >= 0 && std::isfinite(options.flat_far)))
+    throw InputError(
+        "a spline chart embedding needs a finite sagitta >= 0 and flat_far >= 0, got " +
+        std::to_string(options.sagitta) + " and " + std::to_string(options.flat_far));
   const std::size_t count = samples.st.size();
   Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
   Eigen::Vector3d plo = Eigen::Vector3d::Constant(INFINITY), phi = -plo;

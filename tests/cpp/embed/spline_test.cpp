@@ -154,6 +154,12 @@ TEST(Spline, RejectsBadLevelsAndDensities) {
   s = scattered(10, 4);
   s.triangles.push_back({0, 1, 12});
   EXPECT_THROW(fit_spline(s), InputError);
+  SplineOptions o;
+  o.sagitta = -0.1;
+  EXPECT_THROW(fit_spline(scattered(10, 4), o), InputError);
+  o.sagitta = 0.1;
+  o.flat_far = NAN;
+  EXPECT_THROW(fit_spline(scattered(10, 4), o), InputError);
 }
 
 TEST(Spline, RejectsBadSamples) {
