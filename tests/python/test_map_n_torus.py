@@ -25,12 +25,6 @@ HIGHER_GENUS = sorted(n for n, r in CENSUS.items()
 # MANIFOLD_UV_SLOW=1; bench/n_torus_map.py times them.
 SLOW = {"helmet.off", "couplingdown.off", "turbine.off", "refined_elephant.off"}
 RUN_SLOW = os.environ.get("MANIFOLD_UV_SLOW") == "1"
-# No fold left, but the far end of the bone crowds to a point (as in any Tutte-type map of a
-# long protrusion): 186 triangles with sides near 1e-10 and hyperbolic area 0 in round-off,
-# counted as not positive (measured).
-CROWDED = {"femur.off"}
-
-
 def load(name):
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path(name))
     return V, (loops, sizes)
@@ -64,8 +58,6 @@ def test_the_set_is_what_the_issue_names():
 def cases():
     for n in HIGHER_GENUS:
         marks = [pytest.mark.skipif(not RUN_SLOW, reason="minutes; MANIFOLD_UV_SLOW=1 runs it")] if n in SLOW else []
-        if n in CROWDED:
-            marks.append(pytest.mark.xfail(strict=True, reason="186 triangles crowded to area 0"))
         yield pytest.param(n, marks=marks)
 
 

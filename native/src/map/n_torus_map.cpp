@@ -1,5 +1,6 @@
 #include "manifold_uv/map/n_torus_map.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <map>
@@ -71,14 +72,21 @@ std::vector<std::array<int, 2>> dividing_edges(const CanonicalSchema& s, const C
 }  // namespace
 
 double hyperbolic_triangle_area(Complex a, Complex b, Complex c) {
-  // Each angle with its vertex moved to the origin, where geodesics are straight rays.
-  auto angle = [](Complex p, Complex q, Complex r) {
-    const Lft m = to_origin(p);
-    return std::abs(std::arg(m(r) / m(q)));
-  };
-  const double sum = angle(a, b, c) + angle(b, c, a) + angle(c, a, b);
-  const double area = M_PI - sum;
-  return klein_signed_area2(a, b, c) >= 0 ? area : -area;
+  // With a moved to the origin, the triangle (0, p, q) has area 2 arg(1 − p̄ q)⁻¹ =
+  // 2 atan2(p × q, 1 − p · q) (the disk's area form integrated). The differences b − a, c − a
+  // of nearby points are exact in floating point, so a triangle crowded to sides of 1e-10
+  // keeps its relative precision, which π minus the angle sum (cancelling to 1e-16 absolute)
+  // does not. Positive counter-clockwise.
+  // The corner nearest the disk's centre goes to the origin (a cyclic shift keeps the sign):
+  // the isometry's 1 − āz loses the fewest digits there.
+  const Complex z[3] = {a, b, c};
+  int k = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::norm(z[i]) < std::norm(z[k])) k = i;
+  const Lft m = to_origin(z[k]);
+  const Complex p = m(z[(k + 1) % 3]), q = m(z[(k + 2) % 3]);
+  return 2 * std::atan2(p.real() * q.imag() - p.imag() * q.real(),
+                        1 - (p.real() * q.real() + p.imag() * q.imag()));
 }
 
 double klein_signed_area2(Complex a, Complex b, Complex c) {
@@ -224,10 +232,39 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   for (int t = 0; t < T; ++t)
     corner_lift[t] = {lift(triangles[t][0], triangles[t][1]),
                       lift(triangles[t][0], triangles[t][2])};
+  // Both halves of an input edge must give inverse lifts (the cut's transformations agree).
+  {
+    std::map<std::pair<int, int>, Lft> half;
+    for (int t = 0; t < T; ++t) {
+      const Lft l[3] = {Lft{}, corner_lift[t][0], corner_lift[t][1]};
+      for (int k = 0; k < 3; ++k) {
+        const int j = (k + 1) % 3;
+        half[{triangles[t][k], triangles[t][j]}] = (l[k].inverse() * l[j]).normalized();
+      }
+    }
+    for (const auto& [e, g] : half) {
+      const auto twin = half.find({e.second, e.first});
+      if (twin == half.end()) continue;
+      const Complex z = out.vertex[e.first];
+      const double err = std::abs((g * twin->second)(z) - z);
+      out.lift_error = std::max(out.lift_error, err);
+    }
+  }
   std::vector<Complex> p(out.vertex.begin(), out.vertex.begin() + V0);
-  // Positive means a positive Klein signed area and a positive hyperbolic area (π minus the
-  // angle sum): a triangle crowded to sides of ~1e-10 (femur's far end) has the first by
-  // round-off but an area of 0, and is no usable map there.
+  // Each input triangle's share of the polygon: its mesh area over the mesh's.
+  std::vector<double> target(T);
+  double mesh_total = 0;
+  for (int t = 0; t < T; ++t) {
+    const auto& v = triangles[t];
+    target[t] = 0.5 * (positions[v[1]] - positions[v[0]])
+                          .cross(positions[v[2]] - positions[v[0]])
+                          .norm();
+    mesh_total += target[t];
+  }
+  for (double& a : target) a *= mesh_total > 0 ? polygon.area() / mesh_total : 0;
+  // Positive means a positive Klein signed area and a positive hyperbolic area (the latter
+  // exact to relative round-off even for a triangle crowded to sides of 1e-10).
+  std::vector<double> triangle_area(T);
   auto evaluate = [&](const std::vector<Complex>& q, int& flipped, double& area) {
     flipped = 0;
     area = 0;
@@ -237,7 +274,22 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       const double a = hyperbolic_triangle_area(c0, c1, c2);
       flipped += !(klein_signed_area2(c0, c1, c2) > 0 && a > 0);
       area += a;
+      triangle_area[t] = a;
     }
+  };
+  // Area fit of the last evaluation: the target-weighted RMS of log(area / target) and the
+  // largest |log| (a folded triangle counts as area 1e-300).
+  auto area_fit = [&](double& rms, double& worst) {
+    double sum = 0, weight = 0;
+    worst = 0;
+    for (int t = 0; t < T; ++t) {
+      if (!(target[t] > 0)) continue;
+      const double l = std::log(std::max(triangle_area[t], 1e-300) / target[t]);
+      sum += target[t] * l * l;
+      weight += target[t];
+      worst = std::max(worst, std::abs(l));
+    }
+    rms = weight > 0 ? std::sqrt(sum / weight) : 0;
   };
   evaluate(p, out.flipped, out.area);
   out.tutte_flipped = out.flipped;
@@ -246,13 +298,13 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   // (hyperbolic_harmonic_map.h), every vertex free, the deck transformations of the cut fixed.
   // Its minimiser is an embedding; it is kept when it folds no input triangle (or fewer than
   // the Tutte map), else the Tutte map stays: a relaxation that folds is never accepted.
+  std::vector<LiftedEdge> edges;
   {
     PolygonMesh pm;
     pm.positions = positions;
     for (const auto& t : triangles) pm.add_face({t[0], t[1], t[2]});
     const HalfedgeMesh he(pm, std::vector<char>(pm.face_count(), 0));
     const std::vector<double> w = symmetric_mean_value_weights(he, positions);
-    std::vector<LiftedEdge> edges;
     for (int t = 0; t < T; ++t) {
       const auto& v = triangles[t];
       const Lft l[3] = {Lft{}, corner_lift[t][0], corner_lift[t][1]};
@@ -273,6 +325,64 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
     if (relaxed_flipped == 0 || relaxed_flipped < out.flipped) {
       p = relaxed;
       out.relaxed = true;
+      out.flipped = relaxed_flipped;
+    }
+  }
+  evaluate(p, out.flipped, out.area);
+  area_fit(out.area_rms_before, out.area_log_max_before);
+  out.area_rms = out.area_rms_before;
+  out.area_log_max = out.area_log_max_before;
+
+  // Area re-weighting (as periodic_relax.h does on the flat torus). Any harmonic map squeezes
+  // a long protrusion exponentially (femur's shaft: hyperbolic areas of 1e-20); softening the
+  // springs round squeezed vertices spreads them. The minimiser is an embedding for any
+  // positive symmetric weights, so each round re-solves the same equivariant problem with new
+  // weights, from the last map, and is kept only if it folds no more triangles and lowers the
+  // area RMS; a rejected round halves the exponent once, a second one ends the relax.
+  if (out.relaxed && out.area_log_max > std::log(kNTorusAreaRelaxMinAreaMax)) {
+    const int rounds = T > kNTorusAreaRelaxMaxTriangles ? 0 : kNTorusAreaRelaxRounds;
+    double exponent = 0.5;
+    std::vector<double> log_ratio(V0), vertex_weight(V0);
+    std::vector<double> kept_area = triangle_area;
+    for (int round = 0; round < rounds; ++round) {
+      std::fill(log_ratio.begin(), log_ratio.end(), 0.0);
+      std::fill(vertex_weight.begin(), vertex_weight.end(), 0.0);
+      for (int t = 0; t < T; ++t) {
+        if (!(target[t] > 0) || !(kept_area[t] > 0)) continue;
+        const double l = std::log(kept_area[t] / target[t]);
+        for (int v : triangles[t]) {
+          log_ratio[v] += target[t] * l;
+          vertex_weight[v] += target[t];
+        }
+      }
+      for (int v = 0; v < V0; ++v)
+        log_ratio[v] = vertex_weight[v] > 0 ? log_ratio[v] / vertex_weight[v] : 0;
+      std::vector<LiftedEdge> trial_edges = edges;
+      for (LiftedEdge& e : trial_edges)
+        e.weight *= std::exp(std::clamp(exponent * 0.5 * (log_ratio[e.a] + log_ratio[e.b]),
+                                        -kNTorusAreaRelaxMaxLogStep, kNTorusAreaRelaxMaxLogStep));
+      std::vector<Complex> trial = p;
+      const HyperbolicHarmonicReport r = hyperbolic_harmonic_map(trial_edges, trial);
+      int trial_flipped = 0;
+      double trial_area = 0, rms = 0, worst = 0;
+      evaluate(trial, trial_flipped, trial_area);
+      area_fit(rms, worst);
+      ++out.area_rounds_tried;
+      if (!(trial_flipped <= out.flipped && rms < out.area_rms)) {
+        exponent *= 0.5;
+        if (exponent < 0.25) break;
+        continue;
+      }
+      ++out.area_rounds_kept;
+      p.swap(trial);
+      edges.swap(trial_edges);
+      kept_area = triangle_area;
+      out.flipped = trial_flipped;
+      out.area = trial_area;
+      out.area_rms = rms;
+      out.area_log_max = worst;
+      out.relax_iterations += r.iterations;
+      out.relax_converged = out.relax_converged && r.converged;
     }
   }
   // Back into the central polygon: each vertex by its own deck transformation, each

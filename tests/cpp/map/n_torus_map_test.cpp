@@ -12,6 +12,7 @@
 #include "manifold_uv/map/inverse_map.h"
 #include "manifold_uv/map/parameterization.h"
 #include "manifold_uv/topology/topology.h"
+#include "map/map_test_support.h"
 
 namespace manifold_uv {
 namespace {
@@ -33,6 +34,22 @@ TEST(HyperbolicTriangle, AreaAndOrientation) {
   EXPECT_NEAR(hyperbolic_triangle_area(0.0, e, Complex(0, e)), 4 * 0.5 * e * e, 1e-12);
   EXPECT_LT(hyperbolic_triangle_area(0.0, Complex(0, e), e), 0);
   EXPECT_GT(klein_signed_area2(0.0, e, Complex(0, e)), 0);
+  // Crowded far from the origin (femur's shaft: sides of 1e-10): the area form there is
+  // 4 / (1 − |z|²)² times the Euclidean one, to the triangle's relative size; π minus the
+  // angle sum would cancel to round-off (1e-16 absolute against an area of 1e-20).
+  const Complex z0(0.5, 0.3125);  // dyadic, so the corners below are exact
+  const double h = std::ldexp(1.0, -33), scale = 4 / std::pow(1 - std::norm(z0), 2);
+  const double tiny = hyperbolic_triangle_area(z0, z0 + h, z0 + Complex(0, h));
+  EXPECT_NEAR(tiny, scale * 0.5 * h * h, 1e-8 * scale * h * h);
+  EXPECT_LT(hyperbolic_triangle_area(z0, z0 + Complex(0, h), z0 + h), 0);
+  // Agrees with π minus the Poincaré angles on a large triangle.
+  const Complex a(0.1, -0.6), b(0.7, 0.2), c(-0.4, 0.5);
+  auto angle = [](Complex p, Complex q, Complex r) {
+    const Complex mq = (q - p) / (1.0 - std::conj(p) * q), mr = (r - p) / (1.0 - std::conj(p) * r);
+    return std::abs(std::arg(mr / mq));
+  };
+  EXPECT_NEAR(hyperbolic_triangle_area(a, b, c),
+              M_PI - angle(a, b, c) - angle(b, c, a) - angle(c, a, b), 1e-13);
 }
 
 TEST(NTorusMap, GeneratedGenus2To6) {
@@ -69,12 +86,58 @@ TEST(NTorusMap, GeneratedGenus2To6) {
           1e-9);
     std::printf(
         "genus %d: flipped after Tutte %d, relaxed %d (%d Newton steps), final %d; %d triangles "
-        "-> %zu refined, %d dividing edges, %d+%d moves, area %.12f / %.12f, seam %.2e, %.3f s\n",
+        "-> %zu refined, %d dividing edges, %d+%d moves, area %.12f / %.12f, seam %.2e, lift %.2e, "
+        "area rms %.3f -> %.3f (%d of %d rounds), %.3f s\n",
         genus, map.tutte_flipped, map.relaxed_flipped, map.relax_iterations, map.flipped,
         m.face_count(), map.schema.triangles.size(),
         map.dividing_edges, map.schema.vertex_moves, map.schema.word_moves, map.area,
-        polygon.area(), map.seam_error, seconds);
+        polygon.area(), map.seam_error, map.lift_error, map.area_rms_before,
+        map.area_rms, map.area_rounds_kept, map.area_rounds_tried, seconds);
   }
+}
+
+PolygonMesh cgal_mesh(const std::string& name) {
+  const std::string dir = testing::cgal_meshes_dir();
+  if (dir.empty()) throw std::runtime_error("tests/cgal_data.py could not extract CGAL's meshes");
+  return testing::read_off_for_tests(dir + "/" + name);
+}
+
+// Smallest ratio of an input triangle's hyperbolic area to its share of the polygon (its mesh
+// area over the mesh's, times 4π(n − 1)), from the final connected copies.
+double smallest_area_ratio(const PolygonMesh& m, const NTorusMap& map, int& which) {
+  const auto tris = triangle_list(m);
+  double total = 0;
+  std::vector<double> mesh(tris.size());
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const auto& v = tris[t];
+    mesh[t] = 0.5 * (m.positions[v[1]] - m.positions[v[0]])
+                        .cross(m.positions[v[2]] - m.positions[v[0]])
+                        .norm();
+    total += mesh[t];
+  }
+  const double polygon_area = FundamentalPolygon(map.schema.genus).area();
+  double smallest = INFINITY;
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const auto& z = map.corners[t];
+    const double r = hyperbolic_triangle_area(z[0], z[1], z[2]) / (mesh[t] / total * polygon_area);
+    if (r < smallest) smallest = r, which = static_cast<int>(t);
+  }
+  return smallest;
+}
+
+TEST(NTorusMap, FemurShaftIsSpreadByTheAreaReweighting) {
+  const PolygonMesh m = testing::triangulated(cgal_mesh("femur.off"));
+  const NTorusMap map = n_torus_map(m.positions, triangle_list(m));
+  int which = -1;
+  const double smallest = smallest_area_ratio(m, map, which);
+  std::printf(
+      "femur: flipped Tutte %d, relaxed %d, final %d; area rms %.3f -> %.3f, max |log r| %.2f -> "
+      "%.2f, rounds %d of %d kept, %d Newton steps; smallest area ratio %.3e (triangle %d); "
+      "area %.12f, seam %.2e, lift %.2e\n",
+      map.tutte_flipped, map.relaxed_flipped, map.flipped, map.area_rms_before, map.area_rms,
+      map.area_log_max_before, map.area_log_max, map.area_rounds_kept, map.area_rounds_tried,
+      map.relax_iterations, smallest, which, map.area, map.seam_error, map.lift_error);
+  EXPECT_EQ(map.flipped, 0);
 }
 
 TEST(NTorusMap, RejectsGenusBelowTwo) {

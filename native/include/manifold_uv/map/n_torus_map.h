@@ -20,6 +20,17 @@
 
 namespace manifold_uv {
 
+/// The area re-weighting after the harmonic map runs where some input triangle's hyperbolic
+/// area is off its share (mesh area over the mesh's, times 4π(n − 1)) by more than this
+/// factor, ...
+constexpr double kNTorusAreaRelaxMinAreaMax = 20;
+/// ... for this many rounds at most (one Newton solve each, from the last map), ...
+constexpr int kNTorusAreaRelaxRounds = 20;
+/// ... bounding |log| of one round's weight factor per edge, ...
+constexpr double kNTorusAreaRelaxMaxLogStep = 4;
+/// ... on surfaces of at most this many input triangles (a round costs a Newton solve).
+constexpr int kNTorusAreaRelaxMaxTriangles = 50000;
+
 struct NTorusMap {
   /// The refined surface, its loops and the cut disk (after the dividing-edge splits).
   CanonicalSchema schema;
@@ -53,10 +64,18 @@ struct NTorusMap {
   /// Newton steps of the relaxation, and whether it reached its tolerance.
   int relax_iterations = 0;
   bool relax_converged = false;
+  /// Area fit of the input triangles, r = hyperbolic area over its share: the share-weighted
+  /// RMS of log r and max |log r|, before and after the area re-weighting ...
+  double area_rms_before = 0, area_log_max_before = 0, area_rms = 0, area_log_max = 0;
+  /// ... and its rounds (each kept round folds no more triangles and lowers the RMS).
+  int area_rounds_tried = 0, area_rounds_kept = 0;
   /// Sum of the input triangles' hyperbolic areas (4π(n − 1) for a bijection).
   double area = 0;
   /// Largest |deck(position) − canonical point| over the seam copies (0 up to rounding).
   double seam_error = 0;
+  /// Largest |g_ab(g_ba(p_a)) − p_a| over the input edges, the lifts of its two halves (0 up to
+  /// rounding).
+  double lift_error = 0;
   /// Interior edges joining two vertices of one polygon side, split before the solve.
   int dividing_edges = 0;
 };
@@ -69,7 +88,9 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
                       const std::vector<std::array<int, 3>>& triangles);
 
 /// Hyperbolic area π − (α + β + γ) of the geodesic triangle through three Poincaré points,
-/// the angles read in the (conformal) Poincaré model; negative for a clockwise triangle. O(1).
+/// evaluated as 2 atan2(p × q, 1 − p · q) with the first point moved to the origin (p, q the
+/// others), which keeps full relative precision for a triangle of sides 1e-10 (the angle sum
+/// does not); negative for a clockwise triangle. O(1).
 double hyperbolic_triangle_area(Complex a, Complex b, Complex c);
 
 /// Twice the signed Euclidean area of the triangle's Klein-model image (its geodesic
