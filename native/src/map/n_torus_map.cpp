@@ -11,11 +11,13 @@
 #include "manifold_uv/atlas/fundamental_polygon.h"
 #include "manifold_uv/error.h"
 #include "manifold_uv/map/disk_mesh.h"
+#include "manifold_uv/map/distortion.h"
 #include "manifold_uv/map/floater_weights.h"
 #include "manifold_uv/map/hyperbolic_harmonic_map.h"
 #include "manifold_uv/map/project.h"
 #include "manifold_uv/map/symmetric_weights.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
+#include "manifold_uv/topology/topology.h"
 
 namespace manifold_uv {
 namespace {
@@ -328,6 +330,22 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       out.flipped = relaxed_flipped;
     }
   }
+  // The L2 stretch of the hyperbolic image (as the report measures it), which a kept round
+  // must lower too: area alone can be bought with shear (anchor: stretch 28 -> 33).
+  std::vector<std::array<Eigen::Vector3d, 3>> mesh_triangles(T), image_triangles(T);
+  Eigen::AlignedBox3d box;
+  for (const auto& x : positions) box.extend(x);
+  const double zero_area = kZeroAreaTolerance * box.diagonal().squaredNorm();
+  for (int t = 0; t < T; ++t)
+    for (int k = 0; k < 3; ++k) mesh_triangles[t][k] = positions[triangles[t][k]];
+  auto stretch = [&](const std::vector<Complex>& q) {
+    for (int t = 0; t < T; ++t) {
+      const auto& v = triangles[t];
+      const Complex c[3] = {q[v[0]], corner_lift[t][0](q[v[1]]), corner_lift[t][1](q[v[2]])};
+      for (int k = 0; k < 3; ++k) image_triangles[t][k] = {c[k].real(), c[k].imag(), 0};
+    }
+    return hyperbolic_distortion(mesh_triangles, image_triangles, zero_area).stretch_l2;
+  };
   evaluate(p, out.flipped, out.area);
   area_fit(out.area_rms_before, out.area_log_max_before);
   out.area_rms = out.area_rms_before;
@@ -338,12 +356,14 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   // springs round squeezed vertices spreads them. The minimiser is an embedding for any
   // positive symmetric weights, so each round re-solves the same equivariant problem with new
   // weights, from the last map, and is kept only if it folds no more triangles and lowers the
-  // area RMS; a rejected round halves the exponent once, a second one ends the relax.
+  // area RMS and the L2 stretch; a rejected round halves the exponent once, a second one ends
+  // the relax.
   if (out.relaxed && out.area_log_max > std::log(kNTorusAreaRelaxMinAreaMax)) {
     const int rounds = T > kNTorusAreaRelaxMaxTriangles ? 0 : kNTorusAreaRelaxRounds;
     double exponent = 0.5;
     std::vector<double> log_ratio(V0), vertex_weight(V0);
     std::vector<double> kept_area = triangle_area;
+    double kept_stretch = stretch(p);
     for (int round = 0; round < rounds; ++round) {
       std::fill(log_ratio.begin(), log_ratio.end(), 0.0);
       std::fill(vertex_weight.begin(), vertex_weight.end(), 0.0);
@@ -368,7 +388,9 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       evaluate(trial, trial_flipped, trial_area);
       area_fit(rms, worst);
       ++out.area_rounds_tried;
-      if (!(trial_flipped <= out.flipped && rms < out.area_rms)) {
+      const double trial_stretch =
+          trial_flipped <= out.flipped && rms < out.area_rms ? stretch(trial) : INFINITY;
+      if (!(trial_stretch < kept_stretch)) {
         exponent *= 0.5;
         if (exponent < 0.25) break;
         continue;
@@ -377,6 +399,7 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       p.swap(trial);
       edges.swap(trial_edges);
       kept_area = triangle_area;
+      kept_stretch = trial_stretch;
       out.flipped = trial_flipped;
       out.area = trial_area;
       out.area_rms = rms;

@@ -66,13 +66,18 @@ TEST(NTorusMap, GeneratedGenus2To6) {
     EXPECT_TRUE(map.relax_converged) << "genus " << genus;
     if (genus <= 5) {
       EXPECT_EQ(map.flipped, 0) << "genus " << genus;
+      EXPECT_LE(map.area_rms, map.area_rms_before) << "genus " << genus;
       EXPECT_TRUE(map.relaxed) << "genus " << genus;
       EXPECT_NEAR(map.area, polygon.area(), 1e-8 * polygon.area()) << "genus " << genus;
     } else {
-      // Known gap, kept strict: on the coarse genus-6 slab (148,248 refined triangles) the
-      // edge lifts, products of side pairings along the refined chains, disagree across an edge
-      // by up to 1.5e-5; the relaxed map keeps 148 near-degenerate folds, so the Tutte map and
-      // its 145 stay (measured). When this fails, the gap is closed: move genus 6 above.
+      // Known gap, kept strict: on the coarse genus-6 slab (148,248 refined triangles) the two
+      // halves of an input edge give lifts that disagree by 4e-7 (lift_error; 1.2e-8 on genus
+      // 5). The corner copies' deck transformations are not the cause (they match the exact
+      // corner rotations to 1e-13): the refined chains of some input edges cross the cut up to
+      // 6 times, so their lifts are far group elements (matrix entries up to 6e3 on genus 5),
+      // and applying them near the polygon's rim costs |a|² of the digits. The relaxed map keeps
+      // 198 near-degenerate folds, so the Tutte map and its 145 stay (measured). When this
+      // fails, the gap is closed: move genus 6 above.
       EXPECT_GT(map.flipped, 0) << "genus " << genus;
     }
     EXPECT_LT(map.seam_error, 1e-9);
@@ -137,7 +142,35 @@ TEST(NTorusMap, FemurShaftIsSpreadByTheAreaReweighting) {
       map.tutte_flipped, map.relaxed_flipped, map.flipped, map.area_rms_before, map.area_rms,
       map.area_log_max_before, map.area_log_max, map.area_rounds_kept, map.area_rounds_tried,
       map.relax_iterations, smallest, which, map.area, map.seam_error, map.lift_error);
+  // Every triangle positive (the crowded shaft included: the area from exact differences), the
+  // areas summing to 4π, the seams and the two halves of every edge agreeing.
   EXPECT_EQ(map.flipped, 0);
+  EXPECT_GT(smallest, 0);
+  EXPECT_NEAR(map.area, 4 * M_PI, 1e-9 * 4 * M_PI);
+  EXPECT_LT(map.seam_error, 1e-9);
+  EXPECT_LT(map.lift_error, 1e-9);
+  // The re-weighting lowered the area RMS (measured 9.53 -> 6.20); the figure is recomputed
+  // here from the final copies. The shaft is still crowded (smallest ratio 1.5e-19).
+  const auto tris = triangle_list(m);
+  double sum = 0, weight = 0, total = 0;
+  std::vector<double> mesh(tris.size());
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const auto& v = tris[t];
+    mesh[t] = 0.5 * (m.positions[v[1]] - m.positions[v[0]])
+                        .cross(m.positions[v[2]] - m.positions[v[0]])
+                        .norm();
+    total += mesh[t];
+  }
+  for (std::size_t t = 0; t < tris.size(); ++t) {
+    const auto& z = map.corners[t];
+    const double share = mesh[t] / total * 4 * M_PI;
+    const double l = std::log(hyperbolic_triangle_area(z[0], z[1], z[2]) / share);
+    sum += share * l * l;
+    weight += share;
+  }
+  EXPECT_NEAR(std::sqrt(sum / weight), map.area_rms, 1e-6 * map.area_rms);
+  EXPECT_GT(map.area_rounds_kept, 0);
+  EXPECT_LT(map.area_rms, 0.7 * map.area_rms_before);
 }
 
 TEST(NTorusMap, RejectsGenusBelowTwo) {
