@@ -1,5 +1,7 @@
 """Parameterize on Blender's primitives and CGAL meshes: the layers it writes, their sizes and
 ranges, the partition of unity, the 8-UV-map budget, re-runs, undo and atomicity."""
+import os
+import sys
 import time
 import unittest
 
@@ -327,19 +329,24 @@ class ParameterizeTest(LayerChecks, unittest.TestCase):
         self.assertEqual(len(bpy.context.scene.manifold_uv.maps), 0)
 
     def test_unverified_map_leaves_the_mesh_untouched(self):
-        # femur (genus 2): its far end crowds to hyperbolic area 0: no map verifies.
-        femur = load_cgal("femur.off")
-        femur.data.uv_layers.new(name="Mine")
-        before = full_snapshot(femur.data)
+        # The genus-6 holed slab of tests/python/meshgen.py: its lifts lose digits and no map
+        # verifies (7 folds; docs/n_torus_map.md). femur verifies since the exact-difference
+        # hyperbolic area.
+        sys.path.insert(0, os.path.join(os.path.dirname(cgal_data.__file__), "python"))
+        import meshgen
+        V, (loop_vertices, face_sizes) = meshgen.holed_slab(6)
+        slab = helpers.add_object("slab", mesh_io.new_mesh("slab", V, loop_vertices, face_sizes))
+        slab.data.uv_layers.new(name="Mine")
+        before = full_snapshot(slab.data)
         fake = helpers.Reports()
         self.assertEqual(operators.MANIFOLD_UV_OT_parameterize.execute(fake, bpy.context),
                          {'CANCELLED'})
         self.assertEqual(len(fake.reports), 1)
         kind, message = fake.reports[0]
         self.assertEqual(kind, {'ERROR'})
-        self.assertTrue(message.startswith("femur: component 0 (genus 2 n_torus) has no "
+        self.assertTrue(message.startswith("slab: component 0 (genus 6 n_torus) has no "
                                            "bijective map"), message)
-        self.assert_same(before, full_snapshot(femur.data))
+        self.assert_same(before, full_snapshot(slab.data))
 
     def test_a_bad_object_cancels_the_good_ones(self):
         bpy.ops.mesh.primitive_torus_add(major_segments=24, minor_segments=8)

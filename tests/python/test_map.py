@@ -119,10 +119,18 @@ def test_cli_map_json_and_obj(cli, tmp_path):
     assert text.count("\nvt ") == len(F[0])  # one vt per corner
 
 
-def test_cli_map_exits_3_when_no_map_is_verified(cli):
-    # femur (genus 2): its far end crowds to hyperbolic area 0, so no map verifies.
-    p = subprocess.run([cli, "map", str(cgal_data.mesh_path("femur.off")), "--json"],
-                       capture_output=True, text=True)
+def test_cli_map_exits_3_when_no_map_is_verified(cli, tmp_path):
+    # The genus-6 holed slab: its lifts lose digits and its map folds 7 faces (docs/n_torus_map.md;
+    # femur verifies since the hyperbolic area is taken from exact differences).
+    V, (loops, sizes) = meshgen.holed_slab(6)
+    faces, at = [], 0
+    for k in sizes:
+        faces.append(f"{k} " + " ".join(map(str, loops[at:at + k])))
+        at += k
+    path = tmp_path / "slab.off"
+    path.write_text(f"OFF\n{len(V)} {len(sizes)} 0\n" + "".join(f"{x} {y} {z}\n" for x, y, z in V)
+                    + "\n".join(faces) + "\n")
+    p = subprocess.run([cli, "map", str(path), "--json"], capture_output=True, text=True)
     assert p.returncode == 3
     component = json.loads(p.stdout)["components"][0]
     assert component["bijective"] is False and component["flipped_faces"] > 0
