@@ -248,8 +248,8 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       const auto twin = half.find({e.second, e.first});
       if (twin == half.end()) continue;
       const Complex z = out.vertex[e.first];
-      const double err = std::abs((g * twin->second)(z) - z);
-      out.lift_error = std::max(out.lift_error, err);
+      const Complex round_trip = (g * twin->second)(z);
+      out.lift_error = std::max(out.lift_error, std::abs(round_trip - z));
     }
   }
   std::vector<Complex> p(out.vertex.begin(), out.vertex.begin() + V0);
@@ -258,9 +258,8 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   double mesh_total = 0;
   for (int t = 0; t < T; ++t) {
     const auto& v = triangles[t];
-    target[t] = 0.5 * (positions[v[1]] - positions[v[0]])
-                          .cross(positions[v[2]] - positions[v[0]])
-                          .norm();
+    target[t] =
+        0.5 * (positions[v[1]] - positions[v[0]]).cross(positions[v[2]] - positions[v[0]]).norm();
     mesh_total += target[t];
   }
   for (double& a : target) a *= mesh_total > 0 ? polygon.area() / mesh_total : 0;

@@ -94,10 +94,9 @@ TEST(NTorusMap, GeneratedGenus2To6) {
         "-> %zu refined, %d dividing edges, %d+%d moves, area %.12f / %.12f, seam %.2e, lift %.2e, "
         "area rms %.3f -> %.3f (%d of %d rounds), %.3f s\n",
         genus, map.tutte_flipped, map.relaxed_flipped, map.relax_iterations, map.flipped,
-        m.face_count(), map.schema.triangles.size(),
-        map.dividing_edges, map.schema.vertex_moves, map.schema.word_moves, map.area,
-        polygon.area(), map.seam_error, map.lift_error, map.area_rms_before,
-        map.area_rms, map.area_rounds_kept, map.area_rounds_tried, seconds);
+        m.face_count(), map.schema.triangles.size(), map.dividing_edges, map.schema.vertex_moves,
+        map.schema.word_moves, map.area, polygon.area(), map.seam_error, map.lift_error,
+        map.area_rms_before, map.area_rms, map.area_rounds_kept, map.area_rounds_tried, seconds);
   }
 }
 
@@ -115,9 +114,9 @@ double smallest_area_ratio(const PolygonMesh& m, const NTorusMap& map, int& whic
   std::vector<double> mesh(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t) {
     const auto& v = tris[t];
-    mesh[t] = 0.5 * (m.positions[v[1]] - m.positions[v[0]])
-                        .cross(m.positions[v[2]] - m.positions[v[0]])
-                        .norm();
+    mesh[t] =
+        0.5 *
+        (m.positions[v[1]] - m.positions[v[0]]).cross(m.positions[v[2]] - m.positions[v[0]]).norm();
     total += mesh[t];
   }
   const double polygon_area = FundamentalPolygon(map.schema.genus).area();
@@ -156,9 +155,9 @@ TEST(NTorusMap, FemurShaftIsSpreadByTheAreaReweighting) {
   std::vector<double> mesh(tris.size());
   for (std::size_t t = 0; t < tris.size(); ++t) {
     const auto& v = tris[t];
-    mesh[t] = 0.5 * (m.positions[v[1]] - m.positions[v[0]])
-                        .cross(m.positions[v[2]] - m.positions[v[0]])
-                        .norm();
+    mesh[t] =
+        0.5 *
+        (m.positions[v[1]] - m.positions[v[0]]).cross(m.positions[v[2]] - m.positions[v[0]]).norm();
     total += mesh[t];
   }
   for (std::size_t t = 0; t < tris.size(); ++t) {
