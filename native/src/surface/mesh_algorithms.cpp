@@ -4,6 +4,8 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <sstream>
+#include <tuple>
 
 #include "manifold_uv/error.h"
 
@@ -67,7 +69,16 @@ MeshRegions mesh_regions(const PolygonMesh& mesh, const MeshEmbedding& embedding
   r.spacing = o.spacing;
   o.spacing *= bounding_diagonal(mesh);
   r.face_region.assign(mesh.face_count(), -1);
-  for (const ComponentEmbedding& e : embedding.components) {
+  for (std::size_t c = 0; c < embedding.components.size(); ++c) {
+    const ComponentEmbedding& e = embedding.components[c];
+    const double disk = M_PI * o.spacing * o.spacing / 4;
+    if (disk > e.area) {
+      std::ostringstream m;
+      m << "the region diameter " << r.spacing << " of the bounding diagonal (" << o.spacing
+        << ") gives disks of area pi (d/2)^2 = " << disk << ", larger than component " << c
+        << "'s whole surface (" << e.area << "): ask for a smaller diameter";
+      throw InputError(m.str());
+    }
     const AreaRegions a = area_regions(*e.surface, o);
     // Each face goes to the region of its first triangle's centroid on the smooth surface.
     std::vector<Eigen::Vector3d> points;
@@ -84,7 +95,9 @@ MeshRegions mesh_regions(const PolygonMesh& mesh, const MeshEmbedding& embedding
     const int offset = static_cast<int>(r.area.size());
     for (std::size_t k = 0; k < faces.size(); ++k) r.face_region[faces[k]] = offset + ids[k];
     r.area.insert(r.area.end(), a.area.begin(), a.area.end());
+    r.roundness.insert(r.roundness.end(), a.roundness.begin(), a.roundness.end());
   }
+  std::tie(r.roundness_median, r.roundness_p90) = median_and_p90(r.roundness);
   if (!r.area.empty()) {
     double mean = 0, var = 0;
     for (double a : r.area) mean += a;
@@ -139,6 +152,8 @@ nlohmann::ordered_json to_json(const MeshRegions& r) {
           {"spacing", r.spacing},
           {"area_spread", r.area_spread},
           {"area_cv", r.area_cv},
+          {"roundness_median", r.roundness_median},
+          {"roundness_p90", r.roundness_p90},
           {"seconds", r.seconds}};
 }
 

@@ -20,6 +20,11 @@ Edge key(int a, int b) { return std::minmax(a, b); }
 
 // The refined surface with its cut graph K (a set of edges whose complement is one disk),
 // and the disk's boundary read off K.
+// Refinements around the cut before a path may cross triangles.
+constexpr int kLaneRounds = 3;
+// Base vertices tried for the shortest greedy system.
+constexpr int kBaseCandidates = 16;
+
 class CutSurface {
  public:
   CutSurface(CanonicalSchema& s, std::set<Edge> cut, int base)
@@ -81,7 +86,27 @@ class CutSurface {
   // it cannot (a corner with no interior vertex, a gap between cut edges) it passes through
   // triangle centroids and edge midpoints, which refines those triangles.
   void cut_and_paste(int p, int q, const std::vector<int>& side) {
-    std::vector<Step> path = find_path(p, q, true);
+    // Cut edges are never split, so the walk halfedges are found again by their ends after
+    // the surface is refined.
+    std::vector<Edge> side_edges;
+    for (int h : side) side_edges.push_back({he_->tail(h), he_->head(h)});
+    const Edge pe{he_->tail(p), he_->head(p)}, qe{he_->tail(q), he_->head(q)};
+    std::vector<Step> path = find_path(p, q, true, false);
+    // Where no edge path is left (no interior vertex between two parts of the cut), the cut
+    // vertices on the way through triangles get lanes and the path is searched again.
+    for (int round = 0; path.empty() && round < kLaneRounds; ++round) {
+      std::vector<char> crowded(s_.positions.size(), 0);
+      for (const Step& st : find_path(p, q, true, true))
+        if (st.face >= 0)
+          for (int v : s_.triangles[st.face])
+            if (degree_[v] > 0) crowded[v] = 1;
+      add_lanes(crowded);
+      p = halfedge(pe), q = halfedge(qe);
+      path = find_path(p, q, true, false);
+    }
+    if (path.empty()) path = find_path(p, q, true, true);
+    if (path.empty())
+      throw std::logic_error("canonical_schema: no path inside the disk between two corners");
     std::set<Edge> along, crossed;
     for (std::size_t i = 0; i + 1 < path.size(); ++i)
       if (path[i].vertex >= 0 && path[i + 1].vertex >= 0)
@@ -90,7 +115,7 @@ class CutSurface {
     bool conflict = false;
     for (const Step& st : path)
       if (st.via >= 0) conflict = conflict || along.count(key(m.tail(st.via), m.head(st.via)));
-    if (conflict) path = find_path(p, q, false);
+    if (conflict) path = find_path(p, q, false, true);
 
     std::map<int, int> centre;  // face -> centroid vertex
     std::map<int, int> mid;     // halfedge (both sides) -> midpoint vertex
@@ -110,7 +135,7 @@ class CutSurface {
       centre[st.face] = add_vertex(centroid(st.face));
       curve.push_back(centre[st.face]);
     }
-    for (int h : side) cut_.erase(key(m.tail(h), m.head(h)));
+    for (const auto& [a, b] : side_edges) cut_.erase(key(a, b));
     for (std::size_t i = 0; i + 1 < curve.size(); ++i) cut_.insert(key(curve[i], curve[i + 1]));
     // A path along edges leaves the triangles as they are: only the cut is read again.
     if (centre.empty()) {
@@ -150,6 +175,33 @@ class CutSurface {
     rebuild();
   }
 
+  // Splits every edge off the cut that touches a marked cut vertex: the cut there gets a row
+  // of interior vertices (the midpoints) beside it on every side, and each of its corners
+  // an interior neighbour, so a path can run beside it along edges. Paths through the
+  // triangles instead refine them, and a later path beside such a path crosses its twice as
+  // many triangles again (helmet: 16k -> 4M triangles in 22 moves).
+  void add_lanes(const std::vector<char>& marked) {
+    const HalfedgeMesh& m = *he_;
+    std::vector<std::array<int, 2>> edges;
+    for (int h = 0; h < m.halfedge_count(); ++h)
+      if (!in_cut_[h] && (marked[m.tail(h)] || marked[m.head(h)]) && h < m.twin(h))
+        edges.push_back({m.tail(h), m.head(h)});
+    if (edges.empty()) return;
+    split_edges(s_, edges);
+    rebuild();
+  }
+
+  // The halfedge from a to b.
+  int halfedge(const Edge& e) const {
+    const int h0 = he_->vertex_halfedge(e.first);
+    int h = h0;
+    do {
+      if (he_->head(h) == e.second) return h;
+      h = he_->rotate(h);
+    } while (h != h0);
+    throw std::logic_error("canonical_schema: a cut edge was lost in refinement");
+  }
+
   void rebuild() {
     PolygonMesh pm;
     pm.positions = s_.positions;
@@ -163,16 +215,16 @@ class CutSurface {
     const int nh = he_->halfedge_count();
     in_cut_.assign(nh, 0);
     degree_.assign(s_.positions.size(), 0);
-    int first = -1;
-    for (int h = 0; h < nh; ++h) {
+    for (int h = 0; h < nh; ++h)
       if (he_->is_boundary(h))
         throw std::logic_error("canonical_schema: refined surface has a boundary");
-      in_cut_[h] = cut_.count(key(he_->tail(h), he_->head(h))) > 0;
-      if (in_cut_[h]) {
-        ++degree_[he_->tail(h)];
-        if (first < 0) first = h;
-      }
+    int first = nh;
+    for (const Edge& e : cut_) {
+      const int h = halfedge(e);
+      for (int g : {h, he_->twin(h)})
+        in_cut_[g] = 1, ++degree_[he_->tail(g)], first = std::min(first, g);
     }
+    if (first == nh) first = -1;
     walk_.clear();
     if (first < 0) return;
     int h = first;
@@ -199,9 +251,9 @@ class CutSurface {
   }
 
   // Shortest path from corner p to corner q inside the disk over interior vertices (edges,
-  // when `vertices`) and face centroids (weighted 1000x, so they are used only where no edge path
-  // is left).
-  std::vector<Step> find_path(int p, int q, bool vertices) const {
+  // when `vertices`) and face centroids (when `faces`, weighted 1000x, so they are used only
+  // where no edge path is left). Empty when there is none.
+  std::vector<Step> find_path(int p, int q, bool vertices, bool faces) const {
     const HalfedgeMesh& m = *he_;
     const int V = m.vertex_count(), F = m.face_count(), END = V + F, START = V + F + 1;
     const int from = m.head(p), to = m.head(q);
@@ -209,8 +261,11 @@ class CutSurface {
     std::vector<char> end_face(F, 0), end_halfedge(m.halfedge_count(), 0);
     for (int f : corner_faces(q)) end_face[f] = 1;
     for (int g : corner_halfedges(q)) end_halfedge[g] = 1;
-    std::vector<double> dist(V + F + 2, std::numeric_limits<double>::infinity());
-    std::vector<int> parent(V + F + 2, -1), via(V + F + 2, -1);
+    dist_.assign(V + F + 2, std::numeric_limits<double>::infinity());
+    parent_.assign(V + F + 2, -1);
+    via_.assign(V + F + 2, -1);
+    std::vector<double>& dist = dist_;
+    std::vector<int>&parent = parent_, &via = via_;
     using Item = std::pair<double, int>;
     std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
     auto pos = [&](int node) {
@@ -231,23 +286,22 @@ class CutSurface {
       if (d > dist[x]) continue;
       if (x == END) break;
       if (x == START || x < V) {
-        const std::vector<int> out = x == START ? corner_halfedges(p) : [&] {
-          std::vector<int> all;
-          const int h0 = m.vertex_halfedge(x);
-          int h = h0;
-          do all.push_back(h), h = m.rotate(h);
-          while (h != h0);
-          return all;
-        }();
-        for (int h : out) {
+        auto step = [&](int h) {
           const int w = m.head(h);
           if (vertices && interior(w)) relax(x, w, 1.0, -1);
           if (vertices && w == to && end_halfedge[m.twin(h)]) relax(x, END, 1.0, -1);
+          if (faces && x != START) relax(x, V + m.face(h), kFace, -1);
+        };
+        if (x == START) {
+          for (int h : corner_halfedges(p)) step(h);
+          if (faces)
+            for (int f : corner_faces(p)) relax(x, V + f, kFace, -1);
+        } else {
+          const int h0 = m.vertex_halfedge(x);
+          int h = h0;
+          do step(h), h = m.rotate(h);
+          while (h != h0);
         }
-        if (x == START)
-          for (int f : corner_faces(p)) relax(x, V + f, kFace, -1);
-        else
-          for (int h : out) relax(x, V + m.face(h), kFace, -1);
         continue;
       }
       const int f = x - V;
@@ -261,9 +315,8 @@ class CutSurface {
         h = m.next(h);
       } while (h != h0);
     }
-    if (parent[END] < 0)
-      throw std::logic_error("canonical_schema: no path inside the disk between two corners");
     std::vector<Step> path;
+    if (parent[END] < 0) return path;
     path.push_back({to, -1, -1});
     for (int x = parent[END]; x != START; x = parent[x]) {
       Step st;
@@ -288,6 +341,9 @@ class CutSurface {
   }
 
   CanonicalSchema& s_;
+  // find_path's node arrays, kept between searches.
+  mutable std::vector<double> dist_;
+  mutable std::vector<int> parent_, via_;
   std::set<Edge> cut_;
   int base_;
   std::unique_ptr<HalfedgeMesh> he_;
@@ -368,6 +424,25 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     if (s.genus < 1)
       throw InputError("canonical_schema needs a surface of genus >= 1, this one has genus 0");
     s.base_vertex = probe.base_vertex;
+    // Erickson & Whittlesey's shortest system tries every base; a few spread over the surface
+    // (farthest-point samples from the one nearest the centroid) already find a shorter
+    // greedy system than the centroid's, and the moves' sides grow from it.
+    const int nv = static_cast<int>(s.positions.size());
+    std::vector<double> far(nv, std::numeric_limits<double>::infinity());
+    double best = probe.total_length;
+    for (int k = 0, v = probe.base_vertex; k < kBaseCandidates; ++k) {
+      if (k > 0) {
+        const double length = homology_basis(he, s.positions, v).total_length;
+        if (length < best) best = length, s.base_vertex = v;
+      }
+      int next = -1;
+      for (int u = 0; u < nv; ++u) {
+        if (he.vertex_halfedge(u) < 0) continue;
+        far[u] = std::min(far[u], (s.positions[u] - s.positions[v]).squaredNorm());
+        if (next < 0 || far[u] > far[next]) next = u;
+      }
+      v = next;
+    }
   }
   // A coarse surface leaves the moves' paths no interior vertices to run through, so they
   // would cut through triangles again and again: subdivide it first (1 -> 4, midpoints).
@@ -409,20 +484,28 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     const Word w = read_word(cs);
     const int L = static_cast<int>(w.sides.size());
     if (corners.size() > 1) {
-      const int keep = s.base_vertex;
-      int drop = -1;
-      for (int v : corners)
-        if (v != keep && (drop < 0 || cs.degree(v) < cs.degree(drop))) drop = v;
-      // A side a from Q != P into P = drop and the side b after it: cut from the corner
-      // before a to the corner after b, glue along b. P loses one corner.
+      // A side a from Q into a corner vertex P != Q, P not the base, and the side b after
+      // it: cut from the corner before a to the corner after b, glue along b. P loses one
+      // corner. The new side runs beside a and b, so the cut grows by about a: the
+      // shortest a is taken (contracting the cut graph's shortest edge first).
+      auto length = [&](const std::vector<int>& side) {
+        double l = 0;
+        for (int h : side) l += (s.positions[m.head(h)] - s.positions[m.tail(h)]).norm();
+        return l;
+      };
+      int best = -1;
+      double best_length = std::numeric_limits<double>::infinity();
       for (int i = 0; i < L; ++i) {
         const auto& a = w.sides[i];
-        const auto& b = w.sides[(i + 1) % L];
-        if (m.head(a.back()) != drop || m.tail(a.front()) == drop) continue;
-        cs.cut_and_paste(w.sides[(i + L - 1) % L].back(), b.back(), b);
-        ++s.vertex_moves;
-        break;
+        const int P = m.head(a.back());
+        if (P == s.base_vertex || m.tail(a.front()) == P) continue;
+        const double l = length(a);
+        if (l < best_length) best_length = l, best = i;
       }
+      if (best < 0) throw std::logic_error("canonical_schema: no side into a corner to merge");
+      cs.cut_and_paste(w.sides[(best + L - 1) % L].back(), w.sides[(best + 1) % L].back(),
+                       w.sides[(best + 1) % L]);
+      ++s.vertex_moves;
       cs.prune();
       continue;
     }
