@@ -329,12 +329,12 @@ class ParameterizeTest(LayerChecks, unittest.TestCase):
         self.assertEqual(len(bpy.context.scene.manifold_uv.maps), 0)
 
     def test_unverified_map_leaves_the_mesh_untouched(self):
-        # The genus-6 holed slab of tests/python/meshgen.py: its lifts lose digits and no map
-        # verifies (7 folds; docs/n_torus_map.md). femur verifies since the exact-difference
-        # hyperbolic area.
+        # The genus-6 holed slab of tests/python/meshgen.py subdivided once: its lifts lose
+        # digits and no map verifies (11 folds; docs/n_torus_map.md). femur verifies since the
+        # exact-difference hyperbolic area.
         sys.path.insert(0, os.path.join(os.path.dirname(cgal_data.__file__), "python"))
         import meshgen
-        V, (loop_vertices, face_sizes) = meshgen.holed_slab(6)
+        V, (loop_vertices, face_sizes) = meshgen.subdivided_holed_slab(6, 1)
         slab = helpers.add_object("slab", mesh_io.new_mesh("slab", V, loop_vertices, face_sizes))
         slab.data.uv_layers.new(name="Mine")
         before = full_snapshot(slab.data)

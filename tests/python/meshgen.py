@@ -99,3 +99,31 @@ def bow_tie():
     """Two triangles touching at vertex 0 only: a non-manifold vertex."""
     V = np.array([(0, 0, 0), (1, 0, 0), (1, 1, 0), (-1, 0, 0), (-1, -1, 0)], float)
     return V, np.array([(0, 1, 2), (0, 3, 4)])
+
+
+def subdivided_holed_slab(n, levels):
+    """(V, (loops, sizes)) holed_slab(n) as triangles (quads split at their first corner),
+    subdivided `levels` times (midpoints, 1 -> 4)."""
+    V, (loops, sizes) = holed_slab(n)
+    T, at = [], 0
+    for k in sizes:
+        f = loops[at:at + k]
+        at += k
+        T += [(f[0], f[i], f[i + 1]) for i in range(1, k - 1)]
+    V = [np.array(v) for v in V]
+    for _ in range(levels):
+        mid = {}
+
+        def m(a, b):
+            key = (min(a, b), max(a, b))
+            if key not in mid:
+                mid[key] = len(V)
+                V.append((V[a] + V[b]) / 2)
+            return mid[key]
+
+        G = []
+        for a, b, c in T:
+            ab, bc, ca = m(a, b), m(b, c), m(c, a)
+            G += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
+        T = G
+    return np.array(V, float), (np.array(T, np.int32).ravel(), np.full(len(T), 3, np.int32))

@@ -120,9 +120,10 @@ def test_cli_map_json_and_obj(cli, tmp_path):
 
 
 def test_cli_map_exits_3_when_no_map_is_verified(cli, tmp_path):
-    # The genus-6 holed slab: its lifts lose digits and its map folds 7 faces (docs/n_torus_map.md;
-    # femur verifies since the hyperbolic area is taken from exact differences).
-    V, (loops, sizes) = meshgen.holed_slab(6)
+    # The genus-6 holed slab, subdivided once: its lifts lose digits and its map folds 11 faces
+    # (docs/n_torus_map.md; femur verifies since the hyperbolic area is taken from exact
+    # differences).
+    V, (loops, sizes) = meshgen.subdivided_holed_slab(6, 1)
     faces, at = [], 0
     for k in sizes:
         faces.append(f"{k} " + " ".join(map(str, loops[at:at + k])))
