@@ -158,10 +158,8 @@ def test_points_keep_the_spacing_on_the_genus_2_surface(eight_points):
     assert eight_points[2].closest >= 0.8
 
 
-@pytest.mark.xfail(strict=True, reason="issue 6: eight.off's n-torus surface strays from the mesh "
-                   "(vertex error 0.11 of the diagonal, area 29% above the mesh's) and folds: 58 "
-                   "pairs of points lie under 0.7 d apart in space, down to 0.06 d, where their "
-                   "distance on the surface is at least 0.84 d")
+# Was a strict xfail (issue 6: eight.off's surface folded, 58 pairs of points under 0.7 d apart
+# in space); passes since main's new canonical schema (its loops give eight.off another map).
 def test_points_are_apart_in_space_on_the_genus_2_surface(eight_points):
     V, F, r = eight_points
     chords = np.linalg.norm(r.positions[:, None] - r.positions[None], axis=2)
