@@ -155,13 +155,14 @@ def test_cgal_meshes_report_finite_fields(name):
 
 def test_faces_in_no_chart_exit_3(cli, tmp_path):
     # The coarse genus-2 slab maps bijectively, but some of its stretched faces lie in no
-    # single chart of the n-torus atlas, so no smooth surface can be evaluated on them.
+    # single chart of the n-torus atlas, so no smooth surface can be evaluated on them
+    # (without the coarse-mesh refinement, test_embed_coarse.py).
     V, F = meshgen.holed_slab(2)
     path = str(tmp_path / "slab.obj")
     write_obj(path, V, F)
     mapped = json.loads(run(cli, "map", path, "--json").stdout)["components"][0]
     assert mapped["bijective"] and mapped["faces_without_chart"] > 0
-    p = run(cli, "embed", path, "--json")
+    p = run(cli, "embed", path, "--json", "--refine-levels", "0")
     c = json.loads(p.stdout)["components"][0]
     assert p.returncode == 3 and "no single chart" in c["failure"] and c["area"] is None
 
@@ -183,8 +184,8 @@ def test_n_torus_components_embed(cli):
     assert c["opensubdiv"]["scheme"] == "loop"
 
 
-@pytest.mark.xfail(strict=True, reason="issue 6: the n-torus spline surface is 29% larger than "
-                   "the mesh on eight.off (vertex error 0.1 of the diagonal)")
+# Was a strict xfail (29% larger, vertex error 0.1): passes since main's canonical-schema
+# change of the n-torus loops (#5), with vertex error 0.030 of the diagonal.
 def test_n_torus_surface_area_is_the_meshs():
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path("eight.off"))
     (c,) = core.embed(V, (loops, sizes)).components
@@ -192,15 +193,17 @@ def test_n_torus_surface_area_is_the_meshs():
 
 
 def test_a_component_without_surface_refuses_evaluation(cli):
-    # CGAL's 12-triangle cube: its triangles are too large for the sphere's charts.
+    # CGAL's 12-triangle cube: its triangles are too large for the sphere's charts (without
+    # the coarse-mesh refinement, test_embed_coarse.py).
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path("cube.off"))
-    (c,) = core.embed(V, (loops, sizes)).components
+    (c,) = core.embed(V, (loops, sizes), refine_levels=0).components
     assert c.failure and c.area is None and c.opensubdiv is None
     with pytest.raises(ValueError, match="no smooth surface"):
         c.evaluate([0], [[1, 0, 0]])
     with pytest.raises(ValueError, match="no smooth surface"):
         c.tessellate(2)
-    assert run(cli, "embed", cgal_data.mesh_path("cube.off"), "--json").returncode == 3
+    assert run(cli, "embed", cgal_data.mesh_path("cube.off"), "--json",
+               "--refine-levels", "0").returncode == 3
 
 
 def test_rbf_exact_refuses_large_charts(cli, tmp_path):
