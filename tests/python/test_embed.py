@@ -184,10 +184,8 @@ def test_n_torus_components_embed(cli):
     assert c["opensubdiv"]["scheme"] == "loop"
 
 
-@pytest.mark.xfail(strict=True, reason="issue 6: the n-torus spline surface has 2.6x the mesh's "
-                   "area on eight.off (main's fit 1.25x) while it stays within 3.5% of the "
-                   "diagonal from OpenSubdiv's limit: the excess is not distance from the mesh "
-                   "(folds along the surface, or the quadrature: not found yet)")
+# Was a strict xfail (29% larger, vertex error 0.1): passes since main's canonical-schema
+# change of the n-torus loops (#5), with vertex error 0.030 of the diagonal.
 def test_n_torus_surface_area_is_the_meshs():
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path("eight.off"))
     (c,) = core.embed(V, (loops, sizes)).components
