@@ -6,7 +6,9 @@ truth for their topology, computed independently of this project.
 """
 import csv
 import os
+import shutil
 import tarfile
+import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
 ARCHIVE = "/usr/share/doc/libcgal-dev/data.tar.gz"
@@ -14,17 +16,30 @@ TARGET = os.path.join(HERE, "data", "cgal")
 CENSUS = os.path.join(HERE, "..", "..", "shared", "data", "cgal_meshes_census.tsv")
 
 
-def meshes_dir():
-    """Folder holding CGAL's meshes (extracting them if needed)."""
-    folder = os.path.join(TARGET, "data", "meshes")
+def meshes_dir(target=None):
+    """Folder holding CGAL's meshes (extracting them into `target`, default TARGET, if needed)."""
+    target = target or TARGET
+    folder = os.path.join(target, "data", "meshes")
     if not os.path.isdir(folder):
         if not os.path.exists(ARCHIVE):
             raise RuntimeError(f"{ARCHIVE} is missing: install Debian's libcgal-demo")
-        os.makedirs(TARGET, exist_ok=True)
-        with tarfile.open(ARCHIVE) as tar:
-            members = [m for m in tar.getmembers()
-                       if m.name.startswith("data/meshes/") and m.isfile()]
-            tar.extractall(TARGET, members=members)
+        parent = os.path.dirname(folder)
+        os.makedirs(parent, exist_ok=True)
+        # Extracted beside the folder and renamed into place: test processes running side by
+        # side (ctest -j2, pytest) never see a half-extracted folder.
+        scratch = tempfile.mkdtemp(prefix=".meshes-", dir=parent)
+        try:
+            with tarfile.open(ARCHIVE) as tar:
+                members = [m for m in tar.getmembers()
+                           if m.name.startswith("data/meshes/") and m.isfile()]
+                tar.extractall(scratch, members=members)
+            try:
+                os.rename(os.path.join(scratch, "data", "meshes"), folder)
+            except OSError:
+                if not os.path.isdir(folder):  # not another process that got there first
+                    raise
+        finally:
+            shutil.rmtree(scratch, ignore_errors=True)
     return folder
 
 

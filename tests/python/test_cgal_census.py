@@ -52,3 +52,23 @@ def test_mesh_matches_census(name):
                     "plane" if loops == 1 else "cylinder" if loops == 2 else "sphere")
         assert c.manifold == expected
         assert c.holes_capped == (loops if expected in ("sphere", "torus", "n_torus") else 0)
+
+
+def test_extraction_side_by_side_never_shows_a_half_extracted_folder(tmp_path):
+    """ctest -j2 and pytest extract on first use, several processes at once: the meshes folder
+    appears only complete. One process extracts; the moment the folder exists, it is counted."""
+    import os
+    import subprocess
+    import sys
+    import time
+    expected = sorted(os.listdir(cgal_data.meshes_dir()))
+    code = ("import sys; sys.path.insert(0, %r); import cgal_data; cgal_data.meshes_dir(%r)"
+            % (os.path.dirname(cgal_data.__file__), str(tmp_path)))
+    extracting = subprocess.Popen([sys.executable, "-c", code])
+    folder = tmp_path / "data" / "meshes"
+    while not folder.is_dir() and extracting.poll() is None:
+        time.sleep(0.0005)
+    seen = sorted(os.listdir(cgal_data.meshes_dir(str(tmp_path))))
+    assert extracting.wait() == 0
+    assert seen == expected
+    assert sorted(os.listdir(tmp_path / "data")) == ["meshes"]  # no scratch folder left

@@ -35,22 +35,7 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
       e.map = induced_map(unrefined.map, *refinement, e.surface->atlas());
       e.refinement = refinement;
       const double diagonal = bounding_diagonal(mesh);
-      std::vector<char> seen(mesh.vertex_count(), 0);
-      double sum = 0;
-      long long count = 0;
-      for (std::size_t t = 0; t < e.map.triangles.size(); ++t)
-        for (int k = 0; k < 3; ++k) {
-          const int v = e.map.triangles[t][k];
-          if (seen[v]) continue;
-          seen[v] = 1;
-          const Eigen::Vector3d p =
-              e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
-          const double d = (p - mesh.positions[v]).norm() / diagonal;
-          e.vertex_error_max = std::max(e.vertex_error_max, d);
-          sum += d * d;
-          ++count;
-        }
-      e.vertex_error_rms = count ? std::sqrt(sum / count) : 0.0;
+      measure_vertex_error(mesh, diagonal, e);
       e.area = surface_area(*e.surface, refinement->map);
       if (!std::isfinite(e.area) || !std::isfinite(e.vertex_error_max))
         throw InputError("the refined surface is not finite");

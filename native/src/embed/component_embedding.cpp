@@ -124,6 +124,27 @@ SurfacePoint ComponentEmbedding::evaluate(int triangle, const Eigen::Vector3d& b
   return surface->point(p.chart, p.st);
 }
 
+void measure_vertex_error(const PolygonMesh& mesh, double diagonal, ComponentEmbedding& e) {
+  std::vector<char> seen(mesh.vertex_count(), 0);
+  double sum = 0;
+  long long count = 0;
+  e.vertex_error_max = 0;
+  for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
+    if (!e.refinement && e.map.triangle_chart[t] < 0) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int v = e.map.triangles[t][k];
+      if (seen[v]) continue;
+      seen[v] = 1;
+      const Eigen::Vector3d p = e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
+      const double d = (p - mesh.positions[v]).norm() / diagonal;
+      e.vertex_error_max = std::max(e.vertex_error_max, d);
+      sum += d * d;
+      ++count;
+    }
+  }
+  e.vertex_error_rms = count ? std::sqrt(sum / count) : 0.0;
+}
+
 ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
                                    const EmbedOptions& options) {
   const auto start = std::chrono::steady_clock::now();
@@ -146,25 +167,7 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
   // without a surface, like an unverified map.
   try {
     const double diagonal = bounding_diagonal(mesh);
-    // Each vertex once, through the first triangle that has it.
-    std::vector<char> seen(mesh.vertex_count(), 0);
-    double sum = 0;
-    long long count = 0;
-    for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
-      if (e.map.triangle_chart[t] < 0) continue;
-      for (int k = 0; k < 3; ++k) {
-        const int v = e.map.triangles[t][k];
-        if (seen[v]) continue;
-        seen[v] = 1;
-        const Eigen::Vector3d p =
-            e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
-        const double d = (p - mesh.positions[v]).norm() / diagonal;
-        e.vertex_error_max = std::max(e.vertex_error_max, d);
-        sum += d * d;
-        ++count;
-      }
-    }
-    e.vertex_error_rms = count ? std::sqrt(sum / count) : 0.0;
+    measure_vertex_error(mesh, diagonal, e);
     e.area = surface_area(*e.surface, e.map);
   } catch (const InputError& error) {
     e.surface = nullptr;

@@ -74,6 +74,11 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
                                                EmbedMethod method, const SplineOptions& spline = {},
                                                int rbf_centres = kRbfReducedCentres);
 
+/// Sets e.vertex_error_max and e.vertex_error_rms: |E(v) − v| / diagonal over the vertices of
+/// e.map's triangles, each once, through the first triangle that has it (triangles without a
+/// chart are skipped unless e.refinement evaluates them). Cost: one evaluation per vertex.
+void measure_vertex_error(const PolygonMesh& mesh, double diagonal, ComponentEmbedding& e);
+
 /// Embeds one mapped component of `mesh`: fit, vertex errors, area (no OpenSubdiv comparison,
 /// which needs the whole mesh). A map that is not bijective gives no surface and its failure.
 ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
