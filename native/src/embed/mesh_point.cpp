@@ -8,15 +8,19 @@
 
 namespace manifold_uv {
 
-MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int triangle,
-                                const Eigen::Vector3d& bary) {
-  const int T = static_cast<int>(map.triangles.size());
-  if (triangle < 0 || triangle >= T)
+void check_mesh_point(int triangle, int triangles, const Eigen::Vector3d& bary) {
+  if (triangle < 0 || triangle >= triangles)
     throw InputError("triangle " + std::to_string(triangle) +
-                     " is out of range: the component has " + std::to_string(T) + " triangles");
+                     " is out of range: the component has " + std::to_string(triangles) +
+                     " triangles");
   if (!bary.allFinite())
     throw InputError("the barycentric coordinates for triangle " + std::to_string(triangle) +
                      " are not finite");
+}
+
+MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int triangle,
+                                const Eigen::Vector3d& bary) {
+  check_mesh_point(triangle, static_cast<int>(map.triangles.size()), bary);
   MeshPointChart p;
   p.chart = map.triangle_chart[triangle];
   if (p.chart < 0)

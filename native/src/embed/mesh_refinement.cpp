@@ -3,6 +3,7 @@
 #include <cmath>
 #include <map>
 
+#include "manifold_uv/embed/mesh_point.h"
 #include "manifold_uv/error.h"
 
 namespace manifold_uv {
@@ -63,12 +64,7 @@ std::pair<int, Eigen::Vector3d> MeshRefinement::locate(int triangle,
                                                        const Eigen::Vector3d& bary) const {
   const int per = 1 << (2 * levels);
   const int T = static_cast<int>(map_triangle.size()) / per;
-  if (triangle < 0 || triangle >= T)
-    throw InputError("triangle " + std::to_string(triangle) +
-                     " is out of range: the component has " + std::to_string(T) + " triangles");
-  if (!bary.allFinite())
-    throw InputError("the barycentric coordinates for triangle " + std::to_string(triangle) +
-                     " are not finite");
+  check_mesh_point(triangle, T, bary);
   Eigen::Vector3d l = bary;
   int index = triangle;
   for (int level = 0; level < levels; ++level) {

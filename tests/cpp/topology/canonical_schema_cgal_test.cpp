@@ -14,24 +14,10 @@
 #include "manifold_uv/mesh/triangulation.h"
 #include "manifold_uv/topology/hole_capping.h"
 #include "manifold_uv/topology/topology.h"
+#include "map/map_test_support.h"
 
 namespace manifold_uv {
 namespace {
-
-// CGAL's data/meshes folder, extracted by tests/cgal_data.py with Debian's interpreter.
-std::string cgal_meshes_dir() {
-  const std::string tests = std::string(MANIFOLD_UV_TEST_DATA) + "/..";
-  const std::string command = "/usr/bin/python3 -c \"import sys; sys.path.insert(0, '" + tests +
-                              "'); import cgal_data; print(cgal_data.meshes_dir())\"";
-  FILE* pipe = popen(command.c_str(), "r");
-  if (!pipe) return std::string();
-  char buffer[4096];
-  std::string out;
-  while (fgets(buffer, sizeof buffer, pipe)) out += buffer;
-  pclose(pipe);
-  while (!out.empty() && (out.back() == '\n' || out.back() == '\r')) out.pop_back();
-  return out;
-}
 
 struct Case {
   const char* file;
@@ -45,7 +31,7 @@ TEST_P(CanonicalSchemaCgal, LoopsAreACanonicalSystem) {
   const Case c = GetParam();
   if (c.slow && std::getenv("MANIFOLD_UV_SLOW") == nullptr)
     GTEST_SKIP() << "set MANIFOLD_UV_SLOW=1";
-  static const std::string dir = cgal_meshes_dir();
+  static const std::string dir = testing::cgal_meshes_dir();
   const PolygonMesh mesh = read_mesh(dir + "/" + c.file);
   const Topology topo = analyze(mesh);
   ASSERT_EQ(topo.components.size(), 1u);

@@ -17,6 +17,10 @@ struct MeshPointChart {
   Eigen::Vector2d st;
 };
 
+/// Throws InputError unless 0 ≤ triangle < triangles and bary is finite: the checks every
+/// mesh-point entry makes before it looks the point up.
+void check_mesh_point(int triangle, int triangles, const Eigen::Vector3d& bary);
+
 /// Throws InputError for a triangle out of range, non-finite barycentric coordinates, or a point
 /// that none of the charts holding the triangle's corners holds. Cost: one triangle_point, more
 /// only on the fallback.
