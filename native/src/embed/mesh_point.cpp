@@ -20,7 +20,8 @@ void check_mesh_point(int triangle, int triangles, const Eigen::Vector3d& bary) 
 
 MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int triangle,
                                 const Eigen::Vector3d& bary) {
-  check_mesh_point(triangle, static_cast<int>(map.triangles.size()), bary);
+  const int T = static_cast<int>(map.triangles.size());
+  check_mesh_point(triangle, T, bary);
   MeshPointChart p;
   p.chart = map.triangle_chart[triangle];
   if (p.chart < 0)
