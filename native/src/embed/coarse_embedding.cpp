@@ -1,6 +1,7 @@
 #include "manifold_uv/embed/coarse_embedding.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 
 #include "manifold_uv/embed/mesh_point.h"
@@ -10,64 +11,103 @@
 
 namespace manifold_uv {
 
+namespace {
+
+// The farthest the surface gets from the refined flat triangles (in the mesh's units), at
+// their centroids and a point near each corner.
+double refined_face_gap(const Embedding& surface, const MeshRefinement& refinement) {
+  double gap = 0;
+  const Eigen::Vector3d probes[4] = {
+      {1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
+  const ComponentMap& rm = refinement.map;
+  for (std::size_t t = 0; t < rm.triangles.size(); ++t)
+    for (const Eigen::Vector3d& b : probes) {
+      Eigen::Vector3d flat = Eigen::Vector3d::Zero();
+      for (int k = 0; k < 3; ++k) flat += b[k] * refinement.mesh.positions[rm.triangles[t][k]];
+      const MeshPointChart q = mesh_point_chart(surface.atlas(), rm, static_cast<int>(t), b);
+      gap = std::max(gap, (surface.point(q.chart, q.st).position - flat).norm());
+    }
+  return gap;
+}
+
+// The fits tried on each refined copy: the caller's, then (splines only) stiffer ones for
+// sparse data.
+std::vector<SplineOptions> refined_fits(const EmbedOptions& options) {
+  const SplineOptions& spline = options.spline;
+  std::vector<SplineOptions> fits = {spline};
+  if (options.method != EmbedMethod::spline) return fits;
+  for (const double smoothness : kSparseSmoothness) {
+    SplineOptions sparse = spline;
+    sparse.smoothness = std::max(spline.smoothness, smoothness);
+    sparse.samples_per_cell = std::max(spline.samples_per_cell, kSparseSamplesPerCell);
+    fits.push_back(sparse);
+  }
+  return fits;
+}
+
+}  // namespace
+
 ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unrefined,
                                  const EmbedOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   const long long T = static_cast<long long>(unrefined.map.triangles.size());
+  const double diagonal = bounding_diagonal(mesh);
   std::string last;
   int tried = 0;
-  for (int levels = 1; levels <= options.refine_max_levels && T > 0; ++levels) {
-    if ((T << (2 * levels)) > options.refine_max_triangles) break;
-    tried = levels;
-    std::optional<MeshRefinement> r;
-    try {
-      r = refine_component(mesh, unrefined.map, levels, options.map, &last);
-    } catch (const InputError& error) {
-      last = error.what();
+  // Each level is mapped once, when first needed; its fits are tried from the caller's to the
+  // stiffest, all levels with one fit before the next fit, so a mesh the caller's fit embeds
+  // keeps it.
+  int levels = 0;
+  while (levels < options.refine_max_levels && T > 0 &&
+         (T << (2 * (levels + 1))) <= options.refine_max_triangles)
+    ++levels;
+  std::vector<std::optional<std::shared_ptr<const MeshRefinement>>> refined(levels + 1);
+  auto refinement_at = [&](int level) {
+    if (!refined[level]) {
+      tried = std::max(tried, level);
+      std::optional<MeshRefinement> r;
+      try {
+        r = refine_component(mesh, unrefined.map, level, options.map, &last);
+      } catch (const InputError& error) {
+        last = error.what();
+      }
+      refined[level] = r ? std::make_shared<const MeshRefinement>(std::move(*r)) : nullptr;
     }
-    if (!r) continue;
-    auto refinement = std::make_shared<const MeshRefinement>(std::move(*r));
-    ComponentEmbedding e;
-    e.method = options.method;
-    try {
-      e.surface = fit_embedding(refinement->map, refinement->mesh.positions, options.method,
-                                options.spline, options.rbf_centres);
-      e.map = induced_map(unrefined.map, *refinement, e.surface->atlas());
-      e.refinement = refinement;
-      const double diagonal = bounding_diagonal(mesh);
-      measure_vertex_error(mesh, diagonal, e);
-      e.area = surface_area(*e.surface, refinement->map);
-      if (!std::isfinite(e.area) || !std::isfinite(e.vertex_error_max))
-        throw InputError("the refined surface is not finite");
-      // A refinement only helps when the fit follows the mesh: a surface that misses the
-      // input's own vertices is not reported as one.
-      if (e.vertex_error_max > kRefinedVertexErrorMax)
-        throw InputError("the surface fitted to the refined copy misses the input's vertices by " +
-                         std::to_string(e.vertex_error_max) + " of the bounding diagonal");
-      // Nor one that leaves the polyhedron between the vertices: the refined triangles'
-      // centroids and a point near each corner, against the flat triangles.
-      double gap = 0;
-      const Eigen::Vector3d probes[4] = {
-          {1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
-      const ComponentMap& rm = refinement->map;
-      for (std::size_t t = 0; t < rm.triangles.size(); ++t)
-        for (const Eigen::Vector3d& b : probes) {
-          Eigen::Vector3d flat = Eigen::Vector3d::Zero();
-          for (int k = 0; k < 3; ++k) flat += b[k] * refinement->mesh.positions[rm.triangles[t][k]];
-          const MeshPointChart q = mesh_point_chart(e.surface->atlas(), rm, static_cast<int>(t), b);
-          gap = std::max(gap, (e.surface->point(q.chart, q.st).position - flat).norm() / diagonal);
-        }
-      if (gap > kRefinedVertexErrorMax)
-        throw InputError("the surface fitted to the refined copy leaves the mesh by " +
-                         std::to_string(gap) + " of the bounding diagonal between its vertices");
-    } catch (const InputError& error) {
-      last = error.what();
-      continue;
+    return *refined[level];
+  };
+  for (const SplineOptions& spline : refined_fits(options))
+    for (int level = 1; level <= levels; ++level) {
+      const std::shared_ptr<const MeshRefinement> refinement = refinement_at(level);
+      if (!refinement) continue;
+      ComponentEmbedding e;
+      e.method = options.method;
+      try {
+        e.surface = fit_embedding(refinement->map, refinement->mesh.positions, options.method,
+                                  spline, options.rbf_centres);
+        e.map = induced_map(unrefined.map, *refinement, e.surface->atlas());
+        e.refinement = refinement;
+        measure_vertex_error(mesh, diagonal, e);
+        e.area = surface_area(*e.surface, refinement->map);
+        if (!std::isfinite(e.area) || !std::isfinite(e.vertex_error_max))
+          throw InputError("the refined surface is not finite");
+        // A refinement only helps when the fit follows the mesh: a surface that misses the
+        // input's own vertices is not reported as one.
+        if (e.vertex_error_max > kRefinedVertexErrorMax)
+          throw InputError(
+              "the surface fitted to the refined copy misses the input's vertices by " +
+              std::to_string(e.vertex_error_max) + " of the bounding diagonal");
+        const double gap = refined_face_gap(*e.surface, *refinement) / diagonal;
+        if (gap > kRefinedVertexErrorMax)
+          throw InputError("the surface fitted to the refined copy leaves the mesh by " +
+                           std::to_string(gap) + " of the bounding diagonal between its vertices");
+      } catch (const InputError& error) {
+        last = error.what();
+        continue;
+      }
+      e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() +
+                  unrefined.seconds;
+      return e;
     }
-    e.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() +
-                unrefined.seconds;
-    return e;
-  }
   std::string why = unrefined.failure;
   for (std::size_t t = 0; t < unrefined.map.triangle_chart.size(); ++t)
     if (unrefined.map.triangle_chart[t] < 0) {

@@ -171,15 +171,46 @@ TEST(CoarseEmbedding, PlatonicSolidsEmbed) {
   expect_embeds("icosahedron", icosphere(0), 2);
 }
 
+// Blender's 320-face icosphere (subdivisions 3, radius 2; here icosphere(2), the same 162
+// vertices): the builders' map wanders 0.12 rad RMS from the radial map (edges span 0.3 rad),
+// and the surface fitted through it was 134% off in K. Through the smoothed map
+// (sphere_map_smoothing.h) it stays within the bounds blender_tests/test_smooth_surface.py
+// asserts: radius within 2%, K within 5% and H within 3% RMS, Gauss-Bonnet within 2%.
+TEST(CoarseEmbedding, CoarseIcosphereCurvature) {
+  const AnalyticSurface s = sphere_surface(2.0, 2);
+  ASSERT_EQ(s.mesh.vertex_count(), 162);
+  const MeshEmbedding m = embed(s.mesh);
+  ASSERT_EQ(m.components.size(), 1u);
+  const ComponentEmbedding& e = m.components[0];
+  ASSERT_TRUE(e.surface) << e.failure;
+  const Accuracy a = measure(e, s);
+  double radius = 0;
+  for (int t = 0; t < static_cast<int>(e.map.triangles.size()); ++t)
+    for (int j = 0; j <= 3; ++j)
+      for (int i = 0; i + j <= 3; ++i)
+        radius = std::max(
+            radius,
+            std::abs(e.evaluate(t, Eigen::Vector3d(3 - i - j, i, j) / 3).position.norm() - 2.0));
+  const CoarseFigures f = measure_coarse(s.mesh, e, 2);
+  std::printf(
+      "[ figures  ] icosphere 162 v: K rms %.4f, H rms %.4f, radius error max %.4f, area %.2e, "
+      "Gauss-Bonnet %.4f, vertex error max %.2e\n",
+      a.gaussian_rms, a.mean_rms, radius, a.area_error, f.gauss_bonnet, e.vertex_error_max);
+  EXPECT_LT(radius, 0.02 * 2.0);
+  EXPECT_LT(a.gaussian_rms, 0.05);
+  EXPECT_LT(a.mean_rms, 0.03);
+  EXPECT_NEAR(f.gauss_bonnet, 1.0, 0.02);
+}
+
 TEST(CoarseEmbedding, CoarseTorusEmbeds) { expect_embeds("torus 24 x 12", torus_24x12(), 0); }
 
 TEST(CoarseEmbedding, CgalCubeEmbeds) { expect_embeds("cube.off", cgal("cube.off"), 2); }
 
 // oblong.off (840 triangles) has a bijective sphere map, but a point of triangle 2 leaves every
 // chart holding its corners; refined, the map verifies and every piece has a chart, but the
-// spline fitted to it misses the vertices by more than the diagonal (measured 3.0, 1.0 and 1.5
-// diagonals at 1, 2 and 3 levels): the map's distortion, not the triangles' size. It is
-// refused with that reason.
+// default spline fitted to it misses the vertices by 3.0 and 1.0 diagonals at 1 and 2 levels
+// (area ratios up to 22 in the refined map), and the stiffer fits for sparse data still by
+// 0.19: the map's distortion, not the triangles' size. It is refused with that reason.
 TEST(CoarseEmbedding, OblongIsRefusedWithTheReason) {
   const MeshEmbedding m = embed(cgal("oblong.off"));
   ASSERT_EQ(m.components.size(), 1u);
@@ -192,15 +223,17 @@ TEST(CoarseEmbedding, OblongIsRefusedWithTheReason) {
 }
 
 // A tetrahedron's four vertices (and its midpoints) hold the spline too loosely: refined 1 to 3
-// levels, the surface leaves the flat faces by 0.87 to 1.35 of the diagonal between the
-// vertices (CGAL's three tetrahedra), so it is refused, with the reason and the remedy.
+// levels, the default fit leaves the flat faces by 0.77 to 1.6 of the diagonal between the
+// vertices; the stiffer fits for sparse data (kSparseSmoothness) stay nearer the faces (0.14
+// at 1e-1) but cut the corners, missing a vertex by 0.115 (0.081 at 1e-2, where they leave
+// the faces by 0.27). So it is refused, with the reason and the remedy.
 TEST(CoarseEmbedding, TetrahedronIsRefusedWithTheReason) {
   const MeshEmbedding m = embed(tetrahedron());
   ASSERT_EQ(m.components.size(), 1u);
   const ComponentEmbedding& e = m.components[0];
   EXPECT_EQ(e.surface, nullptr) << "the tetrahedron embeds: move it to PlatonicSolidsEmbed";
   EXPECT_NE(e.failure.find("triangle "), std::string::npos) << e.failure;
-  EXPECT_NE(e.failure.find("leaves the mesh by"), std::string::npos) << e.failure;
+  EXPECT_NE(e.failure.find("misses the input's vertices by"), std::string::npos) << e.failure;
   EXPECT_NE(e.failure.find("subdivide or remesh"), std::string::npos) << e.failure;
   std::printf("[ figures  ] tetrahedron: %s\n", e.failure.c_str());
 }
@@ -327,12 +360,11 @@ TEST(CoarseEmbedding, CgalMeshesUnderAHundredTriangles) {
   for (const auto& r : refused) std::printf("[ refused  ] %s\n", r.c_str());
   EXPECT_GE(meshes, 40);
   // Refused, each with a failure naming a triangle and the remedy (a strict expected failure:
-  // a mesh that starts to embed fails here, and leaves this list). The surfaces fitted to
-  // their refined copies leave the flat faces by 0.21 (beam), 0.56 (horizons-domain) and 0.87
-  // to 1.35 (the tetrahedra) of the diagonal.
-  const std::set<std::string> expected_refused = {"beam.off", "horizons-domain.off",
-                                                  "reference_tetrahedron.off", "tet-shuffled.off",
-                                                  "tetrahedron.off"};
+  // a mesh that starts to embed fails here, and leaves this list). The stiffest fit of their
+  // refined copies misses a vertex by 0.111 and 0.115 of the diagonal (beam, horizons-domain
+  // and tetrahedron.off embed through the stiffer fits since kSparseSmoothness).
+  const std::set<std::string> expected_refused = {"reference_tetrahedron.off",
+                                                  "tet-shuffled.off"};
   std::set<std::string> refused_names;
   for (const auto& r : refused) {
     refused_names.insert(r.substr(0, r.find(':')));

@@ -13,6 +13,15 @@ namespace manifold_uv {
 /// (tet-shuffled.off); one fitted to a distorted map misses by a diagonal (oblong.off).
 constexpr double kRefinedVertexErrorMax = 0.1;
 
+/// A refined copy's data are sparse and flat (a few corners holding large flat faces), and the
+/// default fit's 1e-5 thin-plate weight lets it swing between them: where that fit misses,
+/// spline fits with these thin-plate weights and at least kSparseSamplesPerCell samples per
+/// cell are tried, each over all levels, before the next. Measured on the refined tetrahedra,
+/// beam and horizons-domain: at 1e-5 the surface leaves the flat faces by 0.21 to 1.6
+/// diagonals, at 1e-2 by 0.04 to 0.27, at 1e-1 by 0.05 to 0.14.
+constexpr double kSparseSmoothness[] = {1e-2, 1e-1};
+constexpr double kSparseSamplesPerCell = 10;
+
 /// The unrefined attempt `unrefined` (its map is the input's, its failure why it has no
 /// surface) embedded again through a refinement of at most options.refine_max_levels levels
 /// and options.refine_max_triangles refined triangles. On success: map is the induced map
