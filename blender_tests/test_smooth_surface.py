@@ -108,11 +108,11 @@ class SmoothSurfaceTest(unittest.TestCase):
         self.assertEqual((entry.object_name, entry.method, entry.points), ("Icosphere", "spline",
                                                                             len(P)))
 
-    # Issue 6 is open here: on this coarse 320-face icosphere the spline surface strays up to
-    # 0.055 from the radius-2 sphere (2.7%; 0.0008 on 1280 faces) and its curvature is off by
-    # more than the bounds below. run.py counts an unexpected success as a failure, so this
-    # test says when the embedding gets there.
-    @unittest.expectedFailure
+    # The coarse 320-face icosphere (162 vertices): through the builders' map alone its surface
+    # strayed 0.055 from the sphere with K 134% off; small sphere components are now fitted
+    # through a smoothed map (sphere_map_smoothing.h). The same mesh in C++
+    # (CoarseEmbedding.CoarseIcosphereCurvature) and Python (test_embed_coarse.py): K 4.7%,
+    # H 2.3% RMS off at inner points, radius within 0.0042, Gauss-Bonnet 0.9997.
     def test_sphere_curvature(self):
         add_sphere()
         run_smooth()

@@ -8,9 +8,11 @@ import numpy as np
 import pytest
 
 import cgal_data
+import meshgen
 from manifold_uv import _native, core
 
-COARSE = ["cube.off", "hedra.off", "octahedron.off", "icosahedron.off"]
+COARSE = ["cube.off", "hedra.off", "octahedron.off", "icosahedron.off", "beam.off",
+          "horizons-domain.off", "tetrahedron.off"]
 
 
 def run(cli, *args):
@@ -69,3 +71,36 @@ def test_core_evaluates_a_refined_cube_on_the_input_triangles():
         assert np.ptp(q.position, axis=0).max() < 1e-9
     with pytest.raises(ValueError, match="refine_levels"):
         core.embed(V, (loops, sizes), refine_levels=-1)
+
+
+def sub_triangles(k):
+    """Barycentric corners (k², 3, 3) of the k² triangles of a triangle split k times."""
+    out = []
+    for j in range(k):
+        for i in range(k - j):
+            a, b, c = (k - i - j, i, j), (k - i - j - 1, i + 1, j), (k - i - j - 1, i, j + 1)
+            out.append([a, b, c])
+            if i + j + 1 < k:
+                out.append([b, (k - i - j - 2, i + 1, j + 1), c])
+    return np.array(out, dtype=float) / k
+
+
+def test_core_embeds_the_coarse_icosphere_with_its_curvature():
+    # Blender's 320-face icosphere of radius 2 (blender_tests/test_smooth_surface.py): the
+    # same bounds, through core.embed, on the points of a 3-segment split of every triangle.
+    V, F = meshgen.icosphere(2)
+    assert len(V) == 162 and len(F) == 320
+    (c,) = core.embed(2.0 * V, F).components
+    assert "failure" not in c.to_dict()
+    S = sub_triangles(3)
+    T = np.repeat(np.arange(len(c.triangles)), len(S) * 3)
+    corners = c.evaluate(T, np.tile(S.reshape(-1, 3), (len(c.triangles), 1)))
+    P = corners.position.reshape(-1, 3, 3)
+    centre = c.evaluate(np.repeat(np.arange(len(c.triangles)), len(S)),
+                        np.tile(S.mean(axis=1), (len(c.triangles), 1)))
+    K, H = corners.gaussian, corners.mean
+    assert np.abs(np.linalg.norm(corners.position, axis=1) - 2.0).max() < 0.02 * 2.0
+    assert np.sqrt(np.mean((K - 0.25) ** 2)) / 0.25 < 0.05
+    assert np.sqrt(np.mean((H - 0.5) ** 2)) / 0.5 < 0.03
+    area = 0.5 * np.linalg.norm(np.cross(P[:, 1] - P[:, 0], P[:, 2] - P[:, 0]), axis=1)
+    assert abs(np.dot(area, centre.gaussian) / (4 * np.pi) - 1) < 0.02

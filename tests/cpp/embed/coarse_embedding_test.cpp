@@ -360,11 +360,12 @@ TEST(CoarseEmbedding, CgalMeshesUnderAHundredTriangles) {
   for (const auto& r : refused) std::printf("[ refused  ] %s\n", r.c_str());
   EXPECT_GE(meshes, 40);
   // Refused, each with a failure naming a triangle and the remedy (a strict expected failure:
-  // a mesh that starts to embed fails here, and leaves this list). The stiffest fit of their
-  // refined copies misses a vertex by 0.111 and 0.115 of the diagonal (beam, horizons-domain
-  // and tetrahedron.off embed through the stiffer fits since kSparseSmoothness).
-  const std::set<std::string> expected_refused = {"reference_tetrahedron.off",
-                                                  "tet-shuffled.off"};
+  // a mesh that starts to embed fails here, and leaves this list). reference_tetrahedron's
+  // refined fits either keep the vertices and leave the faces (0.069 and 0.21 of the diagonal
+  // at 2e-2) or stay near the faces and cut the corners (0.099 and 0.136 at 5e-2). beam,
+  // horizons-domain, tetrahedron.off and tet-shuffled.off embed through the stiffer fits
+  // (kSparseSmoothness).
+  const std::set<std::string> expected_refused = {"reference_tetrahedron.off"};
   std::set<std::string> refused_names;
   for (const auto& r : refused) {
     refused_names.insert(r.substr(0, r.find(':')));

@@ -18,8 +18,9 @@ constexpr double kRefinedVertexErrorMax = 0.1;
 /// spline fits with these thin-plate weights and at least kSparseSamplesPerCell samples per
 /// cell are tried, each over all levels, before the next. Measured on the refined tetrahedra,
 /// beam and horizons-domain: at 1e-5 the surface leaves the flat faces by 0.21 to 1.6
-/// diagonals, at 1e-2 by 0.04 to 0.27, at 1e-1 by 0.05 to 0.14.
-constexpr double kSparseSmoothness[] = {1e-2, 1e-1};
+/// diagonals, at 1e-2 by 0.04 to 0.27, at 1e-1 by 0.05 to 0.14 (but cuts a tetrahedron's
+/// corners, missing a vertex by 0.115).
+constexpr double kSparseSmoothness[] = {1e-2, 2e-2, 5e-2, 1e-1};
 constexpr double kSparseSamplesPerCell = 10;
 
 /// The unrefined attempt `unrefined` (its map is the input's, its failure why it has no
