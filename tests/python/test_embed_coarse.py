@@ -11,8 +11,12 @@ import cgal_data
 import meshgen
 from manifold_uv import _native, core
 
-COARSE = ["cube.off", "hedra.off", "octahedron.off", "icosahedron.off", "beam.off",
-          "horizons-domain.off", "tetrahedron.off"]
+# (mesh, tessellation segments per edge): the tetrahedra's rounded corners bend the most, and
+# their flat tessellation's area reaches the quadrature's within 3% only from about 24
+# segments (4.3% and 3.8% at 12, 1.4% and 0.8% at 24).
+COARSE = [("cube.off", 12), ("hedra.off", 12), ("octahedron.off", 12), ("icosahedron.off", 12),
+          ("beam.off", 12), ("horizons-domain.off", 12), ("tetrahedron.off", 24),
+          ("tet-shuffled.off", 24)]
 
 
 def run(cli, *args):
@@ -30,16 +34,16 @@ def read_obj(path):
     return np.array(V), np.array(F)
 
 
-@pytest.mark.parametrize("name", COARSE)
-def test_coarse_mesh_embeds_with_a_closed_tessellation(cli, tmp_path, name):
+@pytest.mark.parametrize("name, k", COARSE)
+def test_coarse_mesh_embeds_with_a_closed_tessellation(cli, tmp_path, name, k):
     path = cgal_data.mesh_path(name)
-    p = run(cli, "embed", path, "--json", "--out", str(tmp_path / "smooth"), "--density", "12")
+    p = run(cli, "embed", path, "--json", "--out", str(tmp_path / "smooth"), "--density", str(k))
     assert p.returncode == 0, p.stdout + p.stderr
     (c,) = json.loads(p.stdout)["components"]
     assert c["refinement_levels"] >= 1 and np.isfinite([c["area"], c["vertex_error_max"]]).all()
     P, T = read_obj(str(tmp_path / "smooth.obj"))
     V, loops, sizes = _native.read_mesh(path)
-    assert len(T) == 144 * int(np.sum(np.asarray(sizes) - 2))  # k² per input triangle
+    assert len(T) == k * k * int(np.sum(np.asarray(sizes) - 2))  # k² per input triangle
     # Closed: every directed edge once, and its reverse once.
     edges = np.concatenate([T[:, [0, 1]], T[:, [1, 2]], T[:, [2, 0]]])
     keys = set(map(tuple, edges))
