@@ -111,8 +111,8 @@ class SmoothSurfaceTest(unittest.TestCase):
     # The coarse 320-face icosphere (162 vertices): through the builders' map alone its surface
     # strayed 0.055 from the sphere with K 134% off; small sphere components are now fitted
     # through a smoothed map (sphere_map_smoothing.h). The same mesh in C++
-    # (CoarseEmbedding.CoarseIcosphereCurvature) and Python (test_embed_coarse.py): K 4.7%,
-    # H 2.3% RMS off at inner points, radius within 0.0042, Gauss-Bonnet 0.9997.
+    # (CoarseEmbedding.CoarseIcosphereCurvature) and Python (test_embed_coarse.py): K 2.1%,
+    # H 1.0% RMS off at inner points, radius within 0.0012, Gauss-Bonnet 0.9997.
     def test_sphere_curvature(self):
         add_sphere()
         run_smooth()

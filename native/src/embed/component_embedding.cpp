@@ -1,6 +1,5 @@
 #include "manifold_uv/embed/component_embedding.h"
 
-#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -200,15 +199,10 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
   MeshEmbedding result;
   for (ComponentMap& map : p.components) {
     // A coarse sphere's map is smoothed for the fit (sphere_map_smoothing.h).
-    EmbedOptions fit = options;
     if (options.method == EmbedMethod::spline && map.manifold == ManifoldKind::sphere &&
         map.vertex_ids.size() <= static_cast<std::size_t>(kSmoothSphereMaxVertices))
-      if (std::optional<ComponentMap> smooth = smooth_sphere_map(mesh, map)) {
-        map = std::move(*smooth);
-        fit.spline.smoothness = std::max(fit.spline.smoothness, kSmoothSphereSmoothness);
-        fit.spline.corrections = std::max(fit.spline.corrections, kSmoothSphereCorrections);
-      }
-    ComponentEmbedding e = embed_component(mesh, std::move(map), fit);
+      if (std::optional<ComponentMap> smooth = smooth_sphere_map(mesh, map)) map = std::move(*smooth);
+    ComponentEmbedding e = embed_component(mesh, std::move(map), options);
     if (!e.surface && options.refine_max_levels > 0) e = embed_refined(mesh, std::move(e), options);
     // Some points of a coarse component's triangles may leave its charts between the points
     // checked: a refinement then replaces the surface where one succeeds.

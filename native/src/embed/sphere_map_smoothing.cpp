@@ -1,5 +1,7 @@
 #include "manifold_uv/embed/sphere_map_smoothing.h"
 
+#include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <map>
 
@@ -8,11 +10,37 @@
 #include "manifold_uv/map/inverse_map.h"
 #include "manifold_uv/map/sphere_relax.h"
 #include "manifold_uv/map/sphere_stretch.h"
-#include "manifold_uv/map/symmetric_weights.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
 #include "manifold_uv/topology/topology.h"
 
 namespace manifold_uv {
+namespace {
+
+// The cotangent weights (cot α + cot β)/2 of each halfedge's edge, the discrete conformal
+// (Dirichlet) energy's; obtuse pairs that would make one negative are floored at 1e-3 of the
+// mean, which the kernel-bounded relax needs positive.
+std::vector<double> cotangent_weights(const HalfedgeMesh& he,
+                                      const std::vector<Eigen::Vector3d>& positions) {
+  std::vector<double> w(he.halfedge_count(), 0.0);
+  for (int h = 0; h < he.halfedge_count(); ++h) {
+    if (he.is_boundary(h)) continue;
+    const Eigen::Vector3d& a = positions[he.tail(h)];
+    const Eigen::Vector3d& b = positions[he.head(h)];
+    const Eigen::Vector3d& o = positions[he.tail(he.next(he.next(h)))];
+    const Eigen::Vector3d u = a - o, v = b - o;
+    const double cross = u.cross(v).norm();
+    const double cot = cross > 0 ? u.dot(v) / cross : 0.0;
+    w[h] += 0.5 * cot;
+    w[he.twin(h)] += 0.5 * cot;
+  }
+  double mean = 0;
+  for (double x : w) mean += std::abs(x);
+  mean /= std::max(1, he.halfedge_count());
+  for (double& x : w) x = std::max(x, 1e-3 * mean);
+  return w;
+}
+
+}  // namespace
 
 std::optional<ComponentMap> smooth_sphere_map(const PolygonMesh& mesh, const ComponentMap& map,
                                               int sweeps, double stretch_rise) {
@@ -43,7 +71,7 @@ std::optional<ComponentMap> smooth_sphere_map(const PolygonMesh& mesh, const Com
   for (int h = 0; h < he.halfedge_count(); ++h)
     if (he.is_boundary(h)) return std::nullopt;  // capped holes: the caps are not in the map
   std::vector<Eigen::Vector3d> sphere = map.vertex_canonical;
-  relax_sphere(he, symmetric_mean_value_weights(he, component.positions), sweeps, sphere);
+  relax_sphere(he, cotangent_weights(he, component.positions), sweeps, sphere);
   if (!sphere_map_valid(triangles, sphere) ||
       sphere_stretch_l2(triangles, component.positions, sphere) >
           stretch_rise * sphere_stretch_l2(triangles, component.positions, map.vertex_canonical))

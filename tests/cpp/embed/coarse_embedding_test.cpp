@@ -175,7 +175,8 @@ TEST(CoarseEmbedding, PlatonicSolidsEmbed) {
 // vertices): the builders' map wanders 0.12 rad RMS from the radial map (edges span 0.3 rad),
 // and the surface fitted through it was 134% off in K. Through the smoothed map
 // (sphere_map_smoothing.h) it stays within the bounds blender_tests/test_smooth_surface.py
-// asserts: radius within 2%, K within 5% and H within 3% RMS, Gauss-Bonnet within 2%.
+// asserts: radius within 2%, K within 5% and H within 3% RMS, Gauss-Bonnet within 2%
+// (measured 0.06%, 2.1%, 1.0%, 0.03%; through the exact radial map K 1.8%, H 0.9%).
 TEST(CoarseEmbedding, CoarseIcosphereCurvature) {
   const AnalyticSurface s = sphere_surface(2.0, 2);
   ASSERT_EQ(s.mesh.vertex_count(), 162);

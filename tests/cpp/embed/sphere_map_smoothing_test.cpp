@@ -52,8 +52,8 @@ TEST(SphereMapSmoothing, IcosphereStaysBijectiveAndNearsTheRadialMap) {
   const double before = angle_from_radial(mesh, map), after = angle_from_radial(mesh, *smooth);
   std::printf("[ figures  ] icosphere 162 v: angle from the radial map %.4f -> %.4f rad RMS\n",
               before, after);
-  // Measured 0.117 -> 0.092: what it removes is the vertex-scale roughness, and what is left a
-  // smooth deviation that the fit follows (K 134% -> 8.5% RMS off with the default fit).
+  // Measured 0.117 -> 0.0915: what it removes is the vertex-scale roughness, and what is left a
+  // smooth deviation that the fit follows (K 134% -> 2.1% RMS off).
   EXPECT_LT(after, 0.85 * before);
   EXPECT_NE(smooth->inverse, nullptr);
 }

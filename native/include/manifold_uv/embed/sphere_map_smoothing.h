@@ -4,8 +4,9 @@
 /// smooth map by a large part of an edge (a 162-vertex icosphere: 0.12 rad RMS from the
 /// radial map, whose edges span 0.3 rad); the spline, a few edges per cell there, turns that
 /// into curvature noise (K 134% RMS off, against 1.8% through the radial map). Gauss–Seidel
-/// sweeps toward the mean-value-weighted centroid (the discrete harmonic map, close to
-/// conformal) smooth it out, bounded to each star's kernel so that the map stays a bijection.
+/// sweeps toward the cotangent-weighted centroid (the discrete harmonic map of the conformal
+/// energy, which on a round mesh is near the radial map) smooth it out, bounded to each star's
+/// kernel so that the map stays a bijection.
 #include <optional>
 
 #include "manifold_uv/map/parameterization.h"
@@ -17,20 +18,16 @@ namespace manifold_uv {
 constexpr int kSmoothSphereMaxVertices = 2000;
 /// Sweeps of the harmonic relax, and how much it may raise the map's L2 stretch (a conformal
 /// map crushes long protrusions: such a map is left as it is). On the 162-vertex icosphere 20
-/// sweeps take K from 134% to 8.5% RMS off; 200 drift towards a Möbius degeneration (9.4%).
+/// sweeps take K from 134% to 2.0% RMS off (at most 2.05% over six rotations; with
+/// mean-value weights 8.5%), 100 sweeps to 2.1%: the map drifts slowly along the Möbius maps.
 constexpr int kSmoothSphereSweeps = 20;
 constexpr double kSmoothSphereStretchRise = 1.1;
 
-/// The fit of a smoothed map: a thin-plate weight of at least 1e-2 and at least 3 parameter
-/// corrections, for charts of a hundred samples or so (the icosphere: K 8.5% → 4.7%, H 4.3%
-/// → 2.3% RMS, against 1.8% and 0.9% through the exact radial map).
-constexpr double kSmoothSphereSmoothness = 1e-2;
-constexpr int kSmoothSphereCorrections = 3;
-
 /// `map` (a bijective sphere map of `mesh`'s component) with its vertices relaxed by `sweeps`
-/// harmonic sweeps, its triangles re-charted (each in the partition chart of its centroid, or
-/// else the first chart holding all its corners) and per-chart corners recomputed; the inverse
-/// is dropped and the distortion measured again. nullopt when the map is not a bijective sphere
+/// harmonic sweeps (cotangent weights, floored at 1e-3 of their mean where obtuse angles make
+/// them negative), its triangles re-charted (each in the partition chart of its centroid, or
+/// else the first chart holding all its corners) and per-chart corners recomputed, its inverse
+/// rebuilt and its distortion measured again. nullopt when the map is not a bijective sphere
 /// map, when a triangle then has no chart, or when the L2 stretch rises by more than
 /// `stretch_rise`. Cost O(sweeps · #T) plus O(#T · charts).
 std::optional<ComponentMap> smooth_sphere_map(const PolygonMesh& mesh, const ComponentMap& map,
