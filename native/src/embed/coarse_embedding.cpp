@@ -1,7 +1,7 @@
 #include "manifold_uv/embed/coarse_embedding.h"
 
-#include <chrono>
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 
 #include "manifold_uv/embed/mesh_point.h"

@@ -201,7 +201,8 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
     // A coarse sphere's map is smoothed for the fit (sphere_map_smoothing.h).
     if (options.method == EmbedMethod::spline && map.manifold == ManifoldKind::sphere &&
         map.vertex_ids.size() <= static_cast<std::size_t>(kSmoothSphereMaxVertices))
-      if (std::optional<ComponentMap> smooth = smooth_sphere_map(mesh, map)) map = std::move(*smooth);
+      if (std::optional<ComponentMap> smooth = smooth_sphere_map(mesh, map))
+        map = std::move(*smooth);
     ComponentEmbedding e = embed_component(mesh, std::move(map), options);
     if (!e.surface && options.refine_max_levels > 0) e = embed_refined(mesh, std::move(e), options);
     // Some points of a coarse component's triangles may leave its charts between the points

@@ -1,6 +1,7 @@
 // The smoothed sphere map of coarse sphere components (issue #6): still a bijection, every
 // triangle charted with corners that are its canonical points, closer to the radial map on an
-// icosphere (by the RMS angle after the best rotation); inputs it cannot smooth come back as nullopt.
+// icosphere (by the RMS angle after the best rotation); inputs it cannot smooth come back as
+// nullopt.
 #include "manifold_uv/embed/sphere_map_smoothing.h"
 
 #include <Eigen/SVD>
@@ -42,11 +43,11 @@ TEST(SphereMapSmoothing, IcosphereStaysBijectiveAndNearsTheRadialMap) {
   for (std::size_t t = 0; t < smooth->triangles.size(); ++t) {
     ASSERT_GE(smooth->triangle_chart[t], 0);
     for (int k = 0; k < 3; ++k)
-      worst = std::max(worst, (atlas->chart_to_canonical(smooth->triangle_chart[t],
-                                                         smooth->corner_st[t][k])
-                                   .value -
-                               smooth->corner_canonical[t][k])
-                                  .norm());
+      worst = std::max(
+          worst,
+          (atlas->chart_to_canonical(smooth->triangle_chart[t], smooth->corner_st[t][k]).value -
+           smooth->corner_canonical[t][k])
+              .norm());
   }
   EXPECT_LT(worst, 1e-12);
   const double before = angle_from_radial(mesh, map), after = angle_from_radial(mesh, *smooth);
