@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "manifold_uv/embed/coarse_embedding.h"
+#include "manifold_uv/embed/corner_charts.h"
 #include "manifold_uv/embed/mesh_point.h"
 #include "manifold_uv/embed/mesh_refinement.h"
 #include "manifold_uv/embed/rbf_embedding.h"
@@ -109,6 +110,10 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
   // the BLAS at once, whose thread split would then depend on timing and change the rounding.
   std::vector<std::unique_ptr<ChartEmbedding>> fitted(charts);
   for (int c = 0; c < charts; ++c) fitted[c] = fit_chart(samples[c], method, spline, rbf_centres);
+  // The square is singular at corners where the disk's boundary is smooth: corner charts there.
+  if (method == EmbedMethod::spline && atlas->kind() == ManifoldKind::plane && fitted[0])
+    fitted[0] = fit_corner_charts(std::move(fitted[0]), samples[0], corner_powers(map, positions),
+                                  spline);
   return std::make_shared<Embedding>(atlas, std::move(fitted), chart_orientation(map));
 }
 

@@ -1,6 +1,7 @@
 #include "manifold_uv/embed/embedding.h"
 
 #include <algorithm>
+#include <cmath>
 #include <sstream>
 
 #include "jet_ops.h"
@@ -137,6 +138,15 @@ ChartJet<3> Embedding::jet(int c, const Eigen::Vector2d& st) const {
 }
 
 SurfacePoint Embedding::point(int c, const Eigen::Vector2d& st) const {
+  // A chart that overlaps no other (the plane's) is the surface alone: where its (s, t) are
+  // singular, its embedding's regular chart gives the normal and curvature.
+  atlas_->require_chart(c);
+  if (neighbours_[c].size() == 1 && charts_[c] && atlas_->in_chart(c, st))
+    if (const std::optional<RegularJet> regular = charts_[c]->regular_jet(st)) {
+      SurfacePoint p = surface_point(regular->jet, orientation_);
+      p.area_element *= std::abs(regular->jacobian);
+      return p;
+    }
   return surface_point(jet(c, st), orientation_);
 }
 

@@ -77,17 +77,15 @@ TEST(SplineAccuracy, SphereMapped) {
   expect_accurate("sphere (mapped)", s, embed_mapped(s, ManifoldKind::sphere));
 }
 
-// The disk's map onto the unit square has conformal corners, which no chart fit can undo: the
-// curvature figures are printed, and the surface must still pass within 1% of the diagonal of
-// every vertex and keep the disk's area.
+// The disk's map onto the unit square puts four boundary vertices on the square's corners,
+// where the square's (s, t) are singular on a smooth boundary; the corner charts
+// (corner_charts.h) keep the surface regular there, so the mapped disk meets the same targets
+// as the ideal map, and stays within 1% of the diagonal of every vertex.
 TEST(SplineAccuracy, ParaboloidMapped) {
   const AnalyticSurface disk = paraboloid_surface(0.5, 57);
   const ComponentEmbedding b = embed_mapped(disk, ManifoldKind::plane);
-  ASSERT_TRUE(b.surface);
-  const Accuracy d = measure(b, disk);
-  print("paraboloid (mapped)", "spline", d, b);
+  expect_accurate("paraboloid (mapped)", disk, b);
   EXPECT_LT(b.vertex_error_max, 0.01);
-  EXPECT_LT(d.area_error, 1e-3);
 }
 
 }  // namespace

@@ -65,13 +65,12 @@ TEST(SquareBoundary, CornerExponentsFollowTheSurfaceAngle) {
   for (double a : corner_exponents(square.disk, square.corners)) EXPECT_NEAR(a, 1.0, 1e-12);
 }
 
-// The mapped paraboloid (issue #6, item 3: 1% RMS), the map the builders make. Measured with
-// the corners placed by arc length: K 1.2e-1, H 7.0e-2; now K 3.1e-2, H 6.3e-2. The rest sits
-// in the corners' fans: any square chart of a smooth boundary has E ~ w² at its corners, whose
-// vanishing derivative the fit does not reproduce exactly, and the corner triangles are large
-// in the chart (few samples). So the 1% target is checked on the samples farther than 0.15
-// chart units from the square's four corners (97.7% of them), and the whole disk is checked to
-// stay within the measured figures; the last check says when the whole disk meets 1%.
+// The mapped paraboloid (issue #6, item 3: 1% RMS over the whole disk), the map the builders
+// make. Measured with the corners placed by arc length: K 1.2e-1, H 7.0e-2; after their
+// surface angles (E ~ w² at the corners) with the square chart alone: K 3.1e-2, H 6.3e-2,
+// all of it in the corners' fans, where the square's (s, t) are singular. With the corner
+// charts (corner_charts.h) the surface is regular in some chart everywhere, and the whole disk
+// is checked, as are the fans alone (the samples within 0.15 chart units of a corner).
 TEST(SquareBoundary, MappedParaboloidCurvature) {
   const AnalyticSurface disk = paraboloid_surface(0.5, 57);
   MeshEmbedding m = embed_with(disk.mesh, EmbedMethod::spline);
@@ -82,7 +81,7 @@ TEST(SquareBoundary, MappedParaboloidCurvature) {
   const Accuracy whole = measure(e, disk);
   print("paraboloid (mapped)", "spline", whole, e);
   double dk = 0, dh = 0, tk = 0, th = 0;
-  int kept = 0, all = 0;
+  int fan = 0, all = 0;
   const Eigen::Vector3d points[4] = {
       {1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
   for (int t = 0; t < static_cast<int>(e.map.triangles.size()); ++t)
@@ -90,8 +89,8 @@ TEST(SquareBoundary, MappedParaboloidCurvature) {
       ++all;
       const Eigen::Vector2d st = e.chart_point(t, b).st;
       const Eigen::Vector2d nearest_corner = st.array().round().matrix();
-      if ((st - nearest_corner).norm() < 0.15) continue;
-      ++kept;
+      if ((st - nearest_corner).norm() >= 0.15) continue;
+      ++fan;
       const SurfacePoint p = e.evaluate(t, b);
       const Curvature c = disk.curvature(p.position);
       dk += (p.gaussian - c.gaussian) * (p.gaussian - c.gaussian);
@@ -101,18 +100,15 @@ TEST(SquareBoundary, MappedParaboloidCurvature) {
     }
   const double k_rms = std::sqrt(dk / tk), h_rms = std::sqrt(dh / th);
   std::printf(
-      "[ figures  ] paraboloid (mapped) beyond 0.15 of the corners (%d of %d samples): K rms "
+      "[ figures  ] paraboloid (mapped) within 0.15 of the corners (%d of %d samples): K rms "
       "%.3e, H rms %.3e\n",
-      kept, all, k_rms, h_rms);
-  EXPECT_GT(kept, 0.97 * all);
+      fan, all, k_rms, h_rms);
+  EXPECT_GT(fan, 0.01 * all);
   EXPECT_LT(k_rms, 0.01);
   EXPECT_LT(h_rms, 0.01);
-  EXPECT_LT(whole.gaussian_rms, 0.04);
-  EXPECT_LT(whole.mean_rms, 0.07);
+  EXPECT_LT(whole.gaussian_rms, 0.01);
+  EXPECT_LT(whole.mean_rms, 0.01);
   EXPECT_LT(whole.area_error, 1e-3);
-  // The gap of issue #6 (a strict expected failure): fails the day the whole disk is within 1%.
-  EXPECT_GT(std::max(whole.gaussian_rms, whole.mean_rms), 0.01)
-      << "the whole mapped disk meets 1%: assert it, and drop the corner exclusion";
 }
 
 }  // namespace

@@ -26,7 +26,9 @@ class Embedding {
   /// st, or when no fitted chart covers the point. Cost: one transition, proto-blend and chart
   /// embedding per overlapping chart.
   ChartJet<3> jet(int c, const Eigen::Vector2d& st) const;
-  /// surface_point(jet(c, st), orientation()).
+  /// surface_point(jet(c, st), orientation()); where chart c overlaps no other and its
+  /// embedding offers a regular chart (ChartEmbedding::regular_jet), from that chart's jet,
+  /// with area_element still in chart c's (s, t).
   SurfacePoint point(int c, const Eigen::Vector2d& st) const;
 
  private:
