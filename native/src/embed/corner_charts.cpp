@@ -45,6 +45,16 @@ ChartJet<1> corner_weight(const Eigen::Vector2d& offset, double rho0, double rho
   return b;
 }
 
+// The corner fit's coordinates (Re z, 2 Im z): the corner's samples fill a half-disk in z,
+// which then fills the spline's square instead of half of it (a linear map: still regular).
+ChartJet<2> fit_coordinate(int k, double p, const Eigen::Vector2d& st) {
+  ChartJet<2> z = corner_coordinate(k, p, st);
+  z.value.y() *= 2;
+  z.d.row(1) *= 2;
+  for (auto& x : z.dd) x.y() *= 2;
+  return z;
+}
+
 }  // namespace
 
 Eigen::Vector2d square_corner(int k) {
@@ -140,7 +150,7 @@ ChartJet<3> CorneredEmbedding::evaluate(const Eigen::Vector2d& st) const {
     if (!corner_[k]) continue;
     const Eigen::Vector2d offset = st - square_corner(k);
     if (offset.squaredNorm() >= rho1) continue;
-    const ChartJet<2> z = corner_coordinate(k, power_[k], st);
+    const ChartJet<2> z = fit_coordinate(k, power_[k], st);
     const ChartJet<3> e = detail::compose(corner_[k]->evaluate(z.value), z);
     const ChartJet<1> b = corner_weight(offset, rho0, rho1);
     if (b.value(0) == 1) return e;
@@ -160,7 +170,7 @@ std::optional<RegularJet> CorneredEmbedding::regular_jet(const Eigen::Vector2d& 
   const double rho0 = options_.inner_radius * options_.inner_radius;
   for (int k = 0; k < 4; ++k) {
     if (!corner_[k] || (st - square_corner(k)).squaredNorm() > rho0) continue;
-    const ChartJet<2> z = corner_coordinate(k, power_[k], st);
+    const ChartJet<2> z = fit_coordinate(k, power_[k], st);
     return RegularJet{corner_[k]->evaluate(z.value), z.d.determinant()};
   }
   return std::nullopt;
@@ -184,11 +194,11 @@ std::unique_ptr<ChartEmbedding> fit_corner_charts(std::unique_ptr<ChartEmbedding
     ChartSamples local;
     for (std::size_t i = 0; i < samples.st.size(); ++i) {
       if ((samples.st[i] - square_corner(k)).norm() >= options.fit_radius) continue;
-      const ChartJet<2> z = corner_coordinate(k, power[k], samples.st[i]);
+      const ChartJet<2> z = fit_coordinate(k, power[k], samples.st[i]);
       local.st.push_back(z.value);
       local.position.push_back(samples.position[i]);
-      // z is conformal: a short step scales by |dz/dw|.
-      if (!samples.spacing.empty()) local.spacing.push_back(samples.spacing[i] * z.d.col(0).norm());
+      // A short step scales by at most the larger of the coordinate Jacobian's singular values.
+      if (!samples.spacing.empty()) local.spacing.push_back(samples.spacing[i] * z.d.norm());
     }
     if (static_cast<int>(local.st.size()) < options.min_samples) continue;
     corner[k] = fit_spline(local, spline);

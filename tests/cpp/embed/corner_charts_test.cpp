@@ -137,15 +137,16 @@ TEST_F(MappedParaboloidCorners, EveryCornerIsSmoothAndHasAChart) {
   }
 }
 
-// The surface in the corner chart z and in the square's (s, t) near the corners: the same
-// position, normal, curvatures and principal directions; area elements related by |dz/dw|².
+// The surface in the corner chart (Re z, 2 Im z) and in the square's (s, t) near the corners: the same
+// position, normal, curvatures and principal directions; area elements related by the
+// coordinates' Jacobian.
 TEST_F(MappedParaboloidCorners, CornerChartAndSquareAgree) {
   ASSERT_NE(cornered(), nullptr);
   const CorneredEmbedding& f = *cornered();
   const int orientation = component().surface->orientation();
   int compared = 0;
   for (int k = 0; k < 4; ++k)
-    for (double r : {1e-3, 0.01, 0.05, 0.1, 0.19})
+    for (double r : {1e-3, 0.01, 0.05, 0.1, 0.17})
       for (double angle : {0.1, 0.5, 0.9, 1.4}) {
         const Eigen::Vector2d c = square_corner(k);
         const Eigen::Vector2d inward = (Eigen::Vector2d(0.5, 0.5) - c).normalized();
@@ -187,7 +188,7 @@ TEST_F(MappedParaboloidCorners, BlendRingJetMatchesFiniteDifferences) {
   const double h = 1e-5;
   double worst_d = 0, worst_dd = 0, scale_d = 0, scale_dd = 0;
   for (int k = 0; k < 4; ++k)
-    for (double r : {0.21, 0.27, 0.33, 0.39})
+    for (double r : {0.19, 0.24, 0.29, 0.35})
       for (double angle : {0.2, 0.8, 1.3}) {
         const Eigen::Vector2d c = square_corner(k);
         const Eigen::Vector2d inward = (Eigen::Vector2d(0.5, 0.5) - c).normalized();

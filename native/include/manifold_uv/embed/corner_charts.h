@@ -9,7 +9,8 @@
 /// square's quarter-plane into the first quadrant) and p = 2α/π (2 on a smooth boundary): the
 /// power unfolds the corner's right angle to the surface angle α, is conformal away from the
 /// corner and makes E a regular function of z. A spline is fitted to the samples near the
-/// corner in z, and blended with the square chart's fit by a partition of unity in w that gives
+/// corner in the coordinates (Re z, 2 Im z) (the corner's half-disk in z then fills the
+/// spline's square; a linear map, so still regular), and blended with the square chart's fit by a partition of unity in w that gives
 /// the corner chart all the weight within inner_radius of the corner. The charts live in the
 /// embedding only: the plane atlas, its UV layer and its transitions are unchanged, and the
 /// composite is one chart embedding in the square's (s, t).
@@ -26,15 +27,16 @@ namespace manifold_uv {
 /// The square's corner k: (0,0), (1,0), (1,1), (0,1), counter-clockwise.
 Eigen::Vector2d square_corner(int k);
 
-/// Radii (in square chart units, |w − corner|) of a corner chart.
+/// Radii (in square chart units, |w − corner|) of a corner chart (defaults measured on
+/// the mapped paraboloid, plane_corner_test.cpp).
 struct CornerChartOptions {
   /// The corner chart alone within this radius ...
-  double inner_radius = 0.2;
+  double inner_radius = 0.18;
   /// ... fading out (C² quintic in |w − corner|²) to no weight at this one ...
-  double outer_radius = 0.4;
+  double outer_radius = 0.36;
   /// ... and fitted to the samples within this one (beyond the blend, so that the fit's own
   /// border stays out of it).
-  double fit_radius = 0.48;
+  double fit_radius = 0.42;
   /// Powers within this of 1 (a corner of surface angle π/2, where the square is regular)
   /// get no corner chart.
   double min_power_gap = 0.1;
@@ -56,8 +58,9 @@ std::array<double, 4> corner_powers(const ComponentMap& map,
 /// The square chart's embedding blended with the corner charts' embeddings.
 class CorneredEmbedding final : public ChartEmbedding {
  public:
-  /// square  the fit in (s, t) (not null); corner[k]  corner k's fit in its z, or null for
-  /// none; power[k]  its p.
+  /// square  the fit in (s, t) (not null); corner[k]  corner k's fit in (Re z, 2 Im z), or
+  /// null for none; power[k]  its p. Throws InputError for a null square, radii out of order
+  /// or above 1/2 (corner charts would overlap), or a corner chart with power ≤ 0.
   CorneredEmbedding(std::unique_ptr<ChartEmbedding> square,
                     std::array<std::unique_ptr<ChartEmbedding>, 4> corner,
                     std::array<double, 4> power, CornerChartOptions options);
@@ -66,11 +69,12 @@ class CorneredEmbedding final : public ChartEmbedding {
   /// by the chain rule. Singular (E_s = E_t = 0) exactly at a corner with p > 1. Cost: two
   /// spline evaluations in a blend ring, one elsewhere.
   ChartJet<3> evaluate(const Eigen::Vector2d& st) const override;
-  /// Within inner_radius of a corner with a chart: E in that corner's z and det ∂z/∂(s, t).
+  /// Within inner_radius of a corner with a chart: E in that corner's fit coordinates
+  /// (Re z, 2 Im z) and the determinant of their derivative in (s, t).
   std::optional<RegularJet> regular_jet(const Eigen::Vector2d& st) const override;
 
   const ChartEmbedding& square() const { return *square_; }
-  /// Corner k's fit in its z, null when it has none.
+  /// Corner k's fit in its coordinates (Re z, 2 Im z), null when it has none.
   const ChartEmbedding* corner(int k) const { return corner_[k].get(); }
   double power(int k) const { return power_[k]; }
   const CornerChartOptions& options() const { return options_; }
@@ -82,7 +86,7 @@ class CorneredEmbedding final : public ChartEmbedding {
   CornerChartOptions options_;
 };
 
-/// Fits corner charts (splines in z, `spline`'s options) for the corners whose power is at
+/// Fits corner charts (splines in (Re z, 2 Im z), `spline`'s options) for the corners whose power is at
 /// least min_power_gap from 1 and which have min_samples samples within fit_radius, and
 /// returns `square` wrapped with them; `square` itself when no corner qualifies. samples: the
 /// square chart's samples. Cost: one spline fit per corner on its samples.
