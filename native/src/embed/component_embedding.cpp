@@ -112,8 +112,8 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
   for (int c = 0; c < charts; ++c) fitted[c] = fit_chart(samples[c], method, spline, rbf_centres);
   // The square is singular at corners where the disk's boundary is smooth: corner charts there.
   if (method == EmbedMethod::spline && atlas->kind() == ManifoldKind::plane && fitted[0])
-    fitted[0] = fit_corner_charts(std::move(fitted[0]), samples[0], corner_powers(map, positions),
-                                  spline);
+    fitted[0] =
+        fit_corner_charts(std::move(fitted[0]), samples[0], corner_powers(map, positions), spline);
   return std::make_shared<Embedding>(atlas, std::move(fitted), chart_orientation(map));
 }
 

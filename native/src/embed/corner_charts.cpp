@@ -126,10 +126,7 @@ std::array<double, 4> corner_powers(const ComponentMap& map,
 CorneredEmbedding::CorneredEmbedding(std::unique_ptr<ChartEmbedding> square,
                                      std::array<std::unique_ptr<ChartEmbedding>, 4> corner,
                                      std::array<double, 4> power, CornerChartOptions options)
-    : square_(std::move(square)),
-      corner_(std::move(corner)),
-      power_(power),
-      options_(options) {
+    : square_(std::move(square)), corner_(std::move(corner)), power_(power), options_(options) {
   if (!square_) throw InputError("a cornered embedding needs the square chart's embedding");
   if (!(options_.inner_radius > 0 && options_.inner_radius < options_.outer_radius &&
         options_.outer_radius <= 0.5))

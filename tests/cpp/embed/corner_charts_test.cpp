@@ -1,11 +1,12 @@
 // The plane's corner charts (corner_charts.h, issue #6 item 3): z = (R_k (w − corner))^p, the
 // jets' chain and product rules, the surface evaluated in the corner chart against the square's
 // (s, t), the corners' normals, and bad input.
+#include "manifold_uv/embed/corner_charts.h"
+
 #include <Eigen/Geometry>
 #include <cmath>
 
 #include "embed_test_support.h"
-#include "manifold_uv/embed/corner_charts.h"
 #include "manifold_uv/embed/tessellation.h"
 #include "manifold_uv/error.h"
 
@@ -137,8 +138,8 @@ TEST_F(MappedParaboloidCorners, EveryCornerIsSmoothAndHasAChart) {
   }
 }
 
-// The surface in the corner chart (Re z, 2 Im z) and in the square's (s, t) near the corners: the same
-// position, normal, curvatures and principal directions; area elements related by the
+// The surface in the corner chart (Re z, 2 Im z) and in the square's (s, t) near the corners: the
+// same position, normal, curvatures and principal directions; area elements related by the
 // coordinates' Jacobian.
 TEST_F(MappedParaboloidCorners, CornerChartAndSquareAgree) {
   ASSERT_NE(cornered(), nullptr);
@@ -206,8 +207,9 @@ TEST_F(MappedParaboloidCorners, BlendRingJetMatchesFiniteDifferences) {
           scale_dd = std::max(scale_dd, E.dd[a].norm());
         }
       }
-  std::printf("[ figures  ] blend ring: first derivative error %.1e (of %.2f), second %.1e (of %.2f)\n",
-              worst_d, scale_d, worst_dd, scale_dd);
+  std::printf(
+      "[ figures  ] blend ring: first derivative error %.1e (of %.2f), second %.1e (of %.2f)\n",
+      worst_d, scale_d, worst_dd, scale_dd);
   EXPECT_LT(worst_d, 1e-6 * scale_d);
   EXPECT_LT(worst_dd, 1e-5 * scale_dd);
 }

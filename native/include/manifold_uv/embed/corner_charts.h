@@ -10,10 +10,10 @@
 /// power unfolds the corner's right angle to the surface angle α, is conformal away from the
 /// corner and makes E a regular function of z. A spline is fitted to the samples near the
 /// corner in the coordinates (Re z, 2 Im z) (the corner's half-disk in z then fills the
-/// spline's square; a linear map, so still regular), and blended with the square chart's fit by a partition of unity in w that gives
-/// the corner chart all the weight within inner_radius of the corner. The charts live in the
-/// embedding only: the plane atlas, its UV layer and its transitions are unchanged, and the
-/// composite is one chart embedding in the square's (s, t).
+/// spline's square; a linear map, so still regular), and blended with the square chart's fit by a
+/// partition of unity in w that gives the corner chart all the weight within inner_radius of the
+/// corner. The charts live in the embedding only: the plane atlas, its UV layer and its transitions
+/// are unchanged, and the composite is one chart embedding in the square's (s, t).
 #include <array>
 #include <memory>
 #include <optional>
@@ -86,8 +86,8 @@ class CorneredEmbedding final : public ChartEmbedding {
   CornerChartOptions options_;
 };
 
-/// Fits corner charts (splines in (Re z, 2 Im z), `spline`'s options) for the corners whose power is at
-/// least min_power_gap from 1 and which have min_samples samples within fit_radius, and
+/// Fits corner charts (splines in (Re z, 2 Im z), `spline`'s options) for the corners whose power
+/// is at least min_power_gap from 1 and which have min_samples samples within fit_radius, and
 /// returns `square` wrapped with them; `square` itself when no corner qualifies. samples: the
 /// square chart's samples. Cost: one spline fit per corner on its samples.
 std::unique_ptr<ChartEmbedding> fit_corner_charts(std::unique_ptr<ChartEmbedding> square,
