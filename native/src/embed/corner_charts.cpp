@@ -1,6 +1,7 @@
 #include "manifold_uv/embed/corner_charts.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <complex>
 
@@ -119,7 +120,9 @@ std::array<double, 4> corner_powers(const ComponentMap& map,
       }
   }
   std::array<double, 4> power;
-  for (int c = 0; c < 4; ++c) power[c] = angle[c] > 0 ? angle[c] / (M_PI / 2) : 1.0;
+  // Clamped like square_boundary.h's exponents (π/2)/α to [1/4, 2], whose powers these are.
+  for (int c = 0; c < 4; ++c)
+    power[c] = angle[c] > 0 ? std::clamp(angle[c] / (M_PI / 2), 0.5, 4.0) : 1.0;
   return power;
 }
 
@@ -186,6 +189,12 @@ std::unique_ptr<ChartEmbedding> fit_corner_charts(std::unique_ptr<ChartEmbedding
                      std::to_string(samples.spacing.size()) + " spacings");
   std::array<std::unique_ptr<ChartEmbedding>, 4> corner;
   bool any = false;
+  Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+  for (const Eigen::Vector3d& x : samples.position) {
+    lo = lo.cwiseMin(x);
+    hi = hi.cwiseMax(x);
+  }
+  const double diagonal = samples.position.empty() ? 1.0 : (hi - lo).norm();
   for (int k = 0; k < 4; ++k) {
     if (!(power[k] > 0) || std::abs(power[k] - 1) < options.min_power_gap) continue;
     ChartSamples local;
@@ -198,7 +207,19 @@ std::unique_ptr<ChartEmbedding> fit_corner_charts(std::unique_ptr<ChartEmbedding
       if (!samples.spacing.empty()) local.spacing.push_back(samples.spacing[i] * z.d.norm());
     }
     if (static_cast<int>(local.st.size()) < options.min_samples) continue;
-    corner[k] = fit_spline(local, spline);
+    std::unique_ptr<SplineEmbedding> fit = fit_spline(local, spline);
+    // Both fits place the ring's samples; where they disagree (an uneven map, whose parameter
+    // corrections slip differently in w and in z) the blend would mix two parameterizations
+    // into pleats, and the square's fit alone is the safer surface.
+    double gap = 0;
+    for (std::size_t i = 0; i < samples.st.size(); ++i) {
+      const double r = (samples.st[i] - square_corner(k)).norm();
+      if (r < options.inner_radius || r >= options.outer_radius) continue;
+      const Eigen::Vector3d a = fit->evaluate(fit_coordinate(k, power[k], samples.st[i]).value).value;
+      gap = std::max(gap, (a - square->evaluate(samples.st[i]).value).norm());
+    }
+    if (gap > options.max_ring_gap * diagonal) continue;
+    corner[k] = std::move(fit);
     any = true;
   }
   if (!any) return square;

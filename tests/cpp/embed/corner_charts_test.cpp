@@ -94,6 +94,33 @@ TEST(CornerCharts, BadInputIsRefused) {
   EXPECT_THROW(corner_powers(map, samples.position), InputError);
 }
 
+// The powers are the corners' surface angles over π/2: hand-made maps whose triangles meet
+// corner 0 at known angles (a fan of two right angles: a smooth boundary, p = 2), corner 1 at
+// 60°, corner 2 at 10° (p = 1/9, clamped to 1/2), and no vertex on corner 3 (p = 1).
+TEST(CornerCharts, PowersAreTheSurfaceAnglesOverARightAngle) {
+  std::vector<Eigen::Vector3d> positions = {
+      {0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {-1, 0, 0}, {5, 0, 0}, {6, 0, 0}, {5.5, std::sqrt(0.75), 0},
+      {9, 0, 0}, {10, 0, 0}};
+  const double ten = 10 * M_PI / 180;
+  positions.push_back({9 + std::cos(ten), std::sin(ten), 0});
+  ComponentMap map;
+  auto add = [&](std::array<int, 3> t, std::array<Eigen::Vector2d, 3> st) {
+    map.triangles.push_back(t);
+    map.triangle_chart.push_back(0);
+    map.corner_st.push_back(st);
+  };
+  const Eigen::Vector2d far(0.5, 0.5), near(0.4, 0.6);
+  add({0, 1, 2}, {square_corner(0), far, near});
+  add({0, 2, 3}, {square_corner(0), near, far});
+  add({4, 5, 6}, {square_corner(1), far, near});
+  add({9, 7, 8}, {far, square_corner(2), near});
+  const std::array<double, 4> p = corner_powers(map, positions);
+  EXPECT_NEAR(p[0], 2, 1e-12);
+  EXPECT_NEAR(p[1], 2.0 / 3, 1e-12);
+  EXPECT_EQ(p[2], 0.5);
+  EXPECT_EQ(p[3], 1);
+}
+
 // A flat square grid has right-angled corners: the square chart is regular there and gets no
 // corner chart; the ideal disk map puts no vertex on the corners.
 TEST(CornerCharts, RightAnglesAndEmptyCornersGetNone) {

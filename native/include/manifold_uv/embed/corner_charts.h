@@ -40,8 +40,15 @@ struct CornerChartOptions {
   /// Powers within this of 1 (a corner of surface angle π/2, where the square is regular)
   /// get no corner chart.
   double min_power_gap = 0.1;
-  /// Fewer samples than this within fit_radius: no corner chart.
-  int min_samples = 16;
+  /// Fewer samples than this within fit_radius: no corner chart. A corner fit needs about as
+  /// many intervals as the square's has near the corner to be the better of the two (on real
+  /// CGAL disks, corner fits of ~100 samples made the surface's area 6% too large).
+  int min_samples = 400;
+  /// No corner chart where the corner's fit and the square's are farther apart than this (of
+  /// the samples' bounding diagonal) at some sample of the blend ring: there the blend would
+  /// mix two different parameterizations (the mapped paraboloid: 3–7e-3; an uneven real map
+  /// up to 0.28).
+  double max_ring_gap = 1e-2;
 };
 
 /// z(w) = (R_k (w − corner_k))^p with its first and second derivatives in w = (s, t), as a
@@ -50,7 +57,8 @@ struct CornerChartOptions {
 ChartJet<2> corner_coordinate(int corner, double power, const Eigen::Vector2d& st);
 
 /// Per corner k, p = 2α/π where α is the sum of the triangle angles (from `positions`) at the
-/// vertex the map puts on corner k of chart 0, 1 where no vertex sits there (within 1e-9).
+/// vertex the map puts on corner k of chart 0, clamped to [1/2, 4] (as square_boundary.h clamps
+/// its exponents, the reciprocals), 1 where no vertex sits there (within 1e-9).
 /// map: a plane component's map. Cost O(#T).
 std::array<double, 4> corner_powers(const ComponentMap& map,
                                     const std::vector<Eigen::Vector3d>& positions);
@@ -87,7 +95,8 @@ class CorneredEmbedding final : public ChartEmbedding {
 };
 
 /// Fits corner charts (splines in (Re z, 2 Im z), `spline`'s options) for the corners whose power
-/// is at least min_power_gap from 1 and which have min_samples samples within fit_radius, and
+/// is at least min_power_gap from 1, which have min_samples samples within fit_radius and whose
+/// fit stays within max_ring_gap of the square's on the blend ring, and
 /// returns `square` wrapped with them; `square` itself when no corner qualifies. samples: the
 /// square chart's samples. Cost: one spline fit per corner on its samples.
 std::unique_ptr<ChartEmbedding> fit_corner_charts(std::unique_ptr<ChartEmbedding> square,
