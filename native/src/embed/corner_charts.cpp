@@ -196,7 +196,7 @@ std::unique_ptr<ChartEmbedding> fit_corner_charts(std::unique_ptr<ChartEmbedding
   }
   const double diagonal = samples.position.empty() ? 1.0 : (hi - lo).norm();
   for (int k = 0; k < 4; ++k) {
-    if (!(power[k] > 0) || std::abs(power[k] - 1) < options.min_power_gap) continue;
+    if (!(power[k] >= 1 + options.min_power_gap)) continue;
     ChartSamples local;
     for (std::size_t i = 0; i < samples.st.size(); ++i) {
       if ((samples.st[i] - square_corner(k)).norm() >= options.fit_radius) continue;
@@ -215,7 +215,8 @@ std::unique_ptr<ChartEmbedding> fit_corner_charts(std::unique_ptr<ChartEmbedding
     for (std::size_t i = 0; i < samples.st.size(); ++i) {
       const double r = (samples.st[i] - square_corner(k)).norm();
       if (r < options.inner_radius || r >= options.outer_radius) continue;
-      const Eigen::Vector3d a = fit->evaluate(fit_coordinate(k, power[k], samples.st[i]).value).value;
+      const Eigen::Vector3d a =
+          fit->evaluate(fit_coordinate(k, power[k], samples.st[i]).value).value;
       gap = std::max(gap, (a - square->evaluate(samples.st[i]).value).norm());
     }
     if (gap > options.max_ring_gap * diagonal) continue;

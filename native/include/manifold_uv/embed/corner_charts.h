@@ -37,18 +37,18 @@ struct CornerChartOptions {
   /// ... and fitted to the samples within this one (beyond the blend, so that the fit's own
   /// border stays out of it).
   double fit_radius = 0.42;
-  /// Powers within this of 1 (a corner of surface angle π/2, where the square is regular)
-  /// get no corner chart.
+  /// Only powers of at least 1 + this get a corner chart: at 1 (surface angle π/2, a flat
+  /// square's corner) the square is regular; sharp corners (p < 1, often at the clamp) are
+  /// left to the square too, whose fit did better there on CGAL's disks (poly2x²+y²: area
+  /// 4.0 → 5.8 times the mesh's with corner charts at its p = 1/2 corners).
   double min_power_gap = 0.1;
-  /// Fewer samples than this within fit_radius: no corner chart. A corner fit needs about as
-  /// many intervals as the square's has near the corner to be the better of the two (on real
-  /// CGAL disks, corner fits of ~100 samples made the surface's area 6% too large).
-  int min_samples = 400;
+  /// Fewer samples than this within fit_radius: no corner chart.
+  int min_samples = 16;
   /// No corner chart where the corner's fit and the square's are farther apart than this (of
   /// the samples' bounding diagonal) at some sample of the blend ring: there the blend would
-  /// mix two different parameterizations (the mapped paraboloid: 3–7e-3; an uneven real map
-  /// up to 0.28).
-  double max_ring_gap = 1e-2;
+  /// mix two different parameterizations (measured: the mapped paraboloid 3–7e-3, uneven
+  /// real maps up to 0.28).
+  double max_ring_gap = 3e-2;
 };
 
 /// z(w) = (R_k (w − corner_k))^p with its first and second derivatives in w = (s, t), as a
@@ -95,7 +95,7 @@ class CorneredEmbedding final : public ChartEmbedding {
 };
 
 /// Fits corner charts (splines in (Re z, 2 Im z), `spline`'s options) for the corners whose power
-/// is at least min_power_gap from 1, which have min_samples samples within fit_radius and whose
+/// is at least 1 + min_power_gap, which have min_samples samples within fit_radius and whose
 /// fit stays within max_ring_gap of the square's on the blend ring, and
 /// returns `square` wrapped with them; `square` itself when no corner qualifies. samples: the
 /// square chart's samples. Cost: one spline fit per corner on its samples.
