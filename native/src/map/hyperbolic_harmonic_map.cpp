@@ -3,6 +3,7 @@
 #include <Eigen/CholmodSupport>
 #include <Eigen/Sparse>
 #include <Eigen/SparseCholesky>
+#include <algorithm>
 #include <cmath>
 #include <memory>
 #include <string>
@@ -53,7 +54,26 @@ class NewtonSolver {
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> ldlt_;
 };
 
+bool is_identity(const Lft& g) {
+  return g.a == Complex(1.0) && g.b == Complex(0.0) && g.c == Complex(0.0) && g.d == Complex(1.0);
+}
+
+bool finite(const Lft& g) {
+  for (const Complex z : {g.a, g.b, g.c, g.d})
+    if (!std::isfinite(z.real()) || !std::isfinite(z.imag())) return false;
+  return true;
+}
+
 }  // namespace
+
+Lft snap_lift(const Lft& g, const std::function<Lft(Complex)>& reduce) {
+  const Complex w = g(Complex(0.0));
+  if (!finite(g) || !(std::norm(w) < 1)) return g;
+  const Lft exact = reduce(w).inverse().normalized();
+  // 0.1 of hyperbolic distance: cosh 0.1 − 1 = 0.005; another tile's centre is twice the
+  // inradius away.
+  return cosh_distance_minus_one(exact(Complex(0.0)), w) < 0.005 ? exact : g;
+}
 
 double hyperbolic_harmonic_energy(const std::vector<LiftedEdge>& edges,
                                   const std::vector<Complex>& p) {
@@ -74,6 +94,10 @@ HyperbolicHarmonicReport hyperbolic_harmonic_map(const std::vector<LiftedEdge>& 
                        std::to_string(e.a) + " and " + std::to_string(e.b) + " with weight " +
                        std::to_string(e.weight) + "; expected two distinct vertices below " +
                        std::to_string(P) + " and a positive weight");
+    if (!finite(e.lift))
+      throw InputError("hyperbolic harmonic map: edge " + std::to_string(k) + " (vertices " +
+                       std::to_string(e.a) + " and " + std::to_string(e.b) +
+                       ") has a lift with a non-finite entry");
   }
   for (int v = 0; v < P; ++v)
     if (!(std::norm(p[v]) < 1))
@@ -81,7 +105,46 @@ HyperbolicHarmonicReport hyperbolic_harmonic_map(const std::vector<LiftedEdge>& 
                        " lies outside the open Poincaré disk");
 
   HyperbolicHarmonicReport report;
-  report.energy_start = report.energy = hyperbolic_harmonic_energy(edges, p);
+  report.edges = edges;
+  report.moved.assign(P, Lft{});
+  std::vector<std::vector<int>> incident;
+  if (options.reduce) {
+    incident.resize(P);
+    for (std::size_t k = 0; k < edges.size(); ++k) {
+      incident[edges[k].a].push_back(static_cast<int>(k));
+      incident[edges[k].b].push_back(static_cast<int>(k));
+    }
+  }
+  // Vertices outside the domain back into it, their edges' lifts conjugated to match.
+  std::vector<Lft> move(P);
+  std::vector<char> touched(edges.size(), 0);
+  auto recentre = [&]() {
+    if (!options.reduce) return;
+    std::vector<int> changed;
+    for (int v = 0; v < P; ++v) {
+      move[v] = options.reduce(p[v]);
+      if (is_identity(move[v])) continue;
+      changed.push_back(v);
+      p[v] = move[v](p[v]);
+      report.moved[v] = (move[v] * report.moved[v]).normalized();
+    }
+    if (changed.empty()) return;
+    report.moves += static_cast<int>(changed.size());
+    std::vector<int> edits;
+    for (int v : changed)
+      for (int k : incident[v])
+        if (!touched[k]) touched[k] = 1, edits.push_back(k);
+    std::sort(edits.begin(), edits.end());
+    for (int k : edits) {
+      LiftedEdge& e = report.edges[k];
+      e.lift = snap_lift((move[e.a] * e.lift * move[e.b].inverse()).normalized(), options.reduce);
+      touched[k] = 0;
+    }
+    for (int v : changed) move[v] = Lft{};
+  };
+  recentre();
+  const std::vector<LiftedEdge>& work = report.edges;
+  report.energy_start = report.energy = hyperbolic_harmonic_energy(work, p);
   NewtonSolver solver;
   std::vector<Eigen::Triplet<double>> triplets;
   triplets.reserve(8 * edges.size() + 2 * P);
@@ -95,7 +158,7 @@ HyperbolicHarmonicReport hyperbolic_harmonic_map(const std::vector<LiftedEdge>& 
     Eigen::VectorXd g = Eigen::VectorXd::Zero(2 * P);
     Eigen::VectorXd diagonal = Eigen::VectorXd::Zero(P);
     triplets.clear();
-    for (const LiftedEdge& e : edges) {
+    for (const LiftedEdge& e : work) {
       const Lft h = (frame[e.a] * e.lift * frame[e.b].inverse()).normalized();
       const Complex q = h(Complex(0.0));
       const double r = std::norm(q);
@@ -119,8 +182,7 @@ HyperbolicHarmonicReport hyperbolic_harmonic_map(const std::vector<LiftedEdge>& 
     // A ridge far below the Hessian's scale keeps the factorisation definite in round-off.
     const double ridge = 1e-12 * diagonal.mean();
     for (int v = 0; v < P; ++v)
-      for (int i = 0; i < 2; ++i)
-        triplets.emplace_back(2 * v + i, 2 * v + i, diagonal[v] + ridge);
+      for (int i = 0; i < 2; ++i) triplets.emplace_back(2 * v + i, 2 * v + i, diagonal[v] + ridge);
     Eigen::SparseMatrix<double> H(2 * P, 2 * P);
     H.setFromTriplets(triplets.begin(), triplets.end());
     if (!solver.factor(H)) break;
@@ -138,10 +200,11 @@ HyperbolicHarmonicReport hyperbolic_harmonic_map(const std::vector<LiftedEdge>& 
     for (double t = 1; t > 1e-10; t /= 2) {
       for (int v = 0; v < P; ++v)
         trial[v] = frame[v].inverse()(from_tangent(t * step.segment<2>(2 * v)));
-      const double energy = hyperbolic_harmonic_energy(edges, trial);
+      const double energy = hyperbolic_harmonic_energy(work, trial);
       if (energy <= report.energy + 1e-4 * t * slope) {
         p.swap(trial);
-        report.energy = energy;
+        recentre();
+        report.energy = hyperbolic_harmonic_energy(work, p);  // the same up to round-off
         accepted = true;
         break;
       }

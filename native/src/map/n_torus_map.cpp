@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <set>
 #include <stdexcept>
@@ -71,6 +72,12 @@ std::vector<std::array<int, 2>> dividing_edges(const CanonicalSchema& s, const C
   return out;
 }
 
+bool finite_point(Complex z) { return std::isfinite(z.real()) && std::isfinite(z.imag()); }
+
+bool finite_lift(const Lft& g) {
+  return finite_point(g.a) && finite_point(g.b) && finite_point(g.c) && finite_point(g.d);
+}
+
 }  // namespace
 
 double hyperbolic_triangle_area(Complex a, Complex b, Complex c) {
@@ -97,8 +104,24 @@ double klein_signed_area2(Complex a, Complex b, Complex c) {
          (q.imag() - p.imag()) * (r.real() - p.real());
 }
 
+void check_finite_map(const NTorusMap& map) {
+  for (std::size_t v = 0; v < map.vertex.size(); ++v)
+    if (!finite_point(map.vertex[v]))
+      throw std::runtime_error("n_torus_map: vertex " + std::to_string(v) +
+                               " has a non-finite canonical point");
+  for (std::size_t t = 0; t < map.corners.size(); ++t)
+    for (int k = 0; k < 3; ++k)
+      if (!finite_point(map.corners[t][k]))
+        throw std::runtime_error("n_torus_map: corner " + std::to_string(k) + " of triangle " +
+                                 std::to_string(t) + " is not finite");
+}
+
 NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
                       const std::vector<std::array<int, 3>>& triangles) {
+  for (std::size_t v = 0; v < positions.size(); ++v)
+    if (!positions[v].allFinite())
+      throw InputError("the n-holed torus map needs finite positions, vertex " + std::to_string(v) +
+                       " has a non-finite coordinate");
   NTorusMap out;
   out.schema = canonical_schema(positions, triangles);
   CanonicalSchema& s = out.schema;
@@ -173,6 +196,11 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   solve_free(disk, weights, free, uv);
   for (int x = 0; x < D; ++x)
     if (free[x]) z[x] = klein_to_poincare({uv(x, 0), uv(x, 1)});
+  for (int x = 0; x < D; ++x)
+    if (!finite_point(z[x]))
+      throw std::runtime_error("n_torus_map: the Tutte map put disk vertex " + std::to_string(x) +
+                               " (refined vertex " + std::to_string(d.vertex_of[x]) +
+                               ") at a non-finite point");
   out.disk_position = z;
   for (const auto& t : d.triangles)
     out.refined_flipped += !(klein_signed_area2(z[t[0]], z[t[1]], z[t[2]]) > 0);
@@ -295,6 +323,74 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   evaluate(p, out.flipped, out.area);
   out.tutte_flipped = out.flipped;
 
+  // Where the loops run in parallel strands an input edge crosses many of them, and its lift
+  // (the product of the pairings its refined chain crosses) takes the polygon that many tiles
+  // away: entries of 1e6 on turbine, past the doubles on couplingdown (NaN). The refined
+  // edges' lifts are single pairings, so the equivariant harmonic map is first solved on the
+  // refined surface, every vertex kept in the central polygon (its edges' lifts conjugated
+  // along); there each input edge's chain is short, and its lift, the product along it, too.
+  const std::function<Lft(Complex)> reduce = [&polygon](Complex w) { return polygon.reduction(w); };
+  bool far_lifts = !(out.lift_error < kNTorusFarLiftError);
+  for (int t = 0; t < T && !far_lifts; ++t)
+    far_lifts = !finite_lift(corner_lift[t][0]) || !finite_lift(corner_lift[t][1]);
+  if (far_lifts) {
+    PolygonMesh pm;
+    pm.positions = s.positions;
+    for (const auto& t : s.triangles) pm.add_face({t[0], t[1], t[2]});
+    const HalfedgeMesh he(pm, std::vector<char>(pm.face_count(), 0));
+    const std::vector<double> w = symmetric_mean_value_weights(he, s.positions);
+    std::vector<LiftedEdge> refined_edges;
+    for (std::size_t f = 0; f < d.triangles.size(); ++f)
+      for (int k = 0; k < 3; ++k) {
+        const int x = d.triangles[f][k], y = d.triangles[f][(k + 1) % 3];
+        const int a = d.vertex_of[x], b = d.vertex_of[y];
+        if (a < b)
+          refined_edges.push_back(
+              {a, b, (out.deck[x] * out.deck[y].inverse()).normalized(), w[3 * f + k]});
+      }
+    std::vector<Complex> q = out.vertex;
+    HyperbolicHarmonicOptions options;
+    options.reduce = reduce;
+    const HyperbolicHarmonicReport r = hyperbolic_harmonic_map(refined_edges, q, options);
+    out.refined_relax_iterations = r.iterations;
+    out.refined_relax_converged = r.converged;
+    std::map<std::pair<int, int>, Lft> directed_lift;
+    for (const LiftedEdge& e : r.edges) {
+      directed_lift[{e.a, e.b}] = e.lift;
+      directed_lift[{e.b, e.a}] = e.lift.inverse();
+    }
+    auto chain_lift = [&](int a, int b) {
+      Lft g;
+      const std::vector<int> chain = edge_chain(s, a, b);
+      for (std::size_t i = 0; i + 1 < chain.size(); ++i)
+        g = (g * directed_lift.at({chain[i], chain[i + 1]})).normalized();
+      return snap_lift(g, reduce);
+    };
+    for (int t = 0; t < T; ++t)
+      corner_lift[t] = {chain_lift(triangles[t][0], triangles[t][1]),
+                        chain_lift(triangles[t][0], triangles[t][2])};
+    p.assign(q.begin(), q.begin() + V0);
+    for (int v = 0; v < V0; ++v)
+      if (!finite_point(p[v]))
+        throw std::runtime_error("n_torus_map: the refined harmonic map put vertex " +
+                                 std::to_string(v) + " at a non-finite point");
+    evaluate(p, out.flipped, out.area);
+    out.refined_relax_flipped = out.flipped;
+  }
+  HyperbolicHarmonicOptions relax_options;
+  if (far_lifts) relax_options.reduce = reduce;
+  // A relaxation run with moves: its points are the moved ones, and the corner lifts are
+  // conjugated by the moves (each snapped to its group element).
+  auto adopt_moves = [&](const HyperbolicHarmonicReport& r) {
+    if (r.moves == 0) return;
+    for (int t = 0; t < T; ++t)
+      for (int j = 0; j < 2; ++j)
+        corner_lift[t][j] = snap_lift(
+            (r.moved[triangles[t][0]] * corner_lift[t][j] * r.moved[triangles[t][j + 1]].inverse())
+                .normalized(),
+            reduce);
+  };
+
   // Relaxation on the input triangles: the equivariant harmonic map of the hyperbolic metric
   // (hyperbolic_harmonic_map.h), every vertex free, the deck transformations of the cut fixed.
   // Its minimiser is an embedding; it is kept when it folds no input triangle (or fewer than
@@ -316,17 +412,22 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       }
     }
     std::vector<Complex> relaxed = p;
-    const HyperbolicHarmonicReport r = hyperbolic_harmonic_map(edges, relaxed);
+    const HyperbolicHarmonicReport r = hyperbolic_harmonic_map(edges, relaxed, relax_options);
     out.relax_iterations = r.iterations;
     out.relax_converged = r.converged;
     int relaxed_flipped = 0;
     double relaxed_area = 0;
+    const std::vector<std::array<Lft, 2>> cut_lift = corner_lift;
+    adopt_moves(r);
     evaluate(relaxed, relaxed_flipped, relaxed_area);
     out.relaxed_flipped = relaxed_flipped;
     if (relaxed_flipped == 0 || relaxed_flipped < out.flipped) {
       p = relaxed;
+      edges = r.edges;
       out.relaxed = true;
       out.flipped = relaxed_flipped;
+    } else {
+      corner_lift = cut_lift;
     }
   }
   // The L2 stretch of the hyperbolic image (as the report measures it), which a kept round
@@ -357,7 +458,7 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
   // weights, from the last map, and is kept only if it folds no more triangles and lowers the
   // area RMS and the L2 stretch; a rejected round halves the exponent once, a second one ends
   // the relax.
-  if (out.relaxed && out.area_log_max > std::log(kNTorusAreaRelaxMinAreaMax)) {
+  if ((out.relaxed || far_lifts) && out.area_log_max > std::log(kNTorusAreaRelaxMinAreaMax)) {
     const int rounds = T > kNTorusAreaRelaxMaxTriangles ? 0 : kNTorusAreaRelaxRounds;
     double exponent = 0.5;
     std::vector<double> log_ratio(V0), vertex_weight(V0);
@@ -381,21 +482,32 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
         e.weight *= std::exp(std::clamp(exponent * 0.5 * (log_ratio[e.a] + log_ratio[e.b]),
                                         -kNTorusAreaRelaxMaxLogStep, kNTorusAreaRelaxMaxLogStep));
       std::vector<Complex> trial = p;
-      const HyperbolicHarmonicReport r = hyperbolic_harmonic_map(trial_edges, trial);
+      const HyperbolicHarmonicReport r = hyperbolic_harmonic_map(trial_edges, trial, relax_options);
       int trial_flipped = 0;
       double trial_area = 0, rms = 0, worst = 0;
+      const std::vector<std::array<Lft, 2>> kept_lift = corner_lift;
+      adopt_moves(r);
       evaluate(trial, trial_flipped, trial_area);
       area_fit(rms, worst);
       ++out.area_rounds_tried;
-      const double trial_stretch =
-          trial_flipped <= out.flipped && rms < out.area_rms ? stretch(trial) : INFINITY;
-      if (!(trial_stretch < kept_stretch)) {
+      // On far lifts (turbine, couplingdown) the start itself may fold, and crowded triangles
+      // of area 0 in round-off make the stretch infinite: there a round that folds fewer
+      // triangles is kept, and an infinite stretch does not block a lower area RMS.
+      const bool fewer = far_lifts && trial_flipped < out.flipped;
+      const bool no_more = trial_flipped <= out.flipped && rms < out.area_rms;
+      const double trial_stretch = fewer || no_more ? stretch(trial) : INFINITY;
+      const bool keep = fewer || (no_more && (trial_stretch < kept_stretch ||
+                                              (far_lifts && !std::isfinite(kept_stretch))));
+      if (!keep) {
+        corner_lift = kept_lift;
         exponent *= 0.5;
         if (exponent < 0.25) break;
         continue;
       }
       ++out.area_rounds_kept;
+      out.relaxed = true;
       p.swap(trial);
+      trial_edges = r.edges;
       edges.swap(trial_edges);
       kept_area = triangle_area;
       kept_stretch = trial_stretch;
@@ -429,6 +541,7 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
     out.area += a;
   }
   for (int v = 0; v < V0; ++v) out.vertex[v] = into[v](p[v]);
+  check_finite_map(out);
   return out;
 }
 

@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "generated_meshes.h"
+#include "manifold_uv/atlas/fundamental_polygon.h"
 #include "manifold_uv/error.h"
 #include "manifold_uv/map/n_torus_map.h"
 
@@ -114,6 +115,58 @@ TEST(HyperbolicHarmonicMap, IsEquivariant) {
   for (std::size_t v = 0; v < a.size(); ++v) ASSERT_LT(hyperbolic_distance(M(a[v]), b[v]), 1e-7);
 }
 
+TEST(HyperbolicHarmonicMap, KeepsPointsInTheDomainWithTheSameMinimiser) {
+  // With the polygon's reduction every point ends in the central polygon, each moved by a deck
+  // transformation from the plain minimiser, and the returned lifts (conjugated by the moves)
+  // give the same energy. A start pushed far out (every point a full tile or more away) comes
+  // back in.
+  const Problem pr = genus2_problem();
+  const FundamentalPolygon polygon(2);
+  HyperbolicHarmonicOptions options;
+  options.reduce = [&polygon](Complex z) { return polygon.reduction(z); };
+  const Lft far = (polygon.pairing(0) * polygon.pairing(1)).normalized();
+  std::vector<Complex> plain = pr.start, reduced = pr.start;
+  for (Complex& z : reduced) z = far(z);
+  std::vector<LiftedEdge> far_edges = pr.edges;
+  for (LiftedEdge& e : far_edges) e.lift = (far * e.lift * far.inverse()).normalized();
+  const HyperbolicHarmonicReport rp = hyperbolic_harmonic_map(pr.edges, plain);
+  const HyperbolicHarmonicReport rr = hyperbolic_harmonic_map(far_edges, reduced, options);
+  EXPECT_TRUE(rr.converged);
+  EXPECT_GE(rr.moves, static_cast<int>(reduced.size()));
+  EXPECT_NEAR(rr.energy, rp.energy, 1e-9 * rp.energy);
+  ASSERT_EQ(rr.moved.size(), reduced.size());
+  for (std::size_t v = 0; v < reduced.size(); ++v) {
+    ASSERT_TRUE(polygon.contains(reduced[v], 1e-9)) << v;
+    // moved ∘ far takes the plain minimiser's point to the reduced one.
+    ASSERT_LT(hyperbolic_distance((rr.moved[v] * far)(plain[v]), reduced[v]), 1e-7) << v;
+  }
+  EXPECT_NEAR(hyperbolic_harmonic_energy(rr.edges, reduced), rp.energy, 1e-9 * rp.energy);
+  EXPECT_LT(largest_imbalance(rr.edges, reduced), 1e-6);
+}
+
+TEST(HyperbolicHarmonicMap, SnapsALiftToItsGroupElement) {
+  const FundamentalPolygon polygon(3);
+  const auto reduce = [&polygon](Complex z) { return polygon.reduction(z); };
+  const Lft g = (polygon.pairing(0) * polygon.pairing(5) * polygon.pairing(2)).normalized();
+  // Entries off by 1e-9 relative: snapped back to g's own entries (up to the sign of SU(1,1)).
+  Lft noisy = g;
+  noisy.a *= 1 + 1e-9;
+  noisy.b += 1e-9 * std::abs(g.b);
+  const Lft s = snap_lift(noisy.normalized(), reduce);
+  const double sign = std::real(s.a / g.a) > 0 ? 1 : -1;
+  for (const auto& [x, y] : {std::pair{s.a, g.a}, {s.b, g.b}, {s.c, g.c}, {s.d, g.d}})
+    EXPECT_LT(std::abs(x - sign * y), 1e-12 * std::abs(g.a));
+  // Not a group element (g(0) halfway between two tile centres): returned as given.
+  const Lft off = (g * Lft::translation(0.3)).normalized();
+  const Lft kept = snap_lift(off, reduce);
+  EXPECT_EQ(kept.a, off.a);
+  EXPECT_EQ(kept.b, off.b);
+  // Not finite: returned as given, not reduced.
+  Lft broken = g;
+  broken.a = Complex(std::nan(""), 0);
+  EXPECT_TRUE(std::isnan(snap_lift(broken, reduce).a.real()));
+}
+
 TEST(HyperbolicHarmonicMap, RefusesBadEdgesAndStarts) {
   std::vector<Complex> p{0.0, 0.1, Complex(0, 0.1)};
   auto refuses = [&](std::vector<LiftedEdge> edges, std::vector<Complex> start) {
@@ -125,6 +178,19 @@ TEST(HyperbolicHarmonicMap, RefusesBadEdgesAndStarts) {
   refuses({{0, 1, Lft{}, 0.0}}, p);   // weight not positive
   refuses({{0, 1, Lft{}, std::nan("")}}, p);
   refuses({{0, 1, Lft{}, 1.0}}, {0.0, 1.0, 0.2});  // a start on the unit circle
+  refuses({{0, 1, Lft{}, 1.0}}, {0.0, Complex(std::nan(""), 0), 0.2});  // a start not finite
+  // A lift whose product overflowed (couplingdown's cut, before the refined harmonic map).
+  Lft overflowed;
+  overflowed.b = Complex(INFINITY, 0);
+  refuses({{0, 1, overflowed, 1.0}}, p);
+  try {
+    std::vector<Complex> q = p;
+    hyperbolic_harmonic_map({{0, 1, Lft{}, 1.0}, {1, 2, overflowed, 1.0}}, q);
+    ADD_FAILURE() << "a non-finite lift was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("edge 1 (vertices 1 and 2)"), std::string::npos)
+        << e.what();
+  }
   try {
     std::vector<Complex> q = p;
     hyperbolic_harmonic_map({{0, 1, Lft{}, 1.0}, {0, 7, Lft{}, 1.0}}, q);

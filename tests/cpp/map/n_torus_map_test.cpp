@@ -61,24 +61,23 @@ TEST(NTorusMap, GeneratedGenus2To6) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const FundamentalPolygon polygon(genus);
     // Tutte's guarantee on the refined disk, for every genus; the input triangles after the
-    // relaxation (the equivariant harmonic map, converged) for genus 2-5.
+    // relaxation (the equivariant harmonic map, converged), for every genus too.
     EXPECT_EQ(map.refined_flipped, 0) << "genus " << genus;
     EXPECT_TRUE(map.relax_converged) << "genus " << genus;
-    if (genus <= 5) {
-      EXPECT_EQ(map.flipped, 0) << "genus " << genus;
-      EXPECT_LE(map.area_rms, map.area_rms_before) << "genus " << genus;
-      EXPECT_TRUE(map.relaxed) << "genus " << genus;
-      EXPECT_NEAR(map.area, polygon.area(), 1e-8 * polygon.area()) << "genus " << genus;
+    EXPECT_EQ(map.flipped, 0) << "genus " << genus;
+    EXPECT_LE(map.area_rms, map.area_rms_before) << "genus " << genus;
+    EXPECT_TRUE(map.relaxed) << "genus " << genus;
+    EXPECT_NEAR(map.area, polygon.area(), 1e-8 * polygon.area()) << "genus " << genus;
+    if (genus == 6) {
+      // The cut's lifts are far there (the two halves of an input edge disagree by 3e-6, past
+      // kNTorusFarLiftError: refined chains cross the loops up to 6 times), so the harmonic
+      // map is solved on the refined surface first with every vertex kept in the central
+      // polygon; it was 38 folds before that (measured: 0 now).
+      EXPECT_GT(map.lift_error, kNTorusFarLiftError);
+      EXPECT_GT(map.refined_relax_iterations, 0);
+      EXPECT_TRUE(map.refined_relax_converged);
     } else {
-      // Known gap, kept strict: on the coarse genus-6 slab (148,248 refined triangles) the two
-      // halves of an input edge give lifts that disagree by 4e-7 (lift_error; 1.2e-8 on genus
-      // 5). The corner copies' deck transformations are not the cause (they match the exact
-      // corner rotations to 1e-13): the refined chains of some input edges cross the cut up to
-      // 6 times, so their lifts are far group elements (matrix entries up to 6e3 on genus 5),
-      // and applying them near the polygon's rim costs |a|² of the digits. The relaxed map keeps
-      // 198 near-degenerate folds, so the Tutte map and its 145 stay (measured). When this
-      // fails, the gap is closed: move genus 6 above.
-      EXPECT_GT(map.flipped, 0) << "genus " << genus;
+      EXPECT_EQ(map.refined_relax_iterations, 0) << "genus " << genus;
     }
     EXPECT_LT(map.seam_error, 1e-9);
     // Canonical points inside the central polygon.
@@ -175,6 +174,39 @@ TEST(NTorusMap, FemurShaftIsSpreadByTheAreaReweighting) {
 TEST(NTorusMap, RejectsGenusBelowTwo) {
   const PolygonMesh torus = testing::triangulated(testing::quad_grid(8, 6, true, true));
   EXPECT_THROW(n_torus_map(torus.positions, triangle_list(torus)), InputError);
+}
+
+TEST(NTorusMap, RejectsNonFinitePositions) {
+  PolygonMesh m = testing::subdivided_slab(2, 1);
+  m.positions[5].y() = std::nan("");
+  try {
+    n_torus_map(m.positions, triangle_list(m));
+    ADD_FAILURE() << "a NaN position was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 5 "), std::string::npos) << e.what();
+  }
+}
+
+TEST(NTorusMap, SaysWhichPointIsNotFinite) {
+  // No NaN leaves the map silently (couplingdown's overflowing lifts gave one): the last check
+  // names the vertex or the triangle corner.
+  const PolygonMesh m = testing::subdivided_slab(2, 1);
+  const NTorusMap map = n_torus_map(m.positions, triangle_list(m));
+  EXPECT_NO_THROW(check_finite_map(map));
+  auto message = [](const NTorusMap& broken) {
+    try {
+      check_finite_map(broken);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  NTorusMap a = map;
+  a.vertex[7] = Complex(std::nan(""), 0);
+  EXPECT_NE(message(a).find("vertex 7 "), std::string::npos) << message(a);
+  NTorusMap b = map;
+  b.corners[11][2] = Complex(0, INFINITY);
+  EXPECT_NE(message(b).find("corner 2 of triangle 11 "), std::string::npos) << message(b);
 }
 
 TEST(NTorusParameterize, Genus2EndToEnd) {

@@ -33,6 +33,11 @@ constexpr double kNTorusAreaRelaxMaxLogStep = 4;
 /// ... on surfaces of at most this many input triangles (a round costs a Newton solve).
 constexpr int kNTorusAreaRelaxMaxTriangles = 50000;
 
+/// The cut's lifts are taken as far (the relaxation is then solved on the refined surface
+/// first, every vertex kept in the central polygon) when the two halves of some input edge
+/// disagree by more than this, or a lift is not finite.
+constexpr double kNTorusFarLiftError = 1e-9;
+
 struct NTorusMap {
   /// The refined surface, its loops and the cut disk (after the dividing-edge splits).
   CanonicalSchema schema;
@@ -63,6 +68,12 @@ struct NTorusMap {
   /// map; `relaxed`), else the Tutte map.
   int flipped = 0;
   bool relaxed = false;
+  /// With far lifts (kNTorusFarLiftError): the equivariant harmonic map of the refined surface
+  /// first, its Newton steps, whether it converged, and the input triangles not positive on its
+  /// points and the lifts derived from it.
+  int refined_relax_iterations = 0;
+  bool refined_relax_converged = false;
+  int refined_relax_flipped = -1;
   /// Newton steps of the relaxation, and whether it reached its tolerance.
   int relax_iterations = 0;
   bool relax_converged = false;
@@ -83,11 +94,17 @@ struct NTorusMap {
 };
 
 /// Maps a closed, consistently oriented triangle surface of genus >= 2 (positions #V by 3,
-/// triangles #T). Throws InputError for genus below 2 (and as canonical_schema()). Cost: the
+/// triangles #T). Throws InputError for a non-finite position, genus below 2 (and as
+/// canonical_schema()); std::runtime_error if a stage yields a non-finite point. Cost: the
 /// canonical schema, one sparse LU of the disk's interior, the relaxation's Newton steps (one
 /// Cholesky of 2·#V unknowns each), O(#T' log #T') besides.
 NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
                       const std::vector<std::array<int, 3>>& triangles);
+
+/// Throws std::runtime_error naming the first vertex (canonical point) or triangle corner of
+/// the map that is not finite; n_torus_map() ends with it, so no NaN leaves the map silently.
+/// O(#V' + #T).
+void check_finite_map(const NTorusMap& map);
 
 /// Hyperbolic area π − (α + β + γ) of the geodesic triangle through three Poincaré points,
 /// evaluated as 2 atan2(p × q, 1 − p · q) with the first point moved to the origin (p, q the
