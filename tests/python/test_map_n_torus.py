@@ -23,11 +23,14 @@ HIGHER_GENUS = sorted(n for n, r in CENSUS.items()
 # couplingdown (genus 9), turbine (genus 11) and the ~90k-face refined_elephant take a minute
 # or more end to end; they run only with MANIFOLD_UV_SLOW=1, and bench/n_torus_map.py times them.
 SLOW = {"couplingdown.off", "turbine.off", "refined_elephant.off"}
-# Their loops are found (tests/cpp/topology/canonical_schema_cgal_test.cpp) but the map stage
-# fails (measured): turbine's Tutte map leaves 256 input triangles not positive and no relax is
-# accepted; couplingdown's map gives a NaN vertex and the fundamental polygon's reduction throws.
-MAP_FAILS = {"couplingdown.off": "the map gives a NaN vertex",
-             "turbine.off": "256 input triangles not positive after the Tutte map"}
+# turbine's cut gives far lifts (input edges crossing many parallel loop strands: entries of
+# 1e6), so its relaxation runs on the refined surface first, every vertex kept in the central
+# polygon; it maps with 0 folds since. couplingdown's lifts overflowed (a NaN vertex before);
+# they are finite now, but its harmonic map is crowded past the doubles (measured: 115 input
+# triangles not positive, of hyperbolic areas 1e-13 against shares of 5e-3, and the area
+# re-weighting's rounds fold more: 168, 172).
+MAP_FAILS = {"couplingdown.off": "115 input triangles not positive (crowded to areas of 1e-13 in "
+                                 "the harmonic map of the refined surface)"}
 RUN_SLOW = os.environ.get("MANIFOLD_UV_SLOW") == "1"
 def load(name):
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path(name))

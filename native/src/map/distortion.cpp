@@ -116,9 +116,12 @@ Distortion hyperbolic_distortion(const std::vector<std::array<Eigen::Vector3d, 3
     const double a = hyperbolic_distance(z[1], z[2]), b = hyperbolic_distance(z[0], z[2]),
                  c = hyperbolic_distance(z[0], z[1]);
     const double x = c > 0 ? (b * b + c * c - a * a) / (2 * c) : 0;
-    const double y = std::sqrt(std::max(0.0, b * b - x * x));
-    const double flat_area = 0.5 * c * y;
+    double y = std::sqrt(std::max(0.0, b * b - x * x));
     const double area = std::abs(hyperbolic_triangle_area(z[0], z[1], z[2]));
+    // A needle (turbine's crowded triangles: sides of 6, area 1e-10) has b² − x² below the
+    // round-off of b²; its height then comes from the exact hyperbolic area instead.
+    if (!(y > 0) && c > 0) y = 2 * area / c;
+    const double flat_area = 0.5 * c * y;
     const double scale = flat_area > 0 ? std::sqrt(area / flat_area) : 0;
     flat[t] = {Eigen::Vector3d::Zero(), Eigen::Vector3d(scale * c, 0, 0), Eigen::Vector3d(scale * x, scale * y, 0)};
   }

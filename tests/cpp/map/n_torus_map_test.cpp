@@ -276,5 +276,25 @@ TEST(HyperbolicDistortion, IsometricTriangleIsIdeal) {
   EXPECT_THROW(hyperbolic_distortion({mesh}, {outside}, 0), InputError);
 }
 
+TEST(HyperbolicDistortion, ANeedleKeepsItsArea) {
+  // Crowded like turbine's triangles: sides of about 5, area 1e-13, where b² − x² is below the
+  // round-off of b². The flat stand-in takes its height from the exact area, so the figures
+  // stay finite (they were NaN).
+  const Complex z0(0.0), z1(0.98), z2 = Complex(0.98, 1e-15) + 0.5 * (z0 - Complex(0.98));
+  const double area = hyperbolic_triangle_area(z0, z1, z2);
+  ASSERT_GT(area, 0);
+  ASSERT_LT(area, 1e-12);
+  const std::array<Eigen::Vector3d, 3> mesh{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0),
+                                            Eigen::Vector3d(0, 1, 0)};
+  const std::array<Eigen::Vector3d, 3> image{Eigen::Vector3d(z0.real(), z0.imag(), 0),
+                                             Eigen::Vector3d(z1.real(), z1.imag(), 0),
+                                             Eigen::Vector3d(z2.real(), z2.imag(), 0)};
+  const Distortion d = hyperbolic_distortion({mesh, mesh}, {image, image}, 0);
+  EXPECT_TRUE(std::isfinite(d.conformal_mean)) << d.conformal_mean;
+  EXPECT_TRUE(std::isfinite(d.conformal_max));
+  EXPECT_TRUE(std::isfinite(d.stretch_l2));
+  EXPECT_GT(d.conformal_max, 1e6);  // a needle is far from conformal
+}
+
 }  // namespace
 }  // namespace manifold_uv
