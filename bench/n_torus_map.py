@@ -1,7 +1,7 @@
 """The map benchmark's n-holed torus row (issue #5, item 5): CGAL's genus-3 refined_elephant
 (~90k faces) end to end through `manifold-uv map`, under /usr/bin/time -v.
 
-    PYTHONPATH=addon /usr/bin/python3 bench/n_torus_map.py [--mesh refined_elephant.off] [--all]
+    PYTHONPATH=addon /usr/bin/python3 bench/n_torus_map.py [names...] [--mesh refined_elephant.off] [--all]
 
 --all runs every closed orientable CGAL mesh of genus 2 to 11 (and double-torus-3-holes,
 capped), one row each, smallest first; --timeout bounds each run. Prints one row per mesh:
@@ -45,7 +45,9 @@ def run(cmd, timeout=3600):
 
 def main():
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
-    parser.add_argument("--mesh", default="refined_elephant.off")
+    parser.add_argument("meshes", nargs="*",
+                        help="mesh names, with or without .off (e.g. couplingdown turbine)")
+    parser.add_argument("--mesh", default="refined_elephant.off", help="one mesh, without names")
     parser.add_argument("--all", action="store_true", help="every CGAL mesh of genus 2 to 11")
     parser.add_argument("--timeout", type=float, default=3600, help="seconds per mesh")
     parser.add_argument("--binary", default=os.path.join(ROOT, "build", "bin", "manifold-uv"))
@@ -55,7 +57,7 @@ def main():
     parser.add_argument("--skip", nargs="*", default=[], help="mesh files to leave out")
     args = parser.parse_args()
     census = cgal_data.census()
-    meshes = [args.mesh]
+    meshes = [n if n.endswith(".off") else n + ".off" for n in args.meshes] or [args.mesh]
     if args.all:
         meshes = sorted((n for n, r in census.items()
                          if n.endswith(".off") and r["components"] == 1 and r["genus"] is not None
