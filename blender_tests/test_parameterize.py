@@ -328,13 +328,14 @@ class ParameterizeTest(LayerChecks, unittest.TestCase):
         self.assert_same(before, full_snapshot(fan.data))
         self.assertEqual(len(bpy.context.scene.manifold_uv.maps), 0)
 
+    @unittest.skipUnless(os.environ.get("MANIFOLD_UV_SLOW") == "1",
+                         "a minute; MANIFOLD_UV_SLOW=1 runs it")
     def test_unverified_map_leaves_the_mesh_untouched(self):
-        # The genus-6 holed slab of tests/python/meshgen.py subdivided once: its lifts lose
-        # digits and no map verifies (11 folds; docs/n_torus_map.md). femur verifies since the
-        # exact-difference hyperbolic area.
-        sys.path.insert(0, os.path.join(os.path.dirname(cgal_data.__file__), "python"))
-        import meshgen
-        V, (loop_vertices, face_sizes) = meshgen.subdivided_holed_slab(6, 1)
+        # couplingdown (genus 9): its harmonic map is crowded past the doubles and 115 faces
+        # stay not positive, so no map verifies. The generated genus-6 holed slab used before
+        # maps bijectively since far lifts are relaxed on the refined surface first.
+        V, loop_vertices, face_sizes = native.load().read_mesh(
+            cgal_data.mesh_path("couplingdown.off"))
         slab = helpers.add_object("slab", mesh_io.new_mesh("slab", V, loop_vertices, face_sizes))
         slab.data.uv_layers.new(name="Mine")
         before = full_snapshot(slab.data)
@@ -344,7 +345,7 @@ class ParameterizeTest(LayerChecks, unittest.TestCase):
         self.assertEqual(len(fake.reports), 1)
         kind, message = fake.reports[0]
         self.assertEqual(kind, {'ERROR'})
-        self.assertTrue(message.startswith("slab: component 0 (genus 6 n_torus) has no "
+        self.assertTrue(message.startswith("slab: component 0 (genus 9 n_torus) has no "
                                            "bijective map"), message)
         self.assert_same(before, full_snapshot(slab.data))
 

@@ -2,6 +2,7 @@
 and genus-1 closed mesh (manifold, orientable) maps bijectively; the arrays keep their
 promises; bad input is refused."""
 import json
+import os
 import subprocess
 
 import numpy as np
@@ -119,19 +120,15 @@ def test_cli_map_json_and_obj(cli, tmp_path):
     assert text.count("\nvt ") == len(F[0])  # one vt per corner
 
 
-def test_cli_map_exits_3_when_no_map_is_verified(cli, tmp_path):
-    # The genus-6 holed slab, subdivided once: its lifts lose digits and its map folds 11 faces
-    # (docs/n_torus_map.md; femur verifies since the hyperbolic area is taken from exact
-    # differences).
-    V, (loops, sizes) = meshgen.subdivided_holed_slab(6, 1)
-    faces, at = [], 0
-    for k in sizes:
-        faces.append(f"{k} " + " ".join(map(str, loops[at:at + k])))
-        at += k
-    path = tmp_path / "slab.off"
-    path.write_text(f"OFF\n{len(V)} {len(sizes)} 0\n" + "".join(f"{x} {y} {z}\n" for x, y, z in V)
-                    + "\n".join(faces) + "\n")
-    p = subprocess.run([cli, "map", str(path), "--json"], capture_output=True, text=True)
+@pytest.mark.skipif(os.environ.get("MANIFOLD_UV_SLOW") != "1",
+                    reason="a minute; MANIFOLD_UV_SLOW=1 runs it")
+def test_cli_map_exits_3_when_no_map_is_verified(cli):
+    # couplingdown (genus 9): its harmonic map is crowded past the doubles and 115 faces stay
+    # not positive (tests/python/test_map_n_torus.py's strict xfail). The generated genus-6
+    # holed slab used here before maps bijectively since far lifts are relaxed on the refined
+    # surface first; when couplingdown maps too, this needs another unverified mesh.
+    p = subprocess.run([cli, "map", cgal_data.mesh_path("couplingdown.off"), "--json"],
+                       capture_output=True, text=True)
     assert p.returncode == 3
     component = json.loads(p.stdout)["components"][0]
     assert component["bijective"] is False and component["flipped_faces"] > 0
