@@ -61,24 +61,23 @@ TEST(NTorusMap, GeneratedGenus2To6) {
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const FundamentalPolygon polygon(genus);
     // Tutte's guarantee on the refined disk, for every genus; the input triangles after the
-    // relaxation (the equivariant harmonic map, converged) for genus 2-5.
+    // relaxation (the equivariant harmonic map, converged), for every genus too.
     EXPECT_EQ(map.refined_flipped, 0) << "genus " << genus;
     EXPECT_TRUE(map.relax_converged) << "genus " << genus;
-    if (genus <= 5) {
-      EXPECT_EQ(map.flipped, 0) << "genus " << genus;
-      EXPECT_LE(map.area_rms, map.area_rms_before) << "genus " << genus;
-      EXPECT_TRUE(map.relaxed) << "genus " << genus;
-      EXPECT_NEAR(map.area, polygon.area(), 1e-8 * polygon.area()) << "genus " << genus;
+    EXPECT_EQ(map.flipped, 0) << "genus " << genus;
+    EXPECT_LE(map.area_rms, map.area_rms_before) << "genus " << genus;
+    EXPECT_TRUE(map.relaxed) << "genus " << genus;
+    EXPECT_NEAR(map.area, polygon.area(), 1e-8 * polygon.area()) << "genus " << genus;
+    if (genus == 6) {
+      // The cut's lifts are far there (the two halves of an input edge disagree by 3e-6, past
+      // kNTorusFarLiftError: refined chains cross the loops up to 6 times), so the harmonic
+      // map is solved on the refined surface first with every vertex kept in the central
+      // polygon; it was 38 folds before that (measured: 0 now).
+      EXPECT_GT(map.lift_error, kNTorusFarLiftError);
+      EXPECT_GT(map.refined_relax_iterations, 0);
+      EXPECT_TRUE(map.refined_relax_converged);
     } else {
-      // Known gap, kept strict: on the coarse genus-6 slab (148,248 refined triangles) the two
-      // halves of an input edge give lifts that disagree by 4e-7 (lift_error; 1.2e-8 on genus
-      // 5). The corner copies' deck transformations are not the cause (they match the exact
-      // corner rotations to 1e-13): the refined chains of some input edges cross the cut up to
-      // 6 times, so their lifts are far group elements (matrix entries up to 6e3 on genus 5),
-      // and applying them near the polygon's rim costs |a|² of the digits. The relaxed map keeps
-      // 198 near-degenerate folds, so the Tutte map and its 145 stay (measured). When this
-      // fails, the gap is closed: move genus 6 above.
-      EXPECT_GT(map.flipped, 0) << "genus " << genus;
+      EXPECT_EQ(map.refined_relax_iterations, 0) << "genus " << genus;
     }
     EXPECT_LT(map.seam_error, 1e-9);
     // Canonical points inside the central polygon.
@@ -177,6 +176,39 @@ TEST(NTorusMap, RejectsGenusBelowTwo) {
   EXPECT_THROW(n_torus_map(torus.positions, triangle_list(torus)), InputError);
 }
 
+TEST(NTorusMap, RejectsNonFinitePositions) {
+  PolygonMesh m = testing::subdivided_slab(2, 1);
+  m.positions[5].y() = std::nan("");
+  try {
+    n_torus_map(m.positions, triangle_list(m));
+    ADD_FAILURE() << "a NaN position was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex 5 "), std::string::npos) << e.what();
+  }
+}
+
+TEST(NTorusMap, SaysWhichPointIsNotFinite) {
+  // No NaN leaves the map silently (couplingdown's overflowing lifts gave one): the last check
+  // names the vertex or the triangle corner.
+  const PolygonMesh m = testing::subdivided_slab(2, 1);
+  const NTorusMap map = n_torus_map(m.positions, triangle_list(m));
+  EXPECT_NO_THROW(check_finite_map(map));
+  auto message = [](const NTorusMap& broken) {
+    try {
+      check_finite_map(broken);
+    } catch (const std::runtime_error& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  NTorusMap a = map;
+  a.vertex[7] = Complex(std::nan(""), 0);
+  EXPECT_NE(message(a).find("vertex 7 "), std::string::npos) << message(a);
+  NTorusMap b = map;
+  b.corners[11][2] = Complex(0, INFINITY);
+  EXPECT_NE(message(b).find("corner 2 of triangle 11 "), std::string::npos) << message(b);
+}
+
 TEST(NTorusParameterize, Genus2EndToEnd) {
   const PolygonMesh m = testing::subdivided_slab(2, 2);
   const Parameterization r = parameterize(m);
@@ -242,6 +274,26 @@ TEST(HyperbolicDistortion, IsometricTriangleIsIdeal) {
   const std::array<Eigen::Vector3d, 3> outside{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0),
                                                Eigen::Vector3d(0, e, 0)};
   EXPECT_THROW(hyperbolic_distortion({mesh}, {outside}, 0), InputError);
+}
+
+TEST(HyperbolicDistortion, ANeedleKeepsItsArea) {
+  // Crowded like turbine's triangles: sides of about 5, area 1e-13, where b² − x² is below the
+  // round-off of b². The flat stand-in takes its height from the exact area, so the figures
+  // stay finite (they were NaN).
+  const Complex z0(0.0), z1(0.98), z2 = Complex(0.98, 1e-15) + 0.5 * (z0 - Complex(0.98));
+  const double area = hyperbolic_triangle_area(z0, z1, z2);
+  ASSERT_GT(area, 0);
+  ASSERT_LT(area, 1e-12);
+  const std::array<Eigen::Vector3d, 3> mesh{Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 0, 0),
+                                            Eigen::Vector3d(0, 1, 0)};
+  const std::array<Eigen::Vector3d, 3> image{Eigen::Vector3d(z0.real(), z0.imag(), 0),
+                                             Eigen::Vector3d(z1.real(), z1.imag(), 0),
+                                             Eigen::Vector3d(z2.real(), z2.imag(), 0)};
+  const Distortion d = hyperbolic_distortion({mesh, mesh}, {image, image}, 0);
+  EXPECT_TRUE(std::isfinite(d.conformal_mean)) << d.conformal_mean;
+  EXPECT_TRUE(std::isfinite(d.conformal_max));
+  EXPECT_TRUE(std::isfinite(d.stretch_l2));
+  EXPECT_GT(d.conformal_max, 1e6);  // a needle is far from conformal
 }
 
 }  // namespace
