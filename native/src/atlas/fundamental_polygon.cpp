@@ -118,6 +118,12 @@ Lft FundamentalPolygon::reduction(Complex z) const {
   throw InputError(out.str());
 }
 
+Lft FundamentalPolygon::group_element(const Lft& g) const {
+  // The polygon is the Dirichlet domain of its centre: the only deck transformation taking 0
+  // into it is the identity, so the reduction of g(0) is g⁻¹ exactly.
+  return reduction(g(0.0)).inverse().normalized();
+}
+
 double FundamentalPolygon::area() const { return 4.0 * kPi * (genus_ - 1); }
 
 }  // namespace manifold_uv

@@ -71,6 +71,41 @@ std::vector<std::array<int, 2>> dividing_edges(const CanonicalSchema& s, const C
   return out;
 }
 
+// The deck transformation g approximates (FundamentalPolygon::group_element), or g itself
+// when it is already beyond the doubles (g(0) not inside the disk), so the map fails on its
+// verdict rather than here.
+Lft exact_deck(const FundamentalPolygon& polygon, const Lft& g) {
+  const Complex w = g(0.0);
+  if (!std::isfinite(w.real()) || !std::isfinite(w.imag()) || !(std::norm(w) < 1.0))
+    return g.normalized();
+  return polygon.group_element(g);
+}
+
+// Moves every vertex into the central polygon by the deck transformation h_v that takes it
+// there and conjugates the lifts along (g ↦ h_a g h_b⁻¹, rebuilt as exact deck
+// transformations): the same map, with its points away from the rim. The harmonic map may
+// drift vertices to far copies (generated genus 6: |p| up to 1 − 2e-8, corner lifts with
+// entries near 5e4), where a double resolves the hyperbolic plane to only ~1e-7 and tiny
+// triangles fold. Whether some vertex moved.
+bool recentre(const FundamentalPolygon& polygon, const std::vector<std::array<int, 3>>& triangles,
+              std::vector<Complex>& p, std::vector<std::array<Lft, 2>>& corner_lift,
+              std::vector<LiftedEdge>& edges) {
+  std::vector<Lft> h(p.size());
+  bool moved = false;
+  for (std::size_t v = 0; v < p.size(); ++v) {
+    h[v] = polygon.reduction(p[v]);
+    p[v] = h[v](p[v]);
+    moved = moved || h[v].b != 0.0 || h[v].c != 0.0;
+  }
+  if (!moved) return false;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int j = 0; j < 2; ++j)
+      corner_lift[t][j] = exact_deck(
+          polygon, h[triangles[t][0]] * corner_lift[t][j] * h[triangles[t][j + 1]].inverse());
+  for (LiftedEdge& e : edges) e.lift = exact_deck(polygon, h[e.a] * e.lift * h[e.b].inverse());
+  return true;
+}
+
 }  // namespace
 
 double hyperbolic_triangle_area(Complex a, Complex b, Complex c) {
@@ -212,7 +247,11 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
 
   // Input triangles: corner 0 at its canonical point, the others carried along the refined
   // edges of the triangle's sides by the lift of each edge, deck(tail) ∘ deck(head)⁻¹ in
-  // the face holding it.
+  // the face holding it. A chain that crosses the loops several times may run out through far
+  // copies and back (generated genus 6: partial products with entries near 10⁵ for a lift of
+  // entries below 60), and the plain product keeps eps·|a|² of round-off from the far part
+  // (lift error 3e-6); each partial product is therefore rebuilt as the exact deck
+  // transformation it approximates.
   std::map<std::pair<int, int>, std::pair<int, int>>
       directed;  // (tail, head) -> (face, corner of tail)
   for (std::size_t f = 0; f < s.triangles.size(); ++f)
@@ -225,7 +264,7 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       const auto [f, k] = directed.at({chain[i], chain[i + 1]});
       const int x = d.triangles[f][k], y = d.triangles[f][(k + 1) % 3];
       if (x != chain[i] || y != chain[i + 1])
-        g = (g * out.deck[x] * out.deck[y].inverse()).normalized();
+        g = exact_deck(polygon, g * out.deck[x] * out.deck[y].inverse());
     }
     return g;
   };
@@ -316,7 +355,16 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       }
     }
     std::vector<Complex> relaxed = p;
-    const HyperbolicHarmonicReport r = hyperbolic_harmonic_map(edges, relaxed);
+    HyperbolicHarmonicReport r = hyperbolic_harmonic_map(edges, relaxed);
+    // Back into the polygon, then polished where the far copies cost digits (a Newton step or
+    // two from the minimiser); the cut's lifts are restored if the relaxation is not kept.
+    const std::vector<std::array<Lft, 2>> cut_lift = corner_lift;
+    const std::vector<LiftedEdge> cut_edges = edges;
+    if (recentre(polygon, triangles, relaxed, corner_lift, edges)) {
+      const HyperbolicHarmonicReport polish = hyperbolic_harmonic_map(edges, relaxed);
+      r.iterations += polish.iterations;
+      r.converged = polish.converged;
+    }
     out.relax_iterations = r.iterations;
     out.relax_converged = r.converged;
     int relaxed_flipped = 0;
@@ -327,6 +375,9 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       p = relaxed;
       out.relaxed = true;
       out.flipped = relaxed_flipped;
+    } else {
+      corner_lift = cut_lift;
+      edges = cut_edges;
     }
   }
   // The L2 stretch of the hyperbolic image (as the report measures it), which a kept round

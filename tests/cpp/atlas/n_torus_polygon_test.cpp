@@ -199,6 +199,41 @@ TEST_P(PolygonTest, ReductionRejectsPointsOffTheDisk) {
   EXPECT_THROW(polygon.reduction(Complex(0.0, INFINITY)), InputError);
 }
 
+TEST_P(PolygonTest, GroupElementRebuildsAProductThatRanFarOut) {
+  // u runs up to 6 letters out (each moving the centre farther, until its entries pass 1e4,
+  // within group_element's reach), then comes back by u⁻¹ and ends on a short word s: the
+  // plain product keeps eps·|u|² of round-off, the rebuilt one is s.
+  std::mt19937_64 rng(29 + GetParam());
+  std::uniform_int_distribution<int> letter(0, polygon.edge_count() - 1);
+  double plain_worst = 0, rebuilt_worst = 0;
+  for (int trial = 0; trial < 20; ++trial) {
+    std::vector<int> out;
+    Lft u;
+    while (out.size() < 6 && std::abs(u.a) < 1e4) {
+      const int l = letter(rng);
+      const Lft next = u * polygon.pairing(l);
+      if (std::abs(next(0.0)) > std::abs(u(0.0))) u = next, out.push_back(l);
+    }
+    const int s0 = letter(rng), s1 = letter(rng);
+    const Lft s = polygon.pairing(s0) * polygon.pairing(s1);
+    Lft plain = u;
+    for (auto l = out.rbegin(); l != out.rend(); ++l)
+      plain = plain * polygon.pairing(polygon.partner(*l));
+    plain = plain * polygon.pairing(s0) * polygon.pairing(s1);
+    const Lft rebuilt = polygon.group_element(plain);
+    const Complex z(0.3, -0.2);
+    plain_worst = std::max(plain_worst, std::abs(plain(z) - s(z)));
+    rebuilt_worst = std::max(rebuilt_worst, std::abs(rebuilt(z) - s(z)));
+    ASSERT_LT(std::abs(rebuilt(z) - s(z)), 1e-12) << "trial " << trial;
+    ASSERT_LT(std::abs(rebuilt(0.9 * polygon.corner(1)) - s(0.9 * polygon.corner(1))), 1e-12);
+  }
+  std::printf("genus %d: out-and-back words, error plain %.2e, rebuilt %.2e\n", GetParam(),
+              plain_worst, rebuilt_worst);
+  // The identity stays the identity; a map that takes the centre off the disk is refused.
+  EXPECT_LT(std::abs(polygon.group_element(Lft{})(Complex(0.4, 0.1)) - Complex(0.4, 0.1)), 1e-15);
+  EXPECT_THROW(polygon.group_element(Lft{1.0, 2.0, 0.0, 1.0}), InputError);
+}
+
 INSTANTIATE_TEST_SUITE_P(Genus, PolygonTest, ::testing::Range(2, 9));
 
 }  // namespace

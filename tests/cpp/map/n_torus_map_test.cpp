@@ -60,26 +60,16 @@ TEST(NTorusMap, GeneratedGenus2To6) {
     const double seconds =
         std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     const FundamentalPolygon polygon(genus);
-    // Tutte's guarantee on the refined disk, for every genus; the input triangles after the
-    // relaxation (the equivariant harmonic map, converged) for genus 2-5.
+    // Tutte's guarantee on the refined disk; the input triangles after the relaxation (the
+    // equivariant harmonic map, converged, its points brought back into the polygon and
+    // polished: on genus 6 the minimiser drifts vertices to |p| = 1 − 2e-8, where 24 tiny
+    // triangles folded in round-off before).
     EXPECT_EQ(map.refined_flipped, 0) << "genus " << genus;
     EXPECT_TRUE(map.relax_converged) << "genus " << genus;
-    if (genus <= 5) {
-      EXPECT_EQ(map.flipped, 0) << "genus " << genus;
-      EXPECT_LE(map.area_rms, map.area_rms_before) << "genus " << genus;
-      EXPECT_TRUE(map.relaxed) << "genus " << genus;
-      EXPECT_NEAR(map.area, polygon.area(), 1e-8 * polygon.area()) << "genus " << genus;
-    } else {
-      // Known gap, kept strict: on the coarse genus-6 slab (148,248 refined triangles) the two
-      // halves of an input edge give lifts that disagree by 4e-7 (lift_error; 1.2e-8 on genus
-      // 5). The corner copies' deck transformations are not the cause (they match the exact
-      // corner rotations to 1e-13): the refined chains of some input edges cross the cut up to
-      // 6 times, so their lifts are far group elements (matrix entries up to 6e3 on genus 5),
-      // and applying them near the polygon's rim costs |a|² of the digits. The relaxed map keeps
-      // 198 near-degenerate folds, so the Tutte map and its 145 stay (measured). When this
-      // fails, the gap is closed: move genus 6 above.
-      EXPECT_GT(map.flipped, 0) << "genus " << genus;
-    }
+    EXPECT_EQ(map.flipped, 0) << "genus " << genus;
+    EXPECT_LE(map.area_rms, map.area_rms_before) << "genus " << genus;
+    EXPECT_TRUE(map.relaxed) << "genus " << genus;
+    EXPECT_NEAR(map.area, polygon.area(), 1e-8 * polygon.area()) << "genus " << genus;
     EXPECT_LT(map.seam_error, 1e-9);
     // Canonical points inside the central polygon.
     for (int v = 0; v < m.vertex_count(); ++v)

@@ -62,6 +62,15 @@ class FundamentalPolygon {
   /// InputError when |z| >= 1 or z is not finite.
   Lft reduction(Complex z) const;
 
+  /// The deck transformation (a product of side pairings) that g approximates: the one taking
+  /// the centre to the copy of the polygon holding g(0). A long product of pairings whose
+  /// partial products reach far copies (matrix entries |a| ≫ 1) carries round-off of
+  /// eps·|a|² in its entries, although the element itself may be near; rebuilt by the
+  /// reduction, a near element carries only eps·|g|. Exact whenever g(0) lies within about
+  /// the inradius of a true copy's centre (|a| up to ~10⁶ in double). Throws InputError when
+  /// g(0) is not inside the disk. O(reduction steps · n).
+  Lft group_element(const Lft& g) const;
+
   /// Hyperbolic area 4π(n − 1) (Gauss–Bonnet: (4n − 2)π minus the angle sum 2π).
   double area() const;
 
