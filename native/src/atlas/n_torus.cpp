@@ -17,6 +17,14 @@ constexpr double kChartTolerance = 1e-12;
 // Eq. 39's scale: with it every edge chart is injective for n = 2…8 (7/8 is also what the
 // paper uses; 0.95 already folds for n = 2).
 constexpr double kEdgeScale = 7.0 / 8.0;
+// Hyperbolic radius of the inside and corner charts over the inradius, which is the
+// injectivity radius at the centre and at the corner (the shortest loops through them run
+// across to a paired edge, or along an edge: both 2·inradius long). Larger windows hold
+// larger triangles whole: at the earlier (ρ/2 + inradius)/2 (0.90–0.94 of the inradius),
+// elephant left 112 faces without a chart, helmet 136, anchor 128; at 0.98 19, 44, 104. The
+// edge charts are at their own limit already (7/8; a larger λ folds them from n = 3 on: a
+// paired edge's midpoint lies only two edges round).
+constexpr double kDiskReach = 0.98;
 
 bool identity(const Lft& g) { return g.b == 0.0 && g.c == 0.0 && g.a == g.d; }
 
@@ -101,10 +109,10 @@ NTorusAtlas::NTorusAtlas(int genus) : polygon_(genus) {
   // inside and corner charts must reach past β (they hold the partition wheels) and stay
   // below the inradius (the inside disk stays in the polygon, the corner disk stays injective:
   // disks about the two ends of an edge meet beyond half the edge length, which equals the
-  // inradius here). Both are disks of the hyperbolic radius halfway between.
-  const double rho = 2.0 * std::atanh(big_omega);
+  // inradius here). Both are disks of hyperbolic radius kDiskReach · inradius, past ρ/2
+  // (ρ/2 is 0.80–0.89 of the inradius for n = 2…8), so the partition keeps a margin in them.
   const double inradius = 2.0 * std::atanh(gamma);
-  disk_scale_ = 2.0 * std::tanh((rho / 2.0 + inradius) / 4.0);
+  disk_scale_ = 2.0 * std::tanh(kDiskReach * inradius / 2.0);
 
   wedge_corner_ = polygon_.corner_cycle();
 

@@ -74,7 +74,8 @@ class NTorusAtlas : public Atlas {
   /// Scale of the edge charts, λ = 7/8 (eq. 39).
   double edge_scale() const { return edge_scale_; }
   /// Scale μ = δ of the inside and corner charts (eqs. 35, 44): both are hyperbolic disks of
-  /// radius (ρ/2 + inradius)/2, ρ the corner distance.
+  /// radius 0.98 · inradius (just inside the injectivity radius at the centre and the corner),
+  /// past β at ρ/2, ρ the corner distance.
   double disk_scale() const { return disk_scale_; }
   /// Half-width s of the edge charts' partition squares (eq. 45): their corners meet at β.
   double partition_half_width() const { return partition_half_width_; }
