@@ -3,6 +3,7 @@ double-torus-3-holes, capped) maps onto the hyperbolic 4n-gon with loops found a
 no fold, and hyperbolic areas summing to 4π(n − 1) (to 1e-8 relative: long products of side pairings on the seams); the arrays keep INTERFACES.md's promises.
 The slowest meshes (couplingdown, turbine, the ~90k-face refined_elephant) run with
 MANIFOLD_UV_SLOW=1 and in bench/n_torus_map.py."""
+import functools
 import json
 import math
 import os
@@ -67,10 +68,15 @@ def cases():
         yield pytest.param(n, marks=marks)
 
 
+@functools.lru_cache(maxsize=None)
+def parameterized(name):
+    V, F = load(name)
+    return core.parameterize(V, F)
+
+
 @pytest.mark.parametrize("name", list(cases()))
 def test_cgal_mesh_maps_onto_the_hyperbolic_polygon(name):
-    V, F = load(name)
-    r = core.parameterize(V, F)
+    r = parameterized(name)
     assert len(r.components) == 1
     c = r.components[0]
     genus = CENSUS[name]["genus"]
@@ -128,3 +134,35 @@ def test_a_torus_with_one_loop_less_is_refused():
     loops[0] = len(V) + 5
     with pytest.raises(ValueError):
         core.parameterize(V, (loops, sizes))
+
+
+# Faces no chart holds whole (measured with the disk charts at 0.98 of the inradius): their
+# hyperbolic diameter (1 to 4 on these coarse meshes) is beyond the windows, and the edge
+# charts are at their injectivity limit already. Strict, so each entry goes once it is 0.
+WITHOUT_CHART = {"joint.off": 35, "elephant.off": 19, "helmet.off": 44, "3torus.off": 32,
+                 "anchor.off": 104}
+
+
+def chart_cases():
+    for n in HIGHER_GENUS:
+        if n in SLOW:
+            continue
+        marks = []
+        if n in WITHOUT_CHART:
+            marks.append(pytest.mark.xfail(strict=True, reason=f"issue 5: {WITHOUT_CHART[n]} faces "
+                                           "larger than every chart window (measured)"))
+        yield pytest.param(n, marks=marks)
+
+
+@pytest.mark.parametrize("name", list(chart_cases()))
+def test_every_face_lies_in_one_chart(name):
+    c = parameterized(name).components[0]
+    assert c.faces_without_chart == int((c.triangle_chart < 0).sum())
+    # A packed atlas and the per-chart layers need every face in one chart.
+    assert c.faces_without_chart == 0, f"{c.faces_without_chart} faces without a chart"
+
+
+@pytest.mark.parametrize("name", sorted(WITHOUT_CHART))
+def test_faces_without_a_chart_do_not_grow(name):
+    # The measured gap above is a ceiling: a change that loses coverage fails here.
+    assert parameterized(name).components[0].faces_without_chart <= WITHOUT_CHART[name]
