@@ -119,10 +119,12 @@ def test_cli_map_json_and_obj(cli, tmp_path):
     assert text.count("\nvt ") == len(F[0])  # one vt per corner
 
 
+@pytest.mark.xfail(strict=True, reason="issue 5: the genus-6 holed slab subdivided once now "
+                   "verifies (the relaxed map is brought back into the polygon; genus 7 too, "
+                   "measured): this test needs a new mesh whose map does not verify")
 def test_cli_map_exits_3_when_no_map_is_verified(cli, tmp_path):
-    # The genus-6 holed slab, subdivided once: its lifts lose digits and its map folds 11 faces
-    # (docs/n_torus_map.md; femur verifies since the hyperbolic area is taken from exact
-    # differences).
+    # The genus-6 holed slab, subdivided once: its lifts lost digits and its map folded 11 faces
+    # until the relaxed map was recentred (docs/n_torus_map.md).
     V, (loops, sizes) = meshgen.subdivided_holed_slab(6, 1)
     faces, at = [], 0
     for k in sizes:
