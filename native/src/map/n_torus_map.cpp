@@ -378,7 +378,7 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
     out.refined_relax_flipped = out.flipped;
   }
   HyperbolicHarmonicOptions relax_options;
-  if (far_lifts) relax_options.reduce = reduce;
+  relax_options.reduce = reduce;
   // A relaxation run with moves: its points are the moved ones, and the corner lifts are
   // conjugated by the moves (each snapped to its group element).
   auto adopt_moves = [&](const HyperbolicHarmonicReport& r) {
