@@ -13,8 +13,19 @@
 
 namespace manifold_uv {
 
-/// Call first thing in main(). Also keeps freed memory in the heap for the next stage
-/// instead of handing it back to the kernel.
+/// The heap policy alone (use_huge_pages calls it): every block from the one heap, none
+/// mapped on its own (glibc maps blocks over 32 MB and unmaps them on free, so each large
+/// array of the next stage was fresh zeroed pages again), and freed memory kept for the
+/// next stage instead of handed back to the kernel. MANIFOLD_UV_MALLOC_DEFAULTS=1 leaves
+/// glibc's defaults. Results do not change, only where blocks lie.
+inline void keep_heap() {
+  if (std::getenv("MANIFOLD_UV_MALLOC_DEFAULTS")) return;
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  mallopt(M_TOP_PAD, 64 << 20);  // fewer, larger heap extensions; untouched pad costs nothing
+}
+
+/// Call first thing in main(): restarts once with glibc's huge-page tunable, then keep_heap().
 inline void use_huge_pages(char** argv) {
   const char* tunables = std::getenv("GLIBC_TUNABLES");
   if (!std::getenv("MANIFOLD_UV_NO_HUGE_PAGES") && !(tunables && std::strstr(tunables, "hugetlb"))) {
@@ -24,8 +35,7 @@ inline void use_huge_pages(char** argv) {
     execv("/proc/self/exe", argv);  // returns only on failure: carry on without
     unsetenv("GLIBC_TUNABLES");
   }
-  mallopt(M_MMAP_THRESHOLD, 32 << 20);
-  mallopt(M_TRIM_THRESHOLD, 1 << 30);
+  keep_heap();
 }
 
 }  // namespace manifold_uv

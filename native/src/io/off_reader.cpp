@@ -139,6 +139,8 @@ PolygonMesh parse_off(const std::string& text, const std::string& name) {
   PolygonMesh mesh;
   mesh.positions.reserve(std::min<std::size_t>(nv, text.size() / kMinVertexBytes + 1));
   mesh.face_start.reserve(std::min<std::size_t>(nf, text.size() / kMinFaceBytes + 1) + 1);
+  // Triangles are the common case; a polygon mesh grows past this once.
+  mesh.corner_vertex.reserve(3 * (mesh.face_start.capacity() - 1));
   const std::size_t coordinates = header.homogeneous ? 4 : 3;
   for (int v = 0; v < nv; ++v) {
     if (!lines.next(tokens))

@@ -48,8 +48,10 @@ LocalSurface local_surface(const PolygonMesh& mesh, const Topology& topo, int co
   LocalSurface s;
   s.capped = cap_holes(mesh, topo, component, triangulation);
   std::vector<int> local(mesh.vertex_count() + s.capped.virtual_positions.size(), -1);
+  const std::size_t nt = s.capped.triangles.size();
+  s.mesh.corner_vertex.reserve(3 * nt), s.mesh.face_start.reserve(nt + 1);
+  std::vector<int> face(3);
   for (const auto& t : s.capped.triangles) {
-    std::vector<int> face(3);
     for (int k = 0; k < 3; ++k) {
       int& l = local[t[k]];
       if (l < 0) {

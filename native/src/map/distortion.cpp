@@ -50,20 +50,20 @@ TriangleDistortion triangle_distortion(const std::array<Eigen::Vector3d, 3>& mes
   return out;
 }
 
-Distortion distortion(const std::vector<std::array<Eigen::Vector3d, 3>>& mesh,
-                      const std::vector<std::array<Eigen::Vector3d, 3>>& image, double zero_area) {
-  if (mesh.size() != image.size())
-    throw InputError("distortion needs one image per mesh triangle, got " +
-                     std::to_string(image.size()) + " images for " + std::to_string(mesh.size()) +
-                     " triangles");
-  const std::size_t nt = mesh.size();
+namespace {
+
+// The summary over nt triangles whose corners mesh_at(t) and image_at(t) give, so callers
+// need not copy 144 bytes a triangle into two arrays first (on a 442k-triangle disk that was
+// 64 MB of fresh pages per call).
+template <typename MeshAt, typename ImageAt>
+Distortion distortion_over(std::size_t nt, MeshAt mesh_at, ImageAt image_at, double zero_area) {
   std::vector<TriangleDistortion> tri(nt);
   Distortion out;
   out.area_ratio.assign(nt, NAN);
   out.conformal.assign(nt, NAN);
   double mesh_total = 0, image_total = 0;
   for (std::size_t t = 0; t < nt; ++t) {
-    tri[t] = triangle_distortion(mesh[t], image[t]);
+    tri[t] = triangle_distortion(mesh_at(t), image_at(t));
     if (!(tri[t].mesh_area > zero_area)) continue;
     mesh_total += tri[t].mesh_area;
     image_total += tri[t].image_area;
@@ -100,6 +100,42 @@ Distortion distortion(const std::vector<std::array<Eigen::Vector3d, 3>>& mesh,
   return out;
 }
 
+}  // namespace
+
+Distortion distortion(const std::vector<std::array<Eigen::Vector3d, 3>>& mesh,
+                      const std::vector<std::array<Eigen::Vector3d, 3>>& image, double zero_area) {
+  if (mesh.size() != image.size())
+    throw InputError("distortion needs one image per mesh triangle, got " +
+                     std::to_string(image.size()) + " images for " + std::to_string(mesh.size()) +
+                     " triangles");
+  return distortion_over(
+      mesh.size(), [&](std::size_t t) -> const auto& { return mesh[t]; },
+      [&](std::size_t t) -> const auto& { return image[t]; }, zero_area);
+}
+
+Distortion distortion(const std::vector<Eigen::Vector3d>& positions,
+                      const std::vector<std::array<int, 3>>& triangles,
+                      const std::vector<std::array<Eigen::Vector3d, 3>>& image, double zero_area) {
+  if (triangles.size() != image.size())
+    throw InputError("distortion needs one image per mesh triangle, got " +
+                     std::to_string(image.size()) + " images for " +
+                     std::to_string(triangles.size()) + " triangles");
+  const int nv = static_cast<int>(positions.size());
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int v : triangles[t])
+      if (v < 0 || v >= nv)
+        throw InputError("distortion: triangle " + std::to_string(t) + " has vertex " +
+                         std::to_string(v) + ", expected one of the " + std::to_string(nv) +
+                         " positions");
+  return distortion_over(
+      triangles.size(),
+      [&](std::size_t t) {
+        const auto& f = triangles[t];
+        return std::array<Eigen::Vector3d, 3>{positions[f[0]], positions[f[1]], positions[f[2]]};
+      },
+      [&](std::size_t t) -> const auto& { return image[t]; }, zero_area);
+}
+
 Distortion hyperbolic_distortion(const std::vector<std::array<Eigen::Vector3d, 3>>& mesh,
                                  const std::vector<std::array<Eigen::Vector3d, 3>>& image,
                                  double zero_area) {
@@ -129,18 +165,23 @@ Distortion plane_distortion(const DiskMesh& disk, const Eigen::MatrixX2d& uv) {
   if (uv.rows() != disk.vertex_count())
     throw InputError("uv has " + std::to_string(uv.rows()) + " rows, expected one per vertex (" +
                      std::to_string(disk.vertex_count()) + ")");
-  std::vector<std::array<Eigen::Vector3d, 3>> mesh(disk.triangle_count()),
-      image(disk.triangle_count());
   Eigen::AlignedBox3d box;
   for (const auto& p : disk.positions) box.extend(p);
-  for (int t = 0; t < disk.triangle_count(); ++t)
-    for (int k = 0; k < 3; ++k) {
-      const int v = disk.triangles[t][k];
-      mesh[t][k] = disk.positions[v];
-      image[t][k] = Eigen::Vector3d(uv(v, 0), uv(v, 1), 0);
-    }
   const double diagonal = box.diagonal().norm();
-  return distortion(mesh, image, kZeroAreaTolerance * diagonal * diagonal);
+  return distortion_over(
+      disk.triangles.size(),
+      [&](std::size_t t) {
+        const auto& f = disk.triangles[t];
+        return std::array<Eigen::Vector3d, 3>{disk.positions[f[0]], disk.positions[f[1]],
+                                              disk.positions[f[2]]};
+      },
+      [&](std::size_t t) {
+        std::array<Eigen::Vector3d, 3> image;
+        for (int k = 0; k < 3; ++k)
+          image[k] = Eigen::Vector3d(uv(disk.triangles[t][k], 0), uv(disk.triangles[t][k], 1), 0);
+        return image;
+      },
+      kZeroAreaTolerance * diagonal * diagonal);
 }
 
 }  // namespace manifold_uv

@@ -12,28 +12,41 @@ namespace {
 // Triangles binned by their bounding boxes in a plane.
 class TriangleGrid {
  public:
-  void build(const std::vector<std::array<Eigen::Vector2d, 3>>& tris, const std::vector<int>& ids) {
-    ids_ = ids;
-    tris_ = tris;
+  // By value: the callers' temporaries are moved in, not copied.
+  void build(std::vector<std::array<Eigen::Vector2d, 3>> tris, std::vector<int> ids) {
+    ids_ = std::move(ids);
+    tris_ = std::move(tris);
     box_ = Eigen::AlignedBox2d();
-    for (const auto& t : tris)
+    for (const auto& t : tris_)
       for (const auto& p : t) box_.extend(p);
-    n_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(tris.size()))));
-    cells_.assign(static_cast<std::size_t>(n_) * n_, {});
-    for (std::size_t i = 0; i < tris.size(); ++i) {
+    n_ = std::max(1, static_cast<int>(std::sqrt(static_cast<double>(tris_.size()))));
+    // Cells as one array (counting sort, triangles in order within a cell): a vector per
+    // cell was a small allocation per triangle.
+    const std::size_t cell_count = static_cast<std::size_t>(n_) * n_;
+    cell_start_.assign(cell_count + 1, 0);
+    auto for_cells = [&](std::size_t i, auto visit) {
       Eigen::AlignedBox2d b;
-      for (const auto& p : tris[i]) b.extend(p);
+      for (const auto& p : tris_[i]) b.extend(p);
       const auto lo = cell(b.min()), hi = cell(b.max());
       for (int y = lo.y(); y <= hi.y(); ++y)
-        for (int x = lo.x(); x <= hi.x(); ++x) cells_[y * n_ + x].push_back(static_cast<int>(i));
-    }
+        for (int x = lo.x(); x <= hi.x(); ++x) visit(static_cast<std::size_t>(y) * n_ + x);
+    };
+    for (std::size_t i = 0; i < tris_.size(); ++i)
+      for_cells(i, [&](std::size_t c) { ++cell_start_[c + 1]; });
+    for (std::size_t c = 0; c < cell_count; ++c) cell_start_[c + 1] += cell_start_[c];
+    cell_items_.resize(cell_start_[cell_count]);
+    std::vector<int> fill(cell_start_.begin(), cell_start_.end() - 1);
+    for (std::size_t i = 0; i < tris_.size(); ++i)
+      for_cells(i, [&](std::size_t c) { cell_items_[fill[c]++] = static_cast<int>(i); });
   }
   // Best (largest smallest coordinate) triangle holding p, to a tolerance.
   std::pair<int, Eigen::Vector3d> find(const Eigen::Vector2d& p) const {
     std::pair<int, Eigen::Vector3d> best{-1, Eigen::Vector3d::Constant(std::nan(""))};
     if (box_.isEmpty() || box_.exteriorDistance(p) > 1e-12) return best;
     double best_min = -1e-9;
-    for (int i : cells_[cell(p).y() * n_ + cell(p).x()]) {
+    const std::size_t c = static_cast<std::size_t>(cell(p).y()) * n_ + cell(p).x();
+    for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
+      const int i = cell_items_[k];
       const auto& t = tris_[i];
       const Eigen::Vector2d a = t[1] - t[0], b = t[2] - t[0], q = p - t[0];
       const double d = a.x() * b.y() - a.y() * b.x();
@@ -52,7 +65,7 @@ class TriangleGrid {
   }
   std::vector<std::array<Eigen::Vector2d, 3>> tris_;
   std::vector<int> ids_;
-  std::vector<std::vector<int>> cells_;
+  std::vector<int> cell_start_, cell_items_;  // triangles of cell c: items [start[c], start[c + 1])
   Eigen::AlignedBox2d box_;
   int n_ = 1;
 };
@@ -62,11 +75,12 @@ class PlanarInverse : public InverseMap {
   PlanarInverse(const std::vector<std::array<Eigen::Vector3d, 3>>& corners, ManifoldKind kind) : kind_(kind) {
     std::vector<std::array<Eigen::Vector2d, 3>> tris;
     std::vector<int> ids;
+    tris.reserve(corners.size()), ids.reserve(corners.size());
     for (std::size_t t = 0; t < corners.size(); ++t) {
       tris.push_back({corners[t][0].head<2>(), corners[t][1].head<2>(), corners[t][2].head<2>()});
       ids.push_back(static_cast<int>(t));
     }
-    grid_.build(tris, ids);
+    grid_.build(std::move(tris), std::move(ids));
   }
   std::pair<int, Eigen::Vector3d> locate(const Eigen::Vector3d& P) const override {
     if (kind_ == ManifoldKind::plane) return grid_.find(P.head<2>());
@@ -111,7 +125,7 @@ class SphereInverse : public InverseMap {
         for (int k = 0; k < 3 && held; ++k) held = gnomonic(face, corners_[t][k], g[k]);
         if (held) tris.push_back(g), ids.push_back(static_cast<int>(t));
       }
-      grids_[face].build(tris, ids);
+      grids_[face].build(std::move(tris), std::move(ids));
     }
   }
   std::pair<int, Eigen::Vector3d> locate(const Eigen::Vector3d& P) const override {
@@ -181,7 +195,7 @@ class HyperbolicInverse : public InverseMap {
         copies_.push_back({static_cast<int>(t), g.inverse()});
       }
     }
-    grid_.build(tris, ids);
+    grid_.build(std::move(tris), std::move(ids));
   }
   std::pair<int, Eigen::Vector3d> locate(const Eigen::Vector3d& P) const override {
     const Complex z(P.x(), P.y());

@@ -69,14 +69,18 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
     // Outputs for the input triangles (virtual caps left out).
     const int C = cm.charts;
     std::vector<std::array<Eigen::Vector3d, 3>> connected;  // per output triangle
+    // Reserved once: grown by doubling, these arrays (about 250 bytes a triangle) touched
+    // twice their size in fresh pages on large meshes (README "Speed notes").
+    const std::size_t nt = s.capped.triangles.size();
+    cm.triangles.reserve(nt), cm.triangle_face.reserve(nt), cm.triangle_corner.reserve(nt);
+    cm.triangle_chart.reserve(nt), cm.corner_canonical.reserve(nt), cm.chart_st.reserve(nt * 3 * C * 2);
+    std::vector<char> may_hold(C);
     for (std::size_t t = 0; t < s.capped.triangles.size() && !b.corners.empty(); ++t) {
       if (s.capped.triangle_face[t] < 0) continue;
       cm.triangles.push_back(s.capped.triangles[t]);
       cm.triangle_face.push_back(s.capped.triangle_face[t]);
       cm.triangle_corner.push_back(s.capped.triangle_corner[t]);
       cm.triangle_chart.push_back(b.triangle_chart[t]);
-      cm.corner_st.push_back(b.corner_st[t]);
-      connected.push_back(b.corners[t]);
       std::array<Eigen::Vector3d, 3> canonical;
       for (int k = 0; k < 3; ++k) canonical[k] = b.vertex[s.mesh.corner_vertex[3 * t + k]];
       // The n-holed torus gives one connected copy, which may reach past the polygon.
@@ -84,7 +88,7 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       cm.corner_canonical.push_back(canonical);
       // Torus and cylinder: a transition (trigonometry per corner) only into the charts whose
       // window can hold the triangle; the others cannot hold all three corners.
-      std::vector<char> may_hold(C, 1);
+      may_hold.assign(C, 1);
       if (cm.manifold == ManifoldKind::torus || cm.manifold == ManifoldKind::cylinder)
         for (int c = 0; c < C; ++c)
           may_hold[c] = periodic_chart_may_hold(b.corners[t], c, cm.manifold == ManifoldKind::torus);
@@ -102,6 +106,17 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
         }
       if (b.triangle_chart[t] < 0) ++cm.faces_without_chart;
     }
+    // The corners and their chart positions are the builder's where no cap was left out,
+    // moved rather than copied (120 bytes a triangle).
+    if (cm.triangles.size() == b.corners.size() && b.corner_st.size() == b.corners.size()) {
+      cm.corner_st = std::move(b.corner_st);
+      connected = std::move(b.corners);
+    } else {
+      cm.corner_st.reserve(cm.triangles.size()), connected.reserve(cm.triangles.size());
+      for (std::size_t t = 0; t < s.capped.triangles.size() && !b.corners.empty(); ++t)
+        if (s.capped.triangle_face[t] >= 0)
+          cm.corner_st.push_back(b.corner_st[t]), connected.push_back(b.corners[t]);
+    }
     // A chart holds the whole triangle only if it holds all three corners.
     for (std::size_t t = 0; t < cm.triangles.size(); ++t)
       for (int c = 0; c < C; ++c) {
@@ -110,6 +125,7 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
         if (!all)
           for (int k = 0; k < 3; ++k) cm.chart_st[((t * 3 + k) * C + c) * 2] = cm.chart_st[((t * 3 + k) * C + c) * 2 + 1] = kNaN;
       }
+    cm.vertex_ids.reserve(s.mesh.vertex_count()), cm.vertex_canonical.reserve(s.mesh.vertex_count());
     for (int v = 0; v < s.mesh.vertex_count() && !b.vertex.empty(); ++v)
       if (s.input_vertex[v] >= 0) cm.vertex_ids.push_back(s.input_vertex[v]), cm.vertex_canonical.push_back(b.vertex[v]);
 
@@ -129,16 +145,18 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
     cm.repaired_faces = b.repaired;
 
     if (!cm.triangles.empty()) {
-      std::vector<std::array<Eigen::Vector3d, 3>> mesh_tris, image_tris;
-      for (std::size_t t = 0; t < cm.triangles.size(); ++t) {
-        mesh_tris.push_back({mesh.positions[cm.triangles[t][0]], mesh.positions[cm.triangles[t][1]], mesh.positions[cm.triangles[t][2]]});
-        image_tris.push_back(cm.corner_canonical[t]);
-      }
       const bool hyperbolic = cm.manifold == ManifoldKind::n_torus;
-      cm.distortion = hyperbolic ? hyperbolic_distortion(mesh_tris, image_tris, zero_area)
-                                 : distortion(mesh_tris, image_tris, zero_area);
+      if (hyperbolic) {
+        std::vector<std::array<Eigen::Vector3d, 3>> mesh_tris;
+        mesh_tris.reserve(cm.triangles.size());
+        for (const auto& f : cm.triangles)
+          mesh_tris.push_back({mesh.positions[f[0]], mesh.positions[f[1]], mesh.positions[f[2]]});
+        cm.distortion = hyperbolic_distortion(mesh_tris, cm.corner_canonical, zero_area);
+      } else {
+        cm.distortion = distortion(mesh.positions, cm.triangles, cm.corner_canonical, zero_area);
+      }
       cm.inverse = hyperbolic ? make_hyperbolic_inverse_map(cm.genus, connected)
-                              : make_inverse_map(cm.manifold, connected);
+                              : make_inverse_map(cm.manifold, std::move(connected));
 
       // The partition chart of each polygon: that of its first triangle's centroid; the
       // polygon's corners go into the atlas in that chart's coordinates.

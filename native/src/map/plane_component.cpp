@@ -16,8 +16,14 @@ ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int co
   ComponentImage b;
   // Multigrid, not the LU: 4x faster on the 442k-triangle disk, never slower on CGAL's disks,
   // the same map within 2e-11 (README "Speed notes").
-  PlaneMap plane =
-      build_plane_map(make_disk(mesh, topo, component, triangulation), LinearSolver::multigrid);
+  // The local surface's capped triangles are the ones make_disk(mesh, topo, ...) would cap
+  // again; that overload is kept for the components that are no disk, for its message.
+  const ComponentTopology& comp = topo.components[component];
+  const bool disk = comp.orientable && comp.genus == 0 && comp.boundary_loops == 1 &&
+                    comp.holes_capped == 0;
+  PlaneMap plane = build_plane_map(disk ? make_disk(mesh.positions, s.capped.triangles)
+                                        : make_disk(mesh, topo, component, triangulation),
+                                   LinearSolver::multigrid);
   PlanarValidity validity = check_unit_square_map(plane.disk, plane.uv);
   if (!validity.bijective && validity.flipped_faces > 0) {
     // The square's loop runs counter-clockwise, so a valid map is positive.

@@ -1,11 +1,13 @@
 #include "manifold_uv/map/stretch_relax.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <string>
 
 #include "manifold_uv/error.h"
 #include "manifold_uv/map/distortion.h"
+#include "manifold_uv/topology/topology.h"
 
 namespace manifold_uv {
 namespace {
@@ -21,6 +23,33 @@ bool all_oriented(const DiskMesh& disk, const Eigen::MatrixX2d& uv) {
   for (const auto& t : disk.triangles)
     if (!(sign * signed_area2(uv.row(t[0]), uv.row(t[1]), uv.row(t[2])) > 0)) return false;
   return true;
+}
+
+// plane_distortion(disk, uv).stretch_l2 in one pass with no per-triangle arrays: the sums
+// are taken over the same triangles in the same order, so the figure is bit-identical.
+double plane_stretch_l2(const DiskMesh& disk, const Eigen::MatrixX2d& uv) {
+  Eigen::AlignedBox3d box;
+  for (const auto& p : disk.positions) box.extend(p);
+  const double diagonal = box.diagonal().norm();
+  const double zero_area = kZeroAreaTolerance * diagonal * diagonal;
+  double mesh_total = 0, image_total = 0, stretch2_sum = 0;
+  int faces = 0;
+  for (const auto& t : disk.triangles) {
+    std::array<Eigen::Vector3d, 3> mesh, image;
+    for (int k = 0; k < 3; ++k) {
+      mesh[k] = disk.positions[t[k]];
+      image[k] = Eigen::Vector3d(uv(t[k], 0), uv(t[k], 1), 0);
+    }
+    const TriangleDistortion d = triangle_distortion(mesh, image);
+    if (!(d.mesh_area > zero_area)) continue;
+    mesh_total += d.mesh_area;
+    image_total += d.image_area;
+    stretch2_sum += d.mesh_area * (1 / (d.sigma1 * d.sigma1) + 1 / (d.sigma2 * d.sigma2)) / 2;
+    ++faces;
+  }
+  if (faces == 0) return Distortion().stretch_l2;
+  const double inv_s = std::sqrt(image_total / mesh_total);
+  return image_total > 0 ? inv_s * std::sqrt(stretch2_sum / mesh_total) : INFINITY;
 }
 
 }  // namespace
@@ -76,7 +105,7 @@ StretchRelaxStats stretch_relax(const DiskMesh& disk, const FloaterWeights& weig
     throw InputError("stretch_relax needs non-negative rounds and sweeps, got " +
                      std::to_string(options.resolves) + " and " + std::to_string(options.sweeps));
   StretchRelaxStats stats;
-  stats.stretch_before = stats.stretch_after = plane_distortion(disk, uv).stretch_l2;
+  stats.stretch_before = stats.stretch_after = plane_stretch_l2(disk, uv);
   const VertexStars stars = vertex_stars(disk);
   std::vector<char> free(disk.vertex_count(), 0);
   for (int v = 0; v < disk.vertex_count(); ++v) free[v] = !stars.on_boundary[v];
@@ -87,7 +116,7 @@ StretchRelaxStats stretch_relax(const DiskMesh& disk, const FloaterWeights& weig
     Eigen::MatrixX2d trial = uv;
     solve_free(disk, next, free, trial, solver);
     // Floater's theorem says the trial is valid; doubles get the last word.
-    const double s = plane_distortion(disk, trial).stretch_l2;
+    const double s = plane_stretch_l2(disk, trial);
     if (!(s < stats.stretch_after) || !all_oriented(disk, trial)) break;
     uv = std::move(trial);
     current = std::move(next);
@@ -98,7 +127,7 @@ StretchRelaxStats stretch_relax(const DiskMesh& disk, const FloaterWeights& weig
     Eigen::MatrixX2d trial = uv;
     const RelaxStats r = relax(disk, stars, stretch_weights(current, vertex_stretch(disk, uv)),
                                options.sweeps, trial);
-    const double s = plane_distortion(disk, trial).stretch_l2;
+    const double s = plane_stretch_l2(disk, trial);
     if (s < stats.stretch_after) {
       uv = std::move(trial);
       stats.stretch_after = s;

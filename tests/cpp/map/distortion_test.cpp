@@ -105,5 +105,63 @@ TEST(Distortion, ZeroAreaMeshFacesAreLeftOut) {
   EXPECT_THROW(plane_distortion(disk, Eigen::MatrixX2d::Zero(2, 2)), InputError);
 }
 
+// The indexed overload and plane_distortion read the corners in place; their figures must be
+// the copied corners' to the last bit, on a bumpy disk under a non-affine map.
+TEST(Distortion, IndexedTrianglesGiveTheCopiedCornersFiguresBitForBit) {
+  DiskMesh disk = testing::grid_disk(9, 0.2);
+  for (auto& p : disk.positions) p.z() = 0.3 * std::sin(3 * p.x()) * std::cos(2 * p.y());
+  Eigen::MatrixX2d uv(disk.vertex_count(), 2);
+  for (int v = 0; v < disk.vertex_count(); ++v) {
+    const Eigen::Vector3d& p = disk.positions[v];
+    uv.row(v) << p.x() + 0.2 * p.y() * p.y(), 0.7 * p.y() + 0.1 * std::sin(5 * p.x());
+  }
+  std::vector<std::array<Eigen::Vector3d, 3>> mesh, image;
+  for (const auto& t : disk.triangles) {
+    std::array<Eigen::Vector3d, 3> m, q;
+    for (int k = 0; k < 3; ++k) m[k] = disk.positions[t[k]], q[k] = {uv(t[k], 0), uv(t[k], 1), 0};
+    mesh.push_back(m), image.push_back(q);
+  }
+  const double zero_area = 1e-12;
+  const Distortion copied = distortion(mesh, image, zero_area);
+  const Distortion indexed = distortion(disk.positions, disk.triangles, image, zero_area);
+  ASSERT_EQ(copied.faces, disk.triangle_count());  // no NaN entries to compare
+  EXPECT_GT(copied.area_rms, 0.01);  // not a map whose figures are trivially equal
+  EXPECT_EQ(indexed.faces, copied.faces);
+  EXPECT_EQ(indexed.area_rms, copied.area_rms);
+  EXPECT_EQ(indexed.area_max, copied.area_max);
+  EXPECT_EQ(indexed.conformal_mean, copied.conformal_mean);
+  EXPECT_EQ(indexed.conformal_max, copied.conformal_max);
+  EXPECT_EQ(indexed.stretch_l2, copied.stretch_l2);
+  EXPECT_EQ(indexed.stretch_linf, copied.stretch_linf);
+  EXPECT_EQ(indexed.area_ratio, copied.area_ratio);
+  EXPECT_EQ(indexed.conformal, copied.conformal);
+  // plane_distortion measures against the disk's own zero-area bound.
+  Eigen::AlignedBox3d box;
+  for (const auto& p : disk.positions) box.extend(p);
+  const double diagonal = box.diagonal().norm();
+  const Distortion plane = plane_distortion(disk, uv);
+  const Distortion reference = distortion(mesh, image, kZeroAreaTolerance * diagonal * diagonal);
+  EXPECT_EQ(plane.area_rms, reference.area_rms);
+  EXPECT_EQ(plane.stretch_l2, reference.stretch_l2);
+  EXPECT_EQ(plane.conformal_mean, reference.conformal_mean);
+  EXPECT_EQ(plane.area_ratio, reference.area_ratio);
+}
+
+TEST(Distortion, IndexedTrianglesAreValidated) {
+  const DiskMesh disk = testing::grid_disk(3, 0);
+  std::vector<std::array<Eigen::Vector3d, 3>> image(disk.triangle_count());
+  EXPECT_THROW(distortion(disk.positions, disk.triangles, {}, 0), InputError);
+  auto bad = disk.triangles;
+  bad[1][2] = disk.vertex_count();
+  try {
+    distortion(disk.positions, bad, image, 0);
+    FAIL() << "an index past the positions was accepted";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("triangle 1"), std::string::npos) << e.what();
+  }
+  bad[1][2] = -1;
+  EXPECT_THROW(distortion(disk.positions, bad, image, 0), InputError);
+}
+
 }  // namespace
 }  // namespace manifold_uv

@@ -25,8 +25,9 @@ TEST(StretchRelax, LowersStretchAndKeepsTheMapBijectiveOnCgalDisks) {
     const StretchRelaxStats stats = stretch_relax(plane.disk, plane.weights, {}, uv);
     const Distortion after = plane_distortion(plane.disk, uv);
     EXPECT_TRUE(check_unit_square_map(plane.disk, uv).bijective);
-    EXPECT_NEAR(stats.stretch_before, before.stretch_l2, 1e-12 * before.stretch_l2);
-    EXPECT_NEAR(stats.stretch_after, after.stretch_l2, 1e-12 * after.stretch_l2);
+    // The relax measures stretch in one pass of its own: the same figure to the last bit.
+    EXPECT_EQ(stats.stretch_before, before.stretch_l2);
+    EXPECT_EQ(stats.stretch_after, after.stretch_l2);
     EXPECT_LE(after.stretch_l2, before.stretch_l2);
     for (int b : plane.disk.boundary) EXPECT_EQ(uv.row(b), plane.uv.row(b));
     ++measured;

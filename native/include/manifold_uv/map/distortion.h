@@ -42,6 +42,12 @@ struct Distortion {
 Distortion distortion(const std::vector<std::array<Eigen::Vector3d, 3>>& mesh,
                       const std::vector<std::array<Eigen::Vector3d, 3>>& image, double zero_area);
 
+/// The same with the mesh triangles as #T vertex triples into positions (#V), so the caller
+/// copies no corners; the figures are bit-identical to the overload above. Cost O(#T).
+Distortion distortion(const std::vector<Eigen::Vector3d>& positions,
+                      const std::vector<std::array<int, 3>>& triangles,
+                      const std::vector<std::array<Eigen::Vector3d, 3>>& image, double zero_area);
+
 /// The same against hyperbolic image triangles: image holds Poincaré-disk points (x, y, 0) of
 /// one connected copy per triangle. Each image is measured as the flat triangle with the
 /// geodesic triangle's hyperbolic side lengths, scaled to its hyperbolic area (π − angle
