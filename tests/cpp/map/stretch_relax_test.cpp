@@ -78,6 +78,7 @@ TEST(StretchRelax, RefusesBadInput) {
   EXPECT_THROW(stretch_weights(plane.weights, std::vector<double>(2, 1.0)), InputError);
   Eigen::MatrixX2d short_uv = uv.topRows(2);
   EXPECT_THROW(vertex_stretch(plane.disk, short_uv), InputError);
+  EXPECT_THROW(stretch_relax(plane.disk, plane.weights, {}, short_uv), InputError);
 }
 
 }  // namespace
