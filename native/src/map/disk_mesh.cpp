@@ -104,6 +104,9 @@ DiskMesh make_disk(const std::vector<Eigen::Vector3d>& positions,
     }
   }
   // Local numbers follow the input numbers, so an all-referenced input keeps its numbering.
+  const auto referenced = static_cast<std::size_t>(std::count(local.begin(), local.end(), 0));
+  disk.positions.reserve(referenced), disk.vertex_input.reserve(referenced);
+  disk.vertex_parents.reserve(referenced);
   for (int v = 0; v < n_input; ++v) {
     if (local[v] < 0) continue;
     local[v] = disk.vertex_count();

@@ -33,9 +33,16 @@ bool acceptable(const std::vector<double>& w) {
   return true;
 }
 
+// Scratch arrays reused from vertex to vertex (two allocations a vertex otherwise).
+struct PolarScratch {
+  std::vector<double> phi;
+  std::vector<Eigen::Vector2d> q;
+};
+
 // Floater's shape-preserving weights; false where the polar map degenerates.
 bool shape_preserving(const std::vector<Eigen::Vector3d>& arm, const std::vector<double>& radius,
-                      const std::vector<double>& angle, std::vector<double>& w) {
+                      const std::vector<double>& angle, std::vector<double>& w,
+                      PolarScratch& scratch) {
   const int d = static_cast<int>(arm.size());
   const double longest = *std::max_element(radius.begin(), radius.end());
   double total = 0;
@@ -44,10 +51,12 @@ bool shape_preserving(const std::vector<Eigen::Vector3d>& arm, const std::vector
     total += angle[j];
   }
   // Geodesic polar map: lengths kept, angles scaled to sum to 2π.
-  std::vector<double> phi(d + 1, 0.0);
+  std::vector<double>& phi = scratch.phi;
+  phi.assign(d + 1, 0.0);
   for (int j = 0; j < d; ++j) phi[j + 1] = phi[j] + angle[j] * (2 * M_PI / total);
   phi[d] = 2 * M_PI;
-  std::vector<Eigen::Vector2d> q(d);
+  std::vector<Eigen::Vector2d>& q = scratch.q;
+  q.resize(d);
   for (int j = 0; j < d; ++j)
     q[j] = radius[j] * Eigen::Vector2d(std::cos(phi[j]), std::sin(phi[j]));
 
@@ -98,6 +107,7 @@ FloaterWeights floater_weights(const DiskMesh& disk, const VertexStars& stars) {
   out.weight.reserve(stars.ring.size());
   std::vector<Eigen::Vector3d> arm;
   std::vector<double> radius, angle, w;
+  PolarScratch scratch;
   for (int v = 0; v < nv; ++v) {
     if (!stars.on_boundary[v]) {
       const int d = stars.degree(v);
@@ -109,7 +119,7 @@ FloaterWeights floater_weights(const DiskMesh& disk, const VertexStars& stars) {
         radius[j] = arm[j].norm();
       }
       for (int j = 0; j < d; ++j) angle[j] = angle_between(arm[j], arm[(j + 1) % d]);
-      if (!shape_preserving(arm, radius, angle, w)) {
+      if (!shape_preserving(arm, radius, angle, w, scratch)) {
         if (mean_value(radius, angle, w)) {
           ++out.mean_value_fallbacks;
         } else {
