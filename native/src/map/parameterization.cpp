@@ -72,8 +72,12 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
     // Reserved once: grown by doubling, these arrays (about 250 bytes a triangle) touched
     // twice their size in fresh pages on large meshes (README "Speed notes").
     const std::size_t nt = s.capped.triangles.size();
-    cm.triangles.reserve(nt), cm.triangle_face.reserve(nt), cm.triangle_corner.reserve(nt);
-    cm.triangle_chart.reserve(nt), cm.corner_canonical.reserve(nt), cm.chart_st.reserve(nt * 3 * C * 2);
+    cm.triangles.reserve(nt);
+    cm.triangle_face.reserve(nt);
+    cm.triangle_corner.reserve(nt);
+    cm.triangle_chart.reserve(nt);
+    cm.corner_canonical.reserve(nt);
+    cm.chart_st.reserve(nt * 3 * C * 2);
     std::vector<char> may_hold(C);
     for (std::size_t t = 0; t < s.capped.triangles.size() && !b.corners.empty(); ++t) {
       if (s.capped.triangle_face[t] < 0) continue;
@@ -112,7 +116,8 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       cm.corner_st = std::move(b.corner_st);
       connected = std::move(b.corners);
     } else {
-      cm.corner_st.reserve(cm.triangles.size()), connected.reserve(cm.triangles.size());
+      cm.corner_st.reserve(cm.triangles.size());
+      connected.reserve(cm.triangles.size());
       for (std::size_t t = 0; t < s.capped.triangles.size() && !b.corners.empty(); ++t)
         if (s.capped.triangle_face[t] >= 0)
           cm.corner_st.push_back(b.corner_st[t]), connected.push_back(b.corners[t]);
@@ -125,7 +130,8 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
         if (!all)
           for (int k = 0; k < 3; ++k) cm.chart_st[((t * 3 + k) * C + c) * 2] = cm.chart_st[((t * 3 + k) * C + c) * 2 + 1] = kNaN;
       }
-    cm.vertex_ids.reserve(s.mesh.vertex_count()), cm.vertex_canonical.reserve(s.mesh.vertex_count());
+    cm.vertex_ids.reserve(s.mesh.vertex_count());
+    cm.vertex_canonical.reserve(s.mesh.vertex_count());
     for (int v = 0; v < s.mesh.vertex_count() && !b.vertex.empty(); ++v)
       if (s.input_vertex[v] >= 0) cm.vertex_ids.push_back(s.input_vertex[v]), cm.vertex_canonical.push_back(b.vertex[v]);
 

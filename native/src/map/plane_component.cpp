@@ -19,8 +19,8 @@ ComponentImage build_plane(const PolygonMesh& mesh, const Topology& topo, int co
   // The local surface's capped triangles are the ones make_disk(mesh, topo, ...) would cap
   // again; that overload is kept for the components that are no disk, for its message.
   const ComponentTopology& comp = topo.components[component];
-  const bool disk = comp.orientable && comp.genus == 0 && comp.boundary_loops == 1 &&
-                    comp.holes_capped == 0;
+  const bool disk =
+      comp.orientable && comp.genus == 0 && comp.boundary_loops == 1 && comp.holes_capped == 0;
   PlaneMap plane = build_plane_map(disk ? make_disk(mesh.positions, s.capped.triangles)
                                         : make_disk(mesh, topo, component, triangulation),
                                    LinearSolver::multigrid);

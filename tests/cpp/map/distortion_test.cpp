@@ -125,7 +125,8 @@ TEST(Distortion, IndexedTrianglesGiveTheCopiedCornersFiguresBitForBit) {
   const Distortion copied = distortion(mesh, image, zero_area);
   const Distortion indexed = distortion(disk.positions, disk.triangles, image, zero_area);
   ASSERT_EQ(copied.faces, disk.triangle_count());  // no NaN entries to compare
-  EXPECT_GT(copied.area_rms, 0.01);  // not a map whose figures are trivially equal
+  // Not a map whose figures are trivially equal.
+  EXPECT_GT(copied.area_rms, 0.01);
   EXPECT_EQ(indexed.faces, copied.faces);
   EXPECT_EQ(indexed.area_rms, copied.area_rms);
   EXPECT_EQ(indexed.area_max, copied.area_max);
