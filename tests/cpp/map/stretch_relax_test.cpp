@@ -25,8 +25,9 @@ TEST(StretchRelax, LowersStretchAndKeepsTheMapBijectiveOnCgalDisks) {
     const StretchRelaxStats stats = stretch_relax(plane.disk, plane.weights, {}, uv);
     const Distortion after = plane_distortion(plane.disk, uv);
     EXPECT_TRUE(check_unit_square_map(plane.disk, uv).bijective);
-    EXPECT_NEAR(stats.stretch_before, before.stretch_l2, 1e-12 * before.stretch_l2);
-    EXPECT_NEAR(stats.stretch_after, after.stretch_l2, 1e-12 * after.stretch_l2);
+    // The relax measures stretch in one pass of its own: the same figure to the last bit.
+    EXPECT_EQ(stats.stretch_before, before.stretch_l2);
+    EXPECT_EQ(stats.stretch_after, after.stretch_l2);
     EXPECT_LE(after.stretch_l2, before.stretch_l2);
     for (int b : plane.disk.boundary) EXPECT_EQ(uv.row(b), plane.uv.row(b));
     ++measured;
@@ -77,6 +78,7 @@ TEST(StretchRelax, RefusesBadInput) {
   EXPECT_THROW(stretch_weights(plane.weights, std::vector<double>(2, 1.0)), InputError);
   Eigen::MatrixX2d short_uv = uv.topRows(2);
   EXPECT_THROW(vertex_stretch(plane.disk, short_uv), InputError);
+  EXPECT_THROW(stretch_relax(plane.disk, plane.weights, {}, short_uv), InputError);
 }
 
 }  // namespace
