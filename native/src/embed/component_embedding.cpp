@@ -1,5 +1,6 @@
 #include "manifold_uv/embed/component_embedding.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 
@@ -49,6 +50,13 @@ std::unique_ptr<ChartEmbedding> fit_chart(const ChartSamples& samples, EmbedMeth
   return nullptr;
 }
 
+// What the user can do about faces larger than a chart (a 12-triangle cube on the sphere).
+std::string too_coarse(ManifoldKind kind) {
+  return "; the mesh is too coarse for the " + to_string(kind) +
+         " atlas's charts: subdivide it (split every triangle into four until no face spans more "
+         "than a chart, once for a 12-triangle cube) and embed again";
+}
+
 }  // namespace
 
 std::string to_string(EmbedMethod method) {
@@ -94,21 +102,104 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
         samples[c].position.push_back(positions[v]);
       }
   }
-  for (auto& s : samples) s.spacing.assign(s.st.size(), INFINITY);
-  // Each sample's shortest edge in the chart, for the spline's parameter corrections.
+  for (auto& s : samples) {
+    s.spacing.assign(s.st.size(), INFINITY);
+    s.area.assign(s.st.size(), 0.0);
+  }
+  // Each sample's shortest edge and its share of the triangles' areas in the chart: the
+  // spline's local density.
   for (const auto& tri : map.triangles)
-    for (int k = 0; k < 3; ++k)
-      for (int c = 0; c < charts; ++c) {
-        const int a = sample_of[c][tri[k]], b = sample_of[c][tri[(k + 1) % 3]];
+    for (int c = 0; c < charts; ++c) {
+      int id[3];
+      for (int k = 0; k < 3; ++k) id[k] = sample_of[c][tri[k]];
+      for (int k = 0; k < 3; ++k) {
+        const int a = id[k], b = id[(k + 1) % 3];
         if (a < 0 || b < 0) continue;
         const double d = (samples[c].st[a] - samples[c].st[b]).norm();
         samples[c].spacing[a] = std::min(samples[c].spacing[a], d);
         samples[c].spacing[b] = std::min(samples[c].spacing[b], d);
       }
+      if (id[0] < 0 || id[1] < 0 || id[2] < 0) continue;
+      samples[c].triangles.push_back({id[0], id[1], id[2]});
+      const Eigen::Vector2d e1 = samples[c].st[id[1]] - samples[c].st[id[0]],
+                            e2 = samples[c].st[id[2]] - samples[c].st[id[0]];
+      const double third = std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 6;
+      for (int k = 0; k < 3; ++k) samples[c].area[id[k]] += third;
+    }
+  // Flat points: where a triangle is far wider in a chart than the chart's median spacing
+  // (SplineOptions::flat_far, sizes compared in the triangle's own chart), the chart gets points
+  // of the flat triangle (a barycentric grid of 8 steps, placed by the atlas's triangle_point,
+  // so they lie where evaluation puts them), so that the cells between distant vertices follow
+  // the mesh instead of the weak thin-plate term, which pleats there. Triangles the chart holds
+  // in part (across its border, where the blend still gives it weight) get them at a small
+  // weight: there they only have to hold up cells no vertex reaches. On an evenly sampled chart
+  // the vertices hold every cell, and flat points would only pull a coarse smooth mesh onto
+  // its facets.
+  constexpr double kBorderWeight = 1e-2;
+  std::vector<double> typical(charts, 0.0);
+  for (int c = 0; c < charts; ++c) {
+    std::vector<double> spacing;
+    for (double a : samples[c].area)
+      if (a > 0) spacing.push_back(std::sqrt(a));
+    if (spacing.empty()) continue;
+    std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+    typical[c] = spacing[spacing.size() / 2];
+  }
+  constexpr int kSteps = 8, kPoints = (kSteps + 1) * (kSteps + 2) / 2;
+  for (std::size_t t = 0; t < map.triangles.size(); ++t) {
+    if (map.triangle_chart[t] < 0) continue;
+    const auto& tri = map.triangles[t];
+    const auto& q = map.corner_st[t];
+    const Eigen::Vector2d e1 = q[1] - q[0], e2 = q[2] - q[0];
+    const double area = std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 2;
+    const double size = std::max({e1.norm(), e2.norm(), (q[2] - q[1]).norm()});
+    std::vector<std::pair<int, double>> flat;  // chart, weight
+    for (int c = 0; c < charts; ++c) {
+      const int held =
+          (sample_of[c][tri[0]] >= 0) + (sample_of[c][tri[1]] >= 0) + (sample_of[c][tri[2]] >= 0);
+      if (held > 0 && size > spline.flat_far * typical[c])
+        flat.emplace_back(c, held == 3 ? 1.0 : kBorderWeight);
+    }
+    if (flat.empty()) continue;
+    const double share = area / kPoints;
+    for (int j = 0; j <= kSteps; ++j)
+      for (int i = 0; i + j <= kSteps; ++i) {
+        const Eigen::Vector3d bary(double(kSteps - i - j) / kSteps, double(i) / kSteps,
+                                   double(j) / kSteps);
+        MeshPointChart p;
+        try {
+          p = mesh_point_chart(*atlas, map, static_cast<int>(t), bary);
+        } catch (const InputError&) {
+          continue;
+        }
+        const Eigen::Vector3d position =
+            bary[0] * positions[tri[0]] + bary[1] * positions[tri[1]] + bary[2] * positions[tri[2]];
+        for (const auto& [c, weight] : flat) {
+          std::optional<Eigen::Vector2d> st;
+          if (c == p.chart)
+            st = p.st;
+          else if (const auto psi = atlas->transition(p.chart, c, p.st))
+            st = psi->value;
+          if (!st) continue;
+          samples[c].extra_st.push_back(*st);
+          samples[c].extra_position.push_back(position);
+          samples[c].extra_area.push_back(weight * share);
+        }
+      }
+  }
+  // The refinement's tolerance is relative to the component's size, as vertex_error_max is.
+  // The flat points are all given: the spline's own (linear in the chart) stay off.
+  SplineOptions options = spline;
+  options.flat_far = INFINITY;
+  if (options.reference_length <= 0) {
+    Eigen::Vector3d lo = Eigen::Vector3d::Constant(INFINITY), hi = -lo;
+    for (int v : map.vertex_ids) lo = lo.cwiseMin(positions[v]), hi = hi.cwiseMax(positions[v]);
+    if (!map.vertex_ids.empty()) options.reference_length = (hi - lo).norm();
+  }
   // One chart after another: CHOLMOD's BLAS threads inside each fit, and no two fits sharing
   // the BLAS at once, whose thread split would then depend on timing and change the rounding.
   std::vector<std::unique_ptr<ChartEmbedding>> fitted(charts);
-  for (int c = 0; c < charts; ++c) fitted[c] = fit_chart(samples[c], method, spline, rbf_centres);
+  for (int c = 0; c < charts; ++c) fitted[c] = fit_chart(samples[c], method, options, rbf_centres);
   return std::make_shared<Embedding>(atlas, std::move(fitted), chart_orientation(map));
 }
 
@@ -157,7 +248,8 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
   }
   if (e.map.faces_without_chart > 0) {
     e.failure = std::to_string(e.map.faces_without_chart) +
-                " faces lie in no single chart: the smooth surface cannot be evaluated on them";
+                " faces lie in no single chart: the smooth surface cannot be evaluated on them" +
+                too_coarse(e.map.manifold);
     return e;
   }
   e.surface =
@@ -171,7 +263,7 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
     e.area = surface_area(*e.surface, e.map);
   } catch (const InputError& error) {
     e.surface = nullptr;
-    e.failure = error.what();
+    e.failure = error.what() + too_coarse(e.map.manifold);
   }
   e.seconds = seconds_since(start) + e.map.seconds;
   return e;

@@ -2,6 +2,7 @@
 /// \file Chart embeddings E_c of §6: a map from one chart's (s, t) to R³ fitted to the mesh
 /// vertices that the chart holds. The surface blends them (embedding.h).
 #include <Eigen/Core>
+#include <array>
 #include <vector>
 
 #include "manifold_uv/atlas/atlas.h"
@@ -17,6 +18,20 @@ struct ChartSamples {
   /// #n (or empty) each sample's shortest mesh edge in chart coordinates: how far a parameter
   /// correction may move it without passing a neighbour.
   std::vector<double> spacing;
+  /// #n (or empty: all equal) each sample's share of the chart area: a third of the chart
+  /// areas of its triangles that the chart holds. The spline weighs its data term by it.
+  std::vector<double> area;
+  /// #f (or empty) the mesh triangles the chart holds whole, as indices into the samples. The
+  /// spline's refinement levels fit the flat triangles between the vertices where the
+  /// surface strays from them.
+  std::vector<std::array<int, 3>> triangles;
+  /// #e (or empty) points of flat mesh triangles that span many of the chart's cells, or that
+  /// the chart holds only in part (across its border, where the blend still gives it weight):
+  /// chart coordinates, positions on the flat triangle, and each point's weight in units of
+  /// chart area, like `area` (its share of the triangle's area, less for the partial ones).
+  std::vector<Eigen::Vector2d> extra_st;
+  std::vector<Eigen::Vector3d> extra_position;
+  std::vector<double> extra_area;
 };
 
 /// E_c: (s, t) → R³ with first and second derivatives. Defined (by extension) on the whole

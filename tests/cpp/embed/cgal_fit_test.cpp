@@ -1,0 +1,136 @@
+// The spline surface on real CGAL meshes whose maps pack some regions densely and stretch
+// others (issue #6): its area is the mesh's within a stated factor, its normals agree with the
+// mesh's, and it stays near the mesh (distances to OpenSubdiv's Loop limit, relative to the
+// diagonal). Where the 1% target is still missed, KnownGap pins the measured figures (each
+// fails the day its gap closes).
+//
+// Why the area bound: a smooth surface through a mesh's vertices is a few percent larger than
+// its polyhedron (the sphere's icosahedral meshes: 1 − cos of the edge's half angle), never 2×.
+// On main before this fit the surface pleated (folded back and forth between the data points
+// where the map stretches the chart): elk 15.9×, rotor 10.8×, cactus 8.0× the mesh's area, with
+// 14%, 8% and 6% of the quadrature points' normals against the mesh's, while the signed area
+// (area element × normal · mesh normal) stayed at 0.88, 0.17 and 1.01 of it: pleats, not a
+// quadrature that counts twice (a 64-point rule per triangle gives the same totals).
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cstdio>
+#include <map>
+#include <string>
+
+#include "embed_test_support.h"
+#include "manifold_uv/io/mesh_io.h"
+#include "map/map_test_support.h"
+
+namespace manifold_uv {
+namespace {
+
+struct Measured {
+  double vertex_error_max = 0, vertex_error_rms = 0, distance_rms = 0, distance_max = 0;
+  double area_ratio = 0;         // quadrature area / the mesh's
+  double flipped = 1;            // share of sample points whose normal opposes the mesh's
+  double mean_normal_dot = 0;    // mean normal · mesh normal over the same points
+};
+
+// Each mesh is embedded once (elk takes about 10 s) and its figures reused by the tests.
+Measured embed_cgal(const std::string& name) {
+  static std::map<std::string, Measured> done;
+  if (const auto found = done.find(name); found != done.end()) return found->second;
+  const std::string dir = testing::cgal_meshes_dir();
+  EXPECT_FALSE(dir.empty()) << "tests/cgal_data.py could not extract CGAL's meshes";
+  const PolygonMesh mesh = read_mesh(dir + "/" + name);
+  const MeshEmbedding m = embed(mesh);
+  EXPECT_EQ(m.components.size(), 1u);
+  const ComponentEmbedding& e = m.components.at(0);
+  EXPECT_TRUE(e.surface) << e.failure;
+  Measured r;
+  if (!e.surface || !e.opensubdiv) return r;
+  r.vertex_error_max = e.vertex_error_max;
+  r.vertex_error_rms = e.vertex_error_rms;
+  r.distance_rms = e.opensubdiv->distance_rms;
+  r.distance_max = e.opensubdiv->distance_max;
+  double flat = 0, dot = 0;
+  long long samples = 0, flipped = 0;
+  const int k = 4;  // a barycentric grid of k steps, interior points
+  for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
+    const auto& tri = e.map.triangles[t];
+    const Eigen::Vector3d n = (mesh.positions[tri[1]] - mesh.positions[tri[0]])
+                                  .cross(mesh.positions[tri[2]] - mesh.positions[tri[0]]);
+    flat += 0.5 * n.norm();
+    for (int j = 1; j < k; ++j)
+      for (int i = 1; i + j < k; ++i) {
+        const Eigen::Vector3d bary(double(k - i - j) / k, double(i) / k, double(j) / k);
+        const double d = e.evaluate(static_cast<int>(t), bary).normal.dot(n.normalized());
+        dot += d;
+        flipped += d < 0;
+        ++samples;
+      }
+  }
+  r.area_ratio = e.area / flat;
+  r.flipped = double(flipped) / samples;
+  r.mean_normal_dot = dot / samples;
+  std::printf(
+      "[ figures  ] %s: vertex_error max %.3e rms %.3e, distance rms %.3e max %.3e, area %.3f x "
+      "the mesh's, normals: %.2f%% flipped, mean dot %.3f, %.2f s\n",
+      name.c_str(), r.vertex_error_max, r.vertex_error_rms, r.distance_rms, r.distance_max,
+      r.area_ratio, 100 * r.flipped, r.mean_normal_dot, e.seconds);
+  done[name] = r;
+  return r;
+}
+
+const char* const kMeshes[] = {"elk.off", "rotor.off", "cactus.off", "eight.off"};
+
+// Measured: elk 1.065, rotor 1.052, cactus 1.027, eight 1.000 (main's fit: 15.9, 10.8, 8.0, 1.02).
+TEST(SplineCgal, AreaIsTheMeshsWithinTenPercent) {
+  for (const char* name : kMeshes) {
+    SCOPED_TRACE(name);
+    const double ratio = embed_cgal(name).area_ratio;
+    EXPECT_GT(ratio, 0.95);
+    EXPECT_LT(ratio, 1.10);
+  }
+}
+
+// Measured: flipped elk 2.2%, rotor 0.1%, cactus 1.7%, eight 0 (main's fit 14%, 7.6%, 5.6%).
+TEST(SplineCgal, NormalsAgreeWithTheMeshs) {
+  for (const char* name : kMeshes) {
+    SCOPED_TRACE(name);
+    const Measured r = embed_cgal(name);
+    EXPECT_LT(r.flipped, 0.04);
+    EXPECT_GT(r.mean_normal_dot, 0.85);
+  }
+}
+
+// Measured distance rms: elk 0.31%, rotor 0.60%, cactus 0.48%, eight 0.32%; vertex error rms
+// 0.50%, 0.32%, 1.8%, 0.32%.
+TEST(SplineCgal, SurfaceFollowsTheMeshOnAverage) {
+  for (const char* name : kMeshes) {
+    SCOPED_TRACE(name);
+    const Measured r = embed_cgal(name);
+    EXPECT_LT(r.distance_rms, 1e-2);
+    EXPECT_LT(r.vertex_error_rms, 2.5e-2);
+  }
+}
+
+// eight (genus 2) is just above the 1% target: vertex error max 1.02%, distance max 1.06%.
+TEST(SplineCgal, EightNearTheTarget) {
+  const Measured r = embed_cgal("eight.off");
+  EXPECT_LT(r.vertex_error_max, 1.5e-2);
+  EXPECT_LT(r.distance_max, 1.5e-2);
+}
+
+// Measured: the worst triangle centroid of elk 2.55%, rotor 1.86%, cactus 2.92% of the
+// diagonal from OpenSubdiv's limit; the worst vertex of elk 5.9%, rotor 1.3%, cactus 11%
+// (main's fit: distance max 1.87, 1.20 and 0.79 diagonals). Each distance stays within 5%.
+TEST(SplineCgal, KnownGapOnePercentTarget) {
+  for (const char* name : {"elk.off", "rotor.off", "cactus.off"}) {
+    SCOPED_TRACE(name);
+    const Measured r = embed_cgal(name);
+    EXPECT_GT(r.distance_max, 1e-2) << "the gap closed: make this a real check";
+    EXPECT_LT(r.distance_max, 5e-2);
+    EXPECT_GT(r.vertex_error_max, 1e-2) << "the gap closed: make this a real check";
+    EXPECT_LT(r.vertex_error_max, 0.15);
+  }
+}
+
+}  // namespace
+}  // namespace manifold_uv
