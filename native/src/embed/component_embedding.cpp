@@ -136,14 +136,23 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
   // the vertices hold every cell, and flat points would only pull a coarse smooth mesh onto
   // its facets.
   constexpr double kBorderWeight = 1e-2;
-  std::vector<double> typical(charts, 0.0);
+  // Flat points and refinement levels only on charts whose vertex spacing is uneven (the 95th
+  // over the 5th percentile of √area at least kUneven): real meshes' maps (elk, rotor, cactus:
+  // 4.5 to 18) pack some regions and stretch others, which a uniform grid can neither follow
+  // nor hold up between the vertices; the maps of analytic and coarse meshes (at most 4.0
+  // measured: the paraboloid's disk 1.45, the refined platonic solids 1.5 to 3.9) are even,
+  // and there the flat points in the paraboloid's corner fans and the levels on a refined
+  // cube's faces cost curvature (K RMS 5e4, Gauss–Bonnet 0.83).
+  constexpr double kUneven = 4.25;
+  std::vector<double> typical(charts, 0.0), uneven(charts, 1.0);
   for (int c = 0; c < charts; ++c) {
     std::vector<double> spacing;
     for (double a : samples[c].area)
       if (a > 0) spacing.push_back(std::sqrt(a));
     if (spacing.empty()) continue;
-    std::nth_element(spacing.begin(), spacing.begin() + spacing.size() / 2, spacing.end());
+    std::sort(spacing.begin(), spacing.end());
     typical[c] = spacing[spacing.size() / 2];
+    uneven[c] = spacing[spacing.size() * 95 / 100] / spacing[spacing.size() * 5 / 100];
   }
   constexpr int kSteps = 8, kPoints = (kSteps + 1) * (kSteps + 2) / 2;
   for (std::size_t t = 0; t < map.triangles.size(); ++t) {
@@ -157,7 +166,7 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
     for (int c = 0; c < charts; ++c) {
       const int held =
           (sample_of[c][tri[0]] >= 0) + (sample_of[c][tri[1]] >= 0) + (sample_of[c][tri[2]] >= 0);
-      if (held > 0 && size > spline.flat_far * typical[c])
+      if (held > 0 && uneven[c] >= kUneven && size > spline.flat_far * typical[c])
         flat.emplace_back(c, held == 3 ? 1.0 : kBorderWeight);
     }
     if (flat.empty()) continue;
@@ -199,7 +208,11 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
   // One chart after another: CHOLMOD's BLAS threads inside each fit, and no two fits sharing
   // the BLAS at once, whose thread split would then depend on timing and change the rounding.
   std::vector<std::unique_ptr<ChartEmbedding>> fitted(charts);
-  for (int c = 0; c < charts; ++c) fitted[c] = fit_chart(samples[c], method, options, rbf_centres);
+  for (int c = 0; c < charts; ++c) {
+    SplineOptions chart_options = options;
+    if (uneven[c] < kUneven) chart_options.tolerance = 0;
+    fitted[c] = fit_chart(samples[c], method, chart_options, rbf_centres);
+  }
   return std::make_shared<Embedding>(atlas, std::move(fitted), chart_orientation(map));
 }
 
