@@ -176,19 +176,19 @@ TEST(CoarseEmbedding, CoarseTorusEmbeds) { expect_embeds("torus 24 x 12", torus_
 TEST(CoarseEmbedding, CgalCubeEmbeds) { expect_embeds("cube.off", cgal("cube.off"), 2); }
 
 // oblong.off (840 triangles) has a bijective sphere map, but a point of triangle 2 leaves every
-// chart holding its corners; refined, the map verifies and every piece has a chart, but the
-// spline fitted to it misses the vertices by more than the diagonal (measured 3.0, 1.0 and 1.5
-// diagonals at 1, 2 and 3 levels): the map's distortion, not the triangles' size. It is
-// refused with that reason.
-TEST(CoarseEmbedding, OblongIsRefusedWithTheReason) {
+// chart holding its corners; refined, the map verifies and every piece has a chart. Its map's
+// charts are uneven, and with the spline's flat points and refinement levels the refined fit
+// now passes within 2.5% of the diagonal of its vertices (measured 0.025 at 1 level; before,
+// the spline missed them by 3.0, 1.0 and 1.5 diagonals at 1, 2 and 3 levels).
+TEST(CoarseEmbedding, OblongEmbedsThroughARefinement) {
   const MeshEmbedding m = embed(cgal("oblong.off"));
   ASSERT_EQ(m.components.size(), 1u);
   const ComponentEmbedding& e = m.components[0];
-  EXPECT_EQ(e.surface, nullptr);
-  EXPECT_NE(e.failure.find("of triangle 2 lies outside every chart"), std::string::npos)
-      << e.failure;
-  EXPECT_NE(e.failure.find("misses the input's vertices"), std::string::npos) << e.failure;
-  std::printf("[ figures  ] oblong.off: %s\n", e.failure.c_str());
+  ASSERT_NE(e.surface, nullptr) << e.failure;
+  EXPECT_GE(e.refinement ? e.refinement->levels : 0, 1);
+  EXPECT_LT(e.vertex_error_max, 0.05);
+  std::printf("[ figures  ] oblong.off: vertex error max %.3e, %d refinement levels\n",
+              e.vertex_error_max, e.refinement ? e.refinement->levels : 0);
 }
 
 // A tetrahedron's four vertices (and its midpoints) hold the spline too loosely: refined 1 to 3
@@ -330,7 +330,9 @@ TEST(CoarseEmbedding, CgalMeshesUnderAHundredTriangles) {
   // a mesh that starts to embed fails here, and leaves this list). The surfaces fitted to
   // their refined copies leave the flat faces by 0.21 (beam), 0.56 (horizons-domain) and 0.87
   // to 1.35 (the tetrahedra) of the diagonal.
-  const std::set<std::string> expected_refused = {"beam.off", "horizons-domain.off",
+  // beam.off embeds since the spline's flat points and levels on uneven charts (vertex error
+  // 5.3e-3 at 3 levels).
+  const std::set<std::string> expected_refused = {"horizons-domain.off",
                                                   "reference_tetrahedron.off", "tet-shuffled.off",
                                                   "tetrahedron.off"};
   std::set<std::string> refused_names;
