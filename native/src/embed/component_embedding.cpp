@@ -5,6 +5,7 @@
 #include <cmath>
 
 #include "manifold_uv/embed/coarse_embedding.h"
+#include "manifold_uv/embed/corner_charts.h"
 #include "manifold_uv/embed/mesh_point.h"
 #include "manifold_uv/embed/mesh_refinement.h"
 #include "manifold_uv/embed/rbf_embedding.h"
@@ -213,6 +214,10 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
     if (uneven[c] < kUneven) chart_options.tolerance = 0;
     fitted[c] = fit_chart(samples[c], method, chart_options, rbf_centres);
   }
+  // The square is singular at corners where the disk's boundary is smooth: corner charts there.
+  if (method == EmbedMethod::spline && atlas->kind() == ManifoldKind::plane && fitted[0])
+    fitted[0] =
+        fit_corner_charts(std::move(fitted[0]), samples[0], corner_powers(map, positions), spline);
   return std::make_shared<Embedding>(atlas, std::move(fitted), chart_orientation(map));
 }
 
