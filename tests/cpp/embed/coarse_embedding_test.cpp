@@ -208,19 +208,19 @@ TEST(CoarseEmbedding, CoarseTorusEmbeds) { expect_embeds("torus 24 x 12", torus_
 TEST(CoarseEmbedding, CgalCubeEmbeds) { expect_embeds("cube.off", cgal("cube.off"), 2); }
 
 // oblong.off (840 triangles) has a bijective sphere map, but a point of triangle 2 leaves every
-// chart holding its corners; refined, the map verifies and every piece has a chart, but the
-// default spline fitted to it misses the vertices by 3.0 and 1.0 diagonals at 1 and 2 levels
-// (area ratios up to 22 in the refined map), and the stiffer fits for sparse data still by
-// 0.19: the map's distortion, not the triangles' size. It is refused with that reason.
-TEST(CoarseEmbedding, OblongIsRefusedWithTheReason) {
+// chart holding its corners; refined, the map verifies and every piece has a chart. Its map's
+// charts are uneven, and with the spline's flat points and refinement levels the refined fit
+// now passes within 2.5% of the diagonal of its vertices (measured 0.025 at 1 level; before,
+// the spline missed them by 3.0, 1.0 and 1.5 diagonals at 1, 2 and 3 levels).
+TEST(CoarseEmbedding, OblongEmbedsThroughARefinement) {
   const MeshEmbedding m = embed(cgal("oblong.off"));
   ASSERT_EQ(m.components.size(), 1u);
   const ComponentEmbedding& e = m.components[0];
-  EXPECT_EQ(e.surface, nullptr);
-  EXPECT_NE(e.failure.find("of triangle 2 lies outside every chart"), std::string::npos)
-      << e.failure;
-  EXPECT_NE(e.failure.find("misses the input's vertices"), std::string::npos) << e.failure;
-  std::printf("[ figures  ] oblong.off: %s\n", e.failure.c_str());
+  ASSERT_NE(e.surface, nullptr) << e.failure;
+  EXPECT_GE(e.refinement ? e.refinement->levels : 0, 1);
+  EXPECT_LT(e.vertex_error_max, 0.05);
+  std::printf("[ figures  ] oblong.off: vertex error max %.3e, %d refinement levels\n",
+              e.vertex_error_max, e.refinement ? e.refinement->levels : 0);
 }
 
 // A tetrahedron's four vertices (and its midpoints) hold the spline too loosely: refined 1 to 3
