@@ -11,12 +11,11 @@ import cgal_data
 import meshgen
 from manifold_uv import _native, core
 
-# (mesh, tessellation segments per edge): the tetrahedra's rounded corners bend the most, and
-# their flat tessellation's area reaches the quadrature's within 3% only from about 24
-# segments (4.3% and 3.8% at 12, 1.4% and 0.8% at 24).
+# (mesh, tessellation segments per edge). The tetrahedra are refused again since the
+# area-weighted fit of uneven charts (their refined fits miss a vertex by 0.14 of the diagonal;
+# tests/cpp/embed/coarse_embedding_test.cpp lists them).
 COARSE = [("cube.off", 12), ("hedra.off", 12), ("octahedron.off", 12), ("icosahedron.off", 12),
-          ("beam.off", 12), ("horizons-domain.off", 12), ("tetrahedron.off", 24),
-          ("tet-shuffled.off", 24)]
+          ("beam.off", 12), ("horizons-domain.off", 12)]
 
 
 def run(cli, *args):

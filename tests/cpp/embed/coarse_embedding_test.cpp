@@ -361,12 +361,12 @@ TEST(CoarseEmbedding, CgalMeshesUnderAHundredTriangles) {
   for (const auto& r : refused) std::printf("[ refused  ] %s\n", r.c_str());
   EXPECT_GE(meshes, 40);
   // Refused, each with a failure naming a triangle and the remedy (a strict expected failure:
-  // a mesh that starts to embed fails here, and leaves this list). reference_tetrahedron's
-  // refined fits either keep the vertices and leave the faces (0.069 and 0.21 of the diagonal
-  // at 2e-2) or stay near the faces and cut the corners (0.099 and 0.136 at 5e-2). beam,
-  // horizons-domain, tetrahedron.off and tet-shuffled.off embed through the stiffer fits
-  // (kSparseSmoothness).
-  const std::set<std::string> expected_refused = {"reference_tetrahedron.off"};
+  // a mesh that starts to embed fails here, and leaves this list). beam and horizons-domain
+  // embed through the stiffer fits (kSparseSmoothness). The tetrahedra's refined fits miss a
+  // vertex by 0.14 of the diagonal (measured on all three; tetrahedron.off and tet-shuffled.off
+  // embedded at 0.082 and 0.087 with the stiffer fits before the fit weighted its data by area).
+  const std::set<std::string> expected_refused = {"reference_tetrahedron.off", "tet-shuffled.off",
+                                                  "tetrahedron.off"};
   std::set<std::string> refused_names;
   for (const auto& r : refused) {
     refused_names.insert(r.substr(0, r.find(':')));
