@@ -328,12 +328,11 @@ class ParameterizeTest(LayerChecks, unittest.TestCase):
         self.assert_same(before, full_snapshot(fan.data))
         self.assertEqual(len(bpy.context.scene.manifold_uv.maps), 0)
 
-    @unittest.skipUnless(os.environ.get("MANIFOLD_UV_SLOW") == "1",
-                         "a minute; MANIFOLD_UV_SLOW=1 runs it")
     def test_unverified_map_leaves_the_mesh_untouched(self):
         # couplingdown (genus 9): its harmonic map is crowded past the doubles and 115 faces
         # stay not positive, so no map verifies. The generated genus-6 holed slab used before
-        # maps bijectively since far lifts are relaxed on the refined surface first.
+        # maps bijectively since far lifts are relaxed on the refined surface first. It takes
+        # about a minute, and stays in the default run: it is the only mesh whose map fails.
         V, loop_vertices, face_sizes = native.load().read_mesh(
             cgal_data.mesh_path("couplingdown.off"))
         slab = helpers.add_object("slab", mesh_io.new_mesh("slab", V, loop_vertices, face_sizes))

@@ -120,8 +120,6 @@ def test_cli_map_json_and_obj(cli, tmp_path):
     assert text.count("\nvt ") == len(F[0])  # one vt per corner
 
 
-@pytest.mark.skipif(os.environ.get("MANIFOLD_UV_SLOW") != "1",
-                    reason="a minute; MANIFOLD_UV_SLOW=1 runs it")
 def test_cli_map_exits_3_when_no_map_is_verified(cli):
     # couplingdown (genus 9): its harmonic map is crowded past the doubles and 115 faces stay
     # not positive (tests/python/test_map_n_torus.py's strict xfail). The generated genus-6
