@@ -14,6 +14,7 @@ import numpy as np
 import pytest
 
 import cgal_data
+from batch_outputs import without_seconds
 from manifold_uv.batch import __main__ as batch_main
 from manifold_uv.batch import job, png, summary
 
@@ -86,15 +87,6 @@ def parse_glb(path):
     assert (magic, version, length) == (GLB_MAGIC, 2, len(data))
     chunk_length, _ = struct.unpack_from("<II", data, 12)
     return json.loads(data[20:20 + chunk_length])
-
-
-def without_seconds(value):
-    """`value` with every "seconds" field removed: the only fields that vary between runs."""
-    if isinstance(value, dict):
-        return {k: without_seconds(v) for k, v in value.items() if k != "seconds"}
-    if isinstance(value, list):
-        return [without_seconds(v) for v in value]
-    return value
 
 
 def blend_digests(paths):

@@ -11,6 +11,7 @@ import pytest
 import cgal_data
 import meshgen
 from manifold_uv import _native, core
+from batch_outputs import without_seconds
 
 CENSUS = cgal_data.census()
 MAPPABLE = sorted(n for n, r in CENSUS.items()
@@ -177,14 +178,6 @@ def test_atlas_front_round_trip_and_partition_of_unity():
         assert ((a.partition_chart(P) >= 0) & (a.partition_chart(P) < a.chart_count)).all()
 
 
-def _without_seconds(report):
-    if isinstance(report, dict):
-        return {k: _without_seconds(v) for k, v in report.items() if k != "seconds"}
-    if isinstance(report, list):
-        return [_without_seconds(v) for v in report]
-    return report
-
-
 def test_map_outputs_are_reproduced_bit_for_bit(cli, tmp_path):
     import os
     path = cgal_data.mesh_path("elk.off")
@@ -193,5 +186,5 @@ def test_map_outputs_are_reproduced_bit_for_bit(cli, tmp_path):
         p = subprocess.run([cli, "map", path, "--json", "--out", str(tmp_path / f"r{n}")],
                            capture_output=True, text=True, env={**os.environ, **env})
         assert p.returncode == 0, p.stderr
-        runs.append((_without_seconds(json.loads(p.stdout)), (tmp_path / f"r{n}.obj").read_bytes()))
+        runs.append((without_seconds(json.loads(p.stdout)), (tmp_path / f"r{n}.obj").read_bytes()))
     assert runs[0] == runs[1] == runs[2]

@@ -6,14 +6,7 @@ import subprocess
 
 import cgal_data
 import pytest
-
-
-def _without_seconds(report):
-    if isinstance(report, dict):
-        return {k: _without_seconds(v) for k, v in report.items() if k != "seconds"}
-    if isinstance(report, list):
-        return [_without_seconds(v) for v in report]
-    return report
+from batch_outputs import without_seconds
 
 
 POLICIES = [
@@ -36,7 +29,7 @@ def test_map_is_the_same_under_every_heap_policy(cli, tmp_path, name):
         assert p.returncode == 0, p.stderr
         report = json.loads(p.stdout)
         assert all(c["bijective"] and c["flipped_faces"] == 0 for c in report["components"])
-        runs.append((_without_seconds(report), (tmp_path / f"r{n}.obj").read_bytes()))
+        runs.append((without_seconds(report), (tmp_path / f"r{n}.obj").read_bytes()))
     for n in range(1, len(runs)):
         assert runs[n] == runs[0], f"policy {POLICIES[n]} changed the map"
 
