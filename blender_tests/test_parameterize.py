@@ -196,6 +196,44 @@ class LayerChecks:
         return result, len(np.unique(labels))
 
 
+class _UnverifiedComponent:
+    """A component's map report as given when no map verifies."""
+
+    bijective = False
+
+    def __init__(self, component):
+        self._component = component
+
+    def __getattr__(self, name):
+        return getattr(self._component, name)
+
+    def to_dict(self):
+        return {**self._component.to_dict(), "bijective": False,
+                "failure": "3 faces are not positive"}
+
+
+class _UnverifiedResult:
+    def __init__(self, result):
+        self._result = result
+        self.components = [_UnverifiedComponent(c) for c in result.components]
+
+    def __getattr__(self, name):
+        return getattr(self._result, name)
+
+
+class _CoreWithUnverifiedMaps:
+    """The core module, its maps reported as unverified."""
+
+    def __init__(self, core):
+        self._core = core
+
+    def __getattr__(self, name):
+        return getattr(self._core, name)
+
+    def parameterize(self, *args, **kwargs):
+        return _UnverifiedResult(self._core.parameterize(*args, **kwargs))
+
+
 class ParameterizeTest(LayerChecks, unittest.TestCase):
     def setUp(self):
         reset()
@@ -329,24 +367,29 @@ class ParameterizeTest(LayerChecks, unittest.TestCase):
         self.assertEqual(len(bpy.context.scene.manifold_uv.maps), 0)
 
     def test_unverified_map_leaves_the_mesh_untouched(self):
-        # couplingdown (genus 9): its harmonic map is crowded past the doubles and 115 faces
-        # stay not positive, so no map verifies. The generated genus-6 holed slab used before
-        # maps bijectively since far lifts are relaxed on the refined surface first. It takes
-        # about a minute, and stays in the default run: it is the only mesh whose map fails.
-        V, loop_vertices, face_sizes = native.load().read_mesh(
-            cgal_data.mesh_path("couplingdown.off"))
-        slab = helpers.add_object("slab", mesh_io.new_mesh("slab", V, loop_vertices, face_sizes))
-        slab.data.uv_layers.new(name="Mine")
-        before = full_snapshot(slab.data)
+        # The operator's side of a map that does not verify: no mesh in the default run fails
+        # here (couplingdown, which fails in doubles and makes `manifold-uv map` exit 3 in
+        # tests/python/test_map.py, verifies from Blender's float32 coordinates), so the real
+        # torus map's report is shown to the operator as unverified.
+        bpy.ops.mesh.primitive_torus_add(major_segments=24, minor_segments=8)
+        torus = bpy.data.objects["Torus"]
+        torus.data.uv_layers.new(name="Mine")
+        before = full_snapshot(torus.data)
         fake = helpers.Reports()
-        self.assertEqual(operators.MANIFOLD_UV_OT_parameterize.execute(fake, bpy.context),
-                         {'CANCELLED'})
+        real = operators.core_or_report
+        operators.core_or_report = lambda operator: _CoreWithUnverifiedMaps(real(operator))
+        try:
+            status = operators.MANIFOLD_UV_OT_parameterize.execute(fake, bpy.context)
+        finally:
+            operators.core_or_report = real
+        self.assertEqual(status, {'CANCELLED'})
         self.assertEqual(len(fake.reports), 1)
         kind, message = fake.reports[0]
         self.assertEqual(kind, {'ERROR'})
-        self.assertTrue(message.startswith("slab: component 0 (genus 9 n_torus) has no "
-                                           "bijective map"), message)
-        self.assert_same(before, full_snapshot(slab.data))
+        self.assertTrue(message.startswith("Torus: component 0 (genus 1 torus) has no "
+                                           "bijective map: 3 faces are not positive"), message)
+        self.assert_same(before, full_snapshot(torus.data))
+        self.assertEqual(len(bpy.context.scene.manifold_uv.maps), 0)
 
     def test_a_bad_object_cancels_the_good_ones(self):
         bpy.ops.mesh.primitive_torus_add(major_segments=24, minor_segments=8)
