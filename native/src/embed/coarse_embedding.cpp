@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <optional>
+#include <string>
+#include <vector>
 
 #include "manifold_uv/embed/mesh_point.h"
 #include "manifold_uv/embed/mesh_refinement.h"
@@ -40,7 +43,7 @@ std::vector<SplineOptions> refined_fits(const EmbedOptions& options) {
     SplineOptions sparse = spline;
     sparse.smoothness = std::max(spline.smoothness, smoothness);
     sparse.samples_per_cell = std::max(spline.samples_per_cell, kSparseSamplesPerCell);
-    fits.push_back(sparse);
+      fits.push_back(sparse);
   }
   return fits;
 }
@@ -75,6 +78,18 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
     }
     return *refined[level];
   };
+  // The peer for the fit's distance from the mesh: the input's own Loop or Catmull–Clark
+  // limit surface over the component's faces (built only when a fit misses by more than
+  // kRefinedVertexErrorMax).
+  std::optional<double> limit_miss;
+  const auto limit_distance = [&]() {
+    if (!limit_miss) {
+      std::vector<int> faces(unrefined.map.triangle_face.begin(),
+                             unrefined.map.triangle_face.end());
+      limit_miss = LimitSurface(mesh).mesh_distance(faces) / diagonal;
+    }
+    return *limit_miss;
+  };
   for (const SplineOptions& spline : refined_fits(options))
     for (int level = 1; level <= levels; ++level) {
       const std::shared_ptr<const MeshRefinement> refinement = refinement_at(level);
@@ -91,15 +106,22 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
         if (!std::isfinite(e.area) || !std::isfinite(e.vertex_error_max))
           throw InputError("the refined surface is not finite");
         // A refinement only helps when the fit follows the mesh: a surface that misses the
-        // input's own vertices is not reported as one.
-        if (e.vertex_error_max > kRefinedVertexErrorMax)
-          throw InputError(
-              "the surface fitted to the refined copy misses the input's vertices by " +
-              std::to_string(e.vertex_error_max) + " of the bounding diagonal");
+        // input's own vertices, or leaves its faces, by more than kRefinedVertexErrorMax and
+        // more than OpenSubdiv's limit surface does is not reported as one.
         const double gap = refined_face_gap(*e.surface, *refinement) / diagonal;
-        if (gap > kRefinedVertexErrorMax)
+        if (std::max(e.vertex_error_max, gap) > kRefinedVertexErrorMax &&
+            std::max(e.vertex_error_max, gap) > limit_distance()) {
+          const std::string peer = ", farther than " + std::to_string(kRefinedVertexErrorMax) +
+                                   " and than OpenSubdiv's limit surface (" +
+                                   std::to_string(limit_distance()) + ")";
+          if (e.vertex_error_max >= gap)
+            throw InputError(
+                "the surface fitted to the refined copy misses the input's vertices by " +
+                std::to_string(e.vertex_error_max) + " of the bounding diagonal" + peer);
           throw InputError("the surface fitted to the refined copy leaves the mesh by " +
-                           std::to_string(gap) + " of the bounding diagonal between its vertices");
+                           std::to_string(gap) +
+                           " of the bounding diagonal between its vertices" + peer);
+        }
       } catch (const InputError& error) {
         last = error.what();
         continue;

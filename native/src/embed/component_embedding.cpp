@@ -339,6 +339,7 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
       if (!e.surface) continue;
       const auto component_start = std::chrono::steady_clock::now();
       e.opensubdiv = compare_component(e, limit, diagonal);
+      e.opensubdiv->mesh_distance_max = limit.mesh_distance(e.map.triangle_face) / diagonal;
       e.seconds += share + seconds_since(component_start);
     }
   }

@@ -19,6 +19,7 @@ nlohmann::ordered_json to_json(const LimitComparison& c) {
   j["distance_rms"] = number(c.distance_rms);
   j["distance_max"] = number(c.distance_max);
   j["gaussian_rms_difference"] = number(c.gaussian_rms_difference);
+  j["mesh_distance_max"] = number(c.mesh_distance_max);
   return j;
 }
 

@@ -4,6 +4,7 @@
 #include <opensubdiv/far/topologyRefinerFactory.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <stdexcept>
 
@@ -180,6 +181,55 @@ LimitPoint LimitSurface::evaluate(int face, double u, double v) const {
                      ") lies outside the parameter domain of face " + std::to_string(face) + " (" +
                      std::to_string(impl_->face_size(face)) + " corners, scheme " + scheme() + ")");
   return limit_point(impl_->derivatives(face, u, v));
+}
+
+double LimitSurface::mesh_distance(const std::vector<int>& faces, int steps) const {
+  if (steps < 1)
+    throw InputError("mesh_distance needs at least 1 step per side, got " + std::to_string(steps));
+  const Impl& s = *impl_;
+  double distance = 0;
+  for (const int f : faces) {
+    if (f < 0 || f >= face_count())
+      throw InputError("face " + std::to_string(f) + " is out of range: the limit surface has " +
+                       std::to_string(face_count()) + " base faces");
+    const osd::Bfr::Parameterization param = s.parameterization(f);
+    const int n = s.face_size(f);
+    // face_vertex is in Bfr's corner order (re-oriented faces reversed).
+    std::vector<Eigen::Vector3d> corner(n);
+    for (int i = 0; i < n; ++i) {
+      const int v = s.face_vertex[s.face_start[f] + i];
+      corner[i] = Eigen::Vector3d(s.control_points[3 * v], s.control_points[3 * v + 1],
+                                  s.control_points[3 * v + 2]);
+    }
+    const auto gap = [&](double u, double v, const Eigen::Vector3d& flat) {
+      distance = std::max(distance, (s.derivatives(f, u, v).p - flat).norm());
+    };
+    const double h = 1.0 / steps;
+    if (param.GetType() == osd::Bfr::Parameterization::TRI) {
+      for (int j = 0; j <= steps; ++j)
+        for (int i = 0; i + j <= steps; ++i)
+          gap(i * h, j * h, (1 - (i + j) * h) * corner[0] + i * h * corner[1] + j * h * corner[2]);
+      gap(1.0 / 3, 1.0 / 3, (corner[0] + corner[1] + corner[2]) / 3);
+    } else if (param.GetType() == osd::Bfr::Parameterization::QUAD) {
+      for (int j = 0; j <= steps; ++j)
+        for (int i = 0; i <= steps; ++i) {
+          const double u = i * h, v = j * h;
+          gap(u, v, (1 - u) * (1 - v) * corner[0] + u * (1 - v) * corner[1] + u * v * corner[2] +
+                        (1 - u) * v * corner[3]);
+        }
+    } else {
+      double uv[2];
+      Eigen::Vector3d centre = Eigen::Vector3d::Zero();
+      for (int i = 0; i < n; ++i) {
+        param.GetVertexCoord(i, uv);
+        gap(uv[0], uv[1], corner[i]);
+        centre += corner[i] / n;
+      }
+      param.GetCenterCoord(uv);
+      gap(uv[0], uv[1], centre);
+    }
+  }
+  return distance;
 }
 
 std::vector<ClosestPoint> LimitSurface::closest_points(

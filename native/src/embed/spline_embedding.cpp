@@ -674,7 +674,13 @@ void refine(SplineEmbedding& fit, const ChartSamples& samples, const SampleDensi
     for (std::size_t i = 0; i < samples.extra_st.size(); ++i)
       targets.push_back({samples.extra_st[i], samples.extra_position[i],
                          samples.extra_area[i] / density.mean_area});
-    std::vector<Eigen::Triplet<double>> triplets;
+    // The data's normal equations accumulate in a band per unknown (offsets −3…3 on each
+    // axis): with flat points a level has up to 16² entries for each of ~10⁶ targets, which
+    // as triplets took 4 GB on a refined anchor.off. Entries sum in target order as
+    // setFromTriplets summed them, so the solve is unchanged.
+    std::vector<std::array<double, 49>> band(N);
+    std::vector<std::array<int, 49>> column(N);
+    for (auto& c : column) c.fill(-1);
     Eigen::MatrixXd rhs = Eigen::MatrixXd::Zero(N, 3);
     double data_diag = 0;
     for (std::size_t q = 0; q < targets.size(); ++q) {
@@ -684,13 +690,14 @@ void refine(SplineEmbedding& fit, const ChartSamples& samples, const SampleDensi
       if (i + 3 < lo_i || j + 3 < lo_j || i > hi_i || j > hi_j) continue;
       const Basis S = cubic_basis(u), T = cubic_basis(v);
       double w[16];
-      int index[16];
+      int index[16], offset[16];
       int m = 0;
       for (int b = 0; b < 4; ++b)
         for (int a = 0; a < 4; ++a) {
           const auto found = unknown.find((j + b) * stride + i + a);
           if (found == unknown.end()) continue;
           w[m] = S.b[a] * T.b[b];
+          offset[m] = b * 7 + a;
           index[m++] = found->second;
         }
       if (m == 0) continue;
@@ -700,10 +707,18 @@ void refine(SplineEmbedding& fit, const ChartSamples& samples, const SampleDensi
       for (int p = 0; p < m; ++p) {
         rhs.row(index[p]) += target.weight * w[p] * r.transpose();
         data_diag += target.weight * w[p] * w[p];
-        for (int o = 0; o < m; ++o)
-          triplets.emplace_back(index[p], index[o], target.weight * w[p] * w[o]);
+        for (int o = 0; o < m; ++o) {
+          const int k = offset[o] - offset[p] + 24;
+          band[index[p]][k] += target.weight * w[p] * w[o];
+          column[index[p]][k] = index[o];
+        }
       }
     }
+    std::vector<Eigen::Triplet<double>> triplets;
+    triplets.reserve(static_cast<std::size_t>(N) * 98);
+    for (int I = 0; I < N; ++I)
+      for (int k = 0; k < 49; ++k)
+        if (column[I][k] >= 0) triplets.emplace_back(I, column[I][k], band[I][k]);
     // A level is kept only if it lowers the data misfit without pleating the surface (see
     // `pleats`); otherwise it is solved again 10 and 100 times smoother, and refinement stops
     // when none of them is kept.

@@ -57,6 +57,12 @@ PolygonMesh cgal(const std::string& name) {
   return read_mesh(dir + "/" + name);
 }
 
+std::vector<int> all_faces(const PolygonMesh& m) {
+  std::vector<int> faces(m.face_count());
+  for (int f = 0; f < m.face_count(); ++f) faces[f] = f;
+  return faces;
+}
+
 double mesh_area(const PolygonMesh& m) {
   double a = 0;
   for (const auto& t : triangulate(m).triangles)
@@ -223,20 +229,50 @@ TEST(CoarseEmbedding, OblongEmbedsThroughARefinement) {
               e.vertex_error_max, e.refinement ? e.refinement->levels : 0);
 }
 
-// A tetrahedron's four vertices (and its midpoints) hold the spline too loosely: refined 1 to 3
-// levels, the default fit leaves the flat faces by 0.77 to 1.6 of the diagonal between the
-// vertices; the stiffer fits for sparse data (kSparseSmoothness) stay nearer the faces (0.14
-// at 1e-1) but cut the corners, missing a vertex by 0.115 (0.081 at 1e-2, where they leave
-// the faces by 0.27). So it is refused, with the reason and the remedy.
-TEST(CoarseEmbedding, TetrahedronIsRefusedWithTheReason) {
-  const MeshEmbedding m = embed(tetrahedron());
-  ASSERT_EQ(m.components.size(), 1u);
-  const ComponentEmbedding& e = m.components[0];
-  EXPECT_EQ(e.surface, nullptr) << "the tetrahedron embeds: move it to PlatonicSolidsEmbed";
-  EXPECT_NE(e.failure.find("triangle "), std::string::npos) << e.failure;
-  EXPECT_NE(e.failure.find("misses the input's vertices by"), std::string::npos) << e.failure;
-  EXPECT_NE(e.failure.find("subdivide or remesh"), std::string::npos) << e.failure;
-  std::printf("[ figures  ] tetrahedron: %s\n", e.failure.c_str());
+// No smooth surface stays near both a tetrahedron's corners and its faces: its own Loop limit
+// lies 0.38 of the diagonal inside the vertices. So a refined fit is judged against that peer:
+// kept when it lies no farther from the mesh (vertices and the refined faces) than the limit
+// surface does (coarse_embedding.h). Measured: vertex error 0.090 (generated and
+// tetrahedron.off), 0.111 (tet-shuffled.off), 0.099 (reference_tetrahedron.off), and the two
+// smooth surfaces within 0.09 of the diagonal of each other (distance_max).
+TEST(CoarseEmbedding, TetrahedraEmbedNoFartherThanTheirLimitSurface) {
+  const std::vector<std::pair<std::string, PolygonMesh>> tetrahedra = {
+      {"generated", tetrahedron()},
+      {"tetrahedron.off", cgal("tetrahedron.off")},
+      {"tet-shuffled.off", cgal("tet-shuffled.off")},
+      {"reference_tetrahedron.off", cgal("reference_tetrahedron.off")}};
+  for (const auto& [name, mesh] : tetrahedra) {
+    const MeshEmbedding m = embed(mesh);
+    ASSERT_EQ(m.components.size(), 1u) << name;
+    const ComponentEmbedding& e = m.components[0];
+    ASSERT_NE(e.surface, nullptr) << name << ": " << e.failure;
+    const double diagonal = bounding_diagonal(mesh);
+    const double peer = LimitSurface(mesh).mesh_distance({0, 1, 2, 3}) / diagonal;
+    // The surface's distance from the flat faces, at the points the tessellation uses.
+    double gap = 0;
+    for (int t = 0; t < 4; ++t)
+      for (int j = 0; j <= 8; ++j)
+        for (int i = 0; i + j <= 8; ++i) {
+          const Eigen::Vector3d b(8 - i - j, i, j);
+          Eigen::Vector3d flat = Eigen::Vector3d::Zero();
+          for (int k = 0; k < 3; ++k) flat += b[k] / 8 * mesh.positions[e.map.triangles[t][k]];
+          gap = std::max(gap, (e.evaluate(t, b / 8).position - flat).norm() / diagonal);
+        }
+    const CoarseFigures f = measure_coarse(mesh, e, 2);
+    std::printf(
+        "[ figures  ] %s: levels %d, vertex error max %.3f, gap to the faces %.3f, limit "
+        "surface's %.3f, distance_max %.3f, area / mesh area %.3f, Gauss-Bonnet %.4f\n",
+        name.c_str(), f.levels, e.vertex_error_max, gap, peer, e.opensubdiv->distance_max,
+        f.area_ratio, f.gauss_bonnet);
+    EXPECT_NEAR(peer, 0.38, 0.05) << name;
+    EXPECT_LE(e.vertex_error_max, peer) << name;
+    // The grid's points lie between the refined copy's probes: a little slack for them.
+    EXPECT_LE(gap, 1.1 * peer) << name;
+    EXPECT_LT(f.seam_gap, 1e-9) << name;
+    EXPECT_NEAR(f.gauss_bonnet, 1.0, 0.1) << name;
+    // Both surfaces are within `peer` of the mesh (ours at its probes), so of each other.
+    EXPECT_LT(e.opensubdiv->distance_max, 2 * peer) << name;
+  }
 }
 
 // Without refinement the cube has faces in no chart; the refinement is what embeds it.
@@ -354,7 +390,12 @@ TEST(CoarseEmbedding, CgalMeshesUnderAHundredTriangles) {
     refined += levels > 0;
     std::printf("[ figures  ] %s (%d triangles): %s, refinement levels %d, vertex error max %.2e\n",
                 name.c_str(), triangles, all ? "embedded" : "refused", levels, error);
-    if (all) EXPECT_LT(error, kRefinedVertexErrorMax) << name;
+    // Refined fits may miss by more where the limit surface does too (the tetrahedra).
+    if (all)
+      EXPECT_LT(error, std::max(kRefinedVertexErrorMax,
+                                LimitSurface(cgal(name)).mesh_distance(all_faces(cgal(name))) /
+                                    bounding_diagonal(cgal(name))))
+          << name;
   }
   std::printf("[ figures  ] %d of %d embedded, %d through a refinement\n", embedded, meshes,
               refined);
@@ -362,11 +403,9 @@ TEST(CoarseEmbedding, CgalMeshesUnderAHundredTriangles) {
   EXPECT_GE(meshes, 40);
   // Refused, each with a failure naming a triangle and the remedy (a strict expected failure:
   // a mesh that starts to embed fails here, and leaves this list). beam and horizons-domain
-  // embed through the stiffer fits (kSparseSmoothness). The tetrahedra's refined fits miss a
-  // vertex by 0.14 of the diagonal (measured on all three; tetrahedron.off and tet-shuffled.off
-  // embedded at 0.082 and 0.087 with the stiffer fits before the fit weighted its data by area).
-  const std::set<std::string> expected_refused = {"reference_tetrahedron.off", "tet-shuffled.off",
-                                                  "tetrahedron.off"};
+  // embed through the stiffer fits (kSparseSmoothness), the tetrahedra since refined fits are
+  // judged against the limit surface's distance from the mesh: none is refused.
+  const std::set<std::string> expected_refused = {};
   std::set<std::string> refused_names;
   for (const auto& r : refused) {
     refused_names.insert(r.substr(0, r.find(':')));

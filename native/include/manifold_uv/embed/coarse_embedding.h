@@ -8,9 +8,13 @@
 namespace manifold_uv {
 
 /// A refined embedding is kept only if it passes within this fraction of the bounding
-/// diagonal of every input vertex and of the refined flat triangles (4 points each): smooth
-/// surfaces through the corners of CGAL's cubes and tetrahedra cut them by up to 0.058
-/// (tet-shuffled.off); one fitted to a distorted map misses by a diagonal (oblong.off).
+/// diagonal of every input vertex and of the refined flat triangles (4 points each), or no
+/// farther from them than the input's own OpenSubdiv limit surface does
+/// (LimitSurface::mesh_distance over the component's faces): smooth surfaces through the
+/// corners of CGAL's cubes cut them by up to 0.05; a tetrahedron is too coarse for any smooth
+/// surface to stay near both its corners and its faces (its Loop limit lies 0.38 of the
+/// diagonal inside its vertices; the fits 0.09 to 0.11 away from them); one fitted to a
+/// distorted map misses by a diagonal (oblong.off before its uneven-chart fit).
 constexpr double kRefinedVertexErrorMax = 0.1;
 
 /// A refined copy's data are sparse and flat (a few corners holding large flat faces), and the
@@ -27,7 +31,8 @@ constexpr double kSparseSamplesPerCell = 10;
 /// surface) embedded again through a refinement of at most options.refine_max_levels levels
 /// and options.refine_max_triangles refined triangles. On success: map is the induced map
 /// (mesh_refinement.h induced_map), `refinement` is set, vertex errors are measured at the
-/// input vertices (at most kRefinedVertexErrorMax) and the area over the refined triangles.
+/// input vertices (at most kRefinedVertexErrorMax or the limit surface's distance from the mesh)
+/// and the area over the refined triangles.
 /// Otherwise `unrefined` comes back with a failure naming a triangle without a chart where there is
 /// one, what refinement was tried, and what the user can do. Cost: per level one map and one fit of
 /// #T·4^level triangles.

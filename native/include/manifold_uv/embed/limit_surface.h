@@ -21,6 +21,7 @@
 /// to OpenSubdiv reversed, corners 0, N-1, ..., 1, and its (u, v) refer to that order; so
 /// normals follow each component's majority winding.
 #include <Eigen/Core>
+#include <cmath>
 #include <memory>
 #include <string>
 #include <vector>
@@ -80,6 +81,17 @@ class LimitSurface {
   /// Whether (u, v) lies in the domain of base face `face` (within `tolerance`).
   bool in_domain(int face, double u, double v, double tolerance = 1e-12) const;
 
+  /// How far the limit surface lies from the flat mesh over base faces `faces` (indices, any
+  /// order, repeats allowed), in mesh units: the largest |S(u, v) − flat(u, v)| over a grid of
+  /// `steps` intervals per side on each triangle and its centroid (Loop: flat is the
+  /// barycentric point (1 − u − v, u, v) of the corners) and on each quad (Catmull–Clark:
+  /// bilinear), and over the corners
+  /// and the centre (the corners' mean) of other faces. A peer for a smooth surface fitted to a
+  /// coarse mesh (coarse_embedding.h): a regular tetrahedron's Loop limit lies 0.8 of the
+  /// circumradius inside its vertices. Throws InputError for a face out of range or steps < 1.
+  /// Cost: O(#faces · steps²) evaluations.
+  double mesh_distance(const std::vector<int>& faces, int steps = 8) const;
+
   /// points  #P query points; returns #P closest points on the limit surface.
   /// A kd-tree over dense samples of every patch seeds a few projected Newton steps on the
   /// patch, continued on the neighbouring faces when the foot point reaches a patch edge.
@@ -103,6 +115,11 @@ struct LimitComparison {
   /// RMS over the samples of (K_sample - K_limit(foot point)), times diagonal^2: absolute but
   /// scale-free (a sphere, whose bounding diagonal is 2 sqrt(3) r, has K * diagonal^2 = 12).
   double gaussian_rms_difference;
+  /// The limit surface's own distance from the component's flat faces
+  /// (LimitSurface::mesh_distance), divided by the bounding diagonal: the peer of the manifold
+  /// surface's distance from the mesh. On triangle meshes distance_max is at most this plus the
+  /// largest distance of a sample from its flat centroid (the triangle inequality).
+  double mesh_distance_max = NAN;
 };
 
 /// limit     the input mesh's limit surface

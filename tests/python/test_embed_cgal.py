@@ -1,0 +1,111 @@
+"""`manifold-uv embed --json` on CGAL's real meshes (issue #6, item 4): every component of every
+mesh here reports all the fields of INTERFACES.md as finite numbers, and the manifold surface's
+distance from OpenSubdiv's limit surface stays within what the triangle inequality allows.
+
+One mesh per topology class, the former failures (the tetrahedra, anchor's 27.7 s), a mesh of
+several components and a quad mesh, all under a few thousand triangles (about a minute of CPU
+in all, measured 2026-12-15). The meshes still refused are listed with their measured reasons.
+"""
+import json
+import math
+import subprocess
+
+import numpy as np
+import pytest
+
+import cgal_data
+from manifold_uv import _native, core
+
+# (mesh, manifold of its components): plane, cylinder, sphere, torus, n_torus of genus 2, 3
+# (through a refinement) and 4 (anchor: 104 faces without a chart, refined twice), the three
+# tetrahedra (refined; judged against their limit surface), three components, quads.
+MESHES = [
+    ("nefertiti.off", {"plane"}),
+    ("triangular_hole.off", {"cylinder"}),
+    ("blob-closed.off", {"sphere"}),
+    ("rotor.off", {"torus"}),
+    ("eight.off", {"n_torus"}),
+    ("3torus.off", {"n_torus"}),
+    ("anchor.off", {"n_torus"}),
+    ("tetrahedron.off", {"sphere"}),
+    ("tet-shuffled.off", {"sphere"}),
+    ("reference_tetrahedron.off", {"sphere"}),
+    ("blobby_3cc.off", {"sphere", "torus", "n_torus"}),
+    ("cross_quad.off", {"sphere"}),
+]
+
+# Still refused, with the measured reason (exit 3, a component without a surface). mpi.off's
+# torus map is distorted (area_max 1.4e4, conformal_max 4e5) and 10 faces have no chart; its
+# refined fits leave the mesh by 0.27 of the diagonal at best, against 0.18 for its limit
+# surface. A strict list: a mesh that starts to embed fails here.
+REFUSED = {
+    "mpi.off": "leaves the mesh by 0.2",
+}
+
+FIELDS = ("vertex_error_max", "vertex_error_rms", "area")
+LIMIT_FIELDS = ("distance_rms", "distance_max", "gaussian_rms_difference", "mesh_distance_max")
+
+
+def embed_json(cli, name):
+    p = subprocess.run([cli, "embed", cgal_data.mesh_path(name), "--json"], capture_output=True,
+                       text=True)
+    return p.returncode, json.loads(p.stdout), p.stderr
+
+
+def centroid_gap(V, F, name):
+    """Per component, the largest |E(centroid) - flat centroid| over its triangles, relative to
+    the mesh's bounding diagonal (core.embed evaluates the CLI's surface)."""
+    diagonal = np.linalg.norm(V.max(axis=0) - V.min(axis=0))
+    gaps = []
+    for c in core.embed(V, F).components:
+        T = np.asarray(c.triangles)
+        q = c.evaluate(np.arange(len(T)), np.full((len(T), 3), 1.0 / 3))
+        flat = V[T].mean(axis=1)
+        gaps.append(np.linalg.norm(q.position - flat, axis=1).max() / diagonal)
+    return gaps
+
+
+@pytest.mark.parametrize("name, manifolds", MESHES)
+def test_every_field_is_a_finite_number(cli, name, manifolds):
+    rc, out, err = embed_json(cli, name)
+    assert rc == 0, json.dumps(out)[:2000] + err
+    V, loops, sizes = _native.read_mesh(cgal_data.mesh_path(name))
+    V = np.asarray(V, dtype=float)
+    triangles_only = bool(np.all(np.asarray(sizes) == 3))
+    assert {c["manifold"] for c in out["components"]} <= manifolds
+    for c in out["components"]:
+        assert "failure" not in c and c["method"] == "spline"
+        values = [c[k] for k in FIELDS] + [c["opensubdiv"][k] for k in LIMIT_FIELDS]
+        assert all(isinstance(x, float) and math.isfinite(x) for x in values), c
+        assert c["area"] > 0 and 0 <= c["vertex_error_rms"] <= c["vertex_error_max"]
+        o = c["opensubdiv"]
+        assert o["scheme"] == ("loop" if triangles_only else "catmark")
+        assert 0 <= o["distance_rms"] <= o["distance_max"]
+        assert c["seconds"] >= 0
+    if not triangles_only:
+        return
+    # Each sample E(c_t) lies within |E(c_t) - c_t| of the flat centroid c_t, and c_t within
+    # mesh_distance_max of the limit point at the triangle's centre, so
+    # distance_max <= max_t |E(c_t) - c_t| + mesh_distance_max (closest points can only be
+    # nearer). A closest-point search stuck in a far local minimum would break it.
+    if len(sizes) == 0:
+        return
+    F = (np.asarray(loops), np.asarray(sizes))
+    for c, gap in zip(out["components"], centroid_gap(V, F, name)):
+        o = c["opensubdiv"]
+        print(f"{name}: {c['manifold']}, distance_max {o['distance_max']:.3e} <= surface's "
+              f"centroid gap {gap:.3e} + limit's mesh distance {o['mesh_distance_max']:.3e}")
+        assert o["distance_max"] <= gap + o["mesh_distance_max"] + 1e-9
+
+
+@pytest.mark.parametrize("name", sorted(REFUSED))
+def test_refused_meshes_say_why(cli, name):
+    rc, out, err = embed_json(cli, name)
+    assert rc == 3, err
+    failures = [c["failure"] for c in out["components"] if "failure" in c]
+    assert failures, out
+    for f in failures:
+        assert REFUSED[name] in f and "triangle " in f and "subdivide or remesh" in f, f
+    for c in out["components"]:
+        if "failure" in c:
+            assert c["area"] is None and c["opensubdiv"] is None
