@@ -18,7 +18,8 @@ from manifold_uv import _native, core
 
 # (mesh, manifold of its components): plane, cylinder, sphere, torus, n_torus of genus 2, 3
 # (through a refinement) and 4 (anchor: 104 faces without a chart, refined twice), the three
-# tetrahedra (refined; judged against their limit surface), three components, quads.
+# tetrahedra (refined; judged against their limit surface), three components (a disk and two
+# cylinders), quads.
 MESHES = [
     ("nefertiti.off", {"plane"}),
     ("triangular_hole.off", {"cylinder"}),
@@ -30,7 +31,7 @@ MESHES = [
     ("tetrahedron.off", {"sphere"}),
     ("tet-shuffled.off", {"sphere"}),
     ("reference_tetrahedron.off", {"sphere"}),
-    ("blobby_3cc.off", {"sphere", "torus", "n_torus"}),
+    ("blobby_3cc.off", {"plane", "cylinder"}),
     ("cross_quad.off", {"sphere"}),
 ]
 

@@ -99,6 +99,10 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
       try {
         e.surface = fit_embedding(refinement->map, refinement->mesh.positions, options.method,
                                   spline, options.rbf_centres);
+        // Every point of the refined triangles must lie in a chart holding its triangle, as
+        // the unrefined fit's are checked (embed): 8 steps per refined edge.
+        const std::string uncovered = chart_coverage_gap(e.surface->atlas(), refinement->map, 8);
+        if (!uncovered.empty()) throw InputError(uncovered);
         e.map = induced_map(unrefined.map, *refinement, e.surface->atlas());
         e.refinement = refinement;
         measure_vertex_error(mesh, diagonal, e);
