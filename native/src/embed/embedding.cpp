@@ -1,6 +1,7 @@
 #include "manifold_uv/embed/embedding.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <sstream>
 
@@ -8,6 +9,13 @@
 #include "manifold_uv/error.h"
 
 namespace manifold_uv {
+namespace {
+
+// The translation shortcut keeps the charts holding a point on the stack: atlases of up to
+// this many charts (the torus has 9).
+constexpr int kMaxShares = 16;
+
+}  // namespace
 
 Embedding::Embedding(std::shared_ptr<const Atlas> atlas,
                      std::vector<std::unique_ptr<ChartEmbedding>> charts, int orientation)
@@ -30,8 +38,11 @@ Embedding::Embedding(std::shared_ptr<const Atlas> atlas,
       kind == ManifoldKind::torus) {
     // Probe a 41 x 41 grid over [-1/2, 3/2]^2 (it covers the unit square and its neighbours);
     // each overlap piece is half a chart wide, so every offset shows up many times.
-    translations_ = true;
-    offsets_.assign(n, std::vector<std::vector<Eigen::Vector2d>>(n));
+    translations_ = n <= kMaxShares;
+    for (int c = 0; c < n; ++c)
+      translations_ = translations_ && atlas_->chart_shape(c) == ChartShape::square;
+    std::vector<std::vector<std::vector<Eigen::Vector2d>>> offsets(
+        n, std::vector<std::vector<Eigen::Vector2d>>(n));
     for (int c = 0; c < n && translations_; ++c)
       for (int j = 0; j <= 40 && translations_; ++j)
         for (int i = 0; i <= 40 && translations_; ++i) {
@@ -53,31 +64,37 @@ Embedding::Embedding(std::shared_ptr<const Atlas> atlas,
               translations_ = false;
               break;
             }
-            auto& list = offsets_[c][k];
+            auto& list = offsets[c][k];
             if (std::find_if(list.begin(), list.end(), [&](const Eigen::Vector2d& o) {
                   return (o - offset).norm() < 1e-12;
                 }) == list.end())
               list.push_back(offset);
           }
         }
-    if (!translations_) offsets_.clear();
+    if (translations_) {
+      // A shift joins a quarter's list when it takes some point of the (slightly widened)
+      // quarter into the unit square; the point itself is still tested.
+      const double margin = 1e-9;
+      const auto reaches = [&](double lo, double offset) {
+        return lo + offset <= 1.0 + margin && lo + 0.5 + offset >= -margin;
+      };
+      shifts_.assign(4 * static_cast<std::size_t>(n), {});
+      for (int c = 0; c < n; ++c)
+        for (int q = 0; q < 4; ++q) {
+          const double s0 = 0.5 * (q & 1), t0 = 0.5 * (q >> 1);
+          for (int k : neighbours_[c]) {
+            if (k == c) shifts_[4 * c + q].push_back({c, Eigen::Vector2d::Zero()});
+            for (const Eigen::Vector2d& offset : offsets[c][k])
+              if (reaches(s0, offset.x()) && reaches(t0, offset.y()))
+                shifts_[4 * c + q].push_back({k, offset});
+          }
+        }
+    }
   }
 }
 
 std::optional<ChartJet<2>> Embedding::chart_transition(int c, int k, const Eigen::Vector2d& st,
                                                        const std::optional<ChartJet<3>>& X) const {
-  if (translations_) {
-    for (const Eigen::Vector2d& offset : offsets_[c][k]) {
-      const Eigen::Vector2d moved = st + offset;
-      if (!atlas_->in_chart(k, moved)) continue;
-      ChartJet<2> psi;
-      psi.value = moved;
-      psi.d.setIdentity();
-      for (auto& x : psi.dd) x.setZero();
-      return psi;
-    }
-    return std::nullopt;
-  }
   if (!X) return atlas_->transition(c, k, st);
   // ψ = α_k ∘ α_c⁻¹ as Atlas::transition composes it, with α_c⁻¹ evaluated once for all k.
   const std::optional<CanonicalJet> A = atlas_->canonical_to_chart(k, X->value);
@@ -100,6 +117,70 @@ ChartJet<3> Embedding::jet(int c, const Eigen::Vector2d& st) const {
       << to_string(atlas_->kind()) << " atlas";
     throw InputError(m.str());
   }
+  return translations_ ? translated_jet(c, st) : composed_jet(c, st);
+}
+
+namespace {
+
+void throw_uncovered(int c, const Eigen::Vector2d& st) {
+  std::ostringstream m;
+  m << "no fitted chart covers the point (" << st.x() << ", " << st.y() << ") of chart " << c;
+  throw InputError(m.str());
+}
+
+// Atlas::in_chart of a square chart (checked at construction), without the virtual call.
+bool in_square(const Eigen::Vector2d& st) {
+  return st.x() >= 0.0 && st.x() <= 1.0 && st.y() >= 0.0 && st.y() <= 1.0;
+}
+
+}  // namespace
+
+ChartJet<3> Embedding::translated_jet(int c, const Eigen::Vector2d& st) const {
+  // A translation's jet is the identity's: proto-blend and chart embedding enter unchanged,
+  // as composing them with it would give (up to the sign of an exact zero). The charts with
+  // weight are found first and their data prefetched, so that their cache misses overlap.
+  struct Share {
+    int chart;
+    Eigen::Vector2d st;
+    ChartJet<1> blend;
+  };
+  std::array<Share, kMaxShares> shares;
+  int count = 0;
+  const int quarter = (st.x() >= 0.5 ? 1 : 0) + (st.y() >= 0.5 ? 2 : 0);
+  int held = -1;  // the last chart found holding st: its later shifts are not its transition
+  for (const Shift& shift : shifts_[4 * c + quarter]) {
+    const int k = shift.chart;
+    if (k == held || !charts_[k]) continue;
+    Eigen::Vector2d moved = st;
+    if (k != c) {
+      moved += shift.offset;
+      if (!in_square(moved)) continue;
+    }
+    held = k;
+    Share& share = shares[count];
+    share.blend = atlas_->proto_blend(k, moved);
+    // The proto-blend vanishes with its derivatives where it is 0: no contribution.
+    if (!(share.blend.value(0) > 0.0)) continue;
+    charts_[k]->prefetch(moved);
+    share.chart = k;
+    share.st = moved;
+    ++count;
+  }
+  ChartJet<1> sum = detail::zero_jet<1>();
+  ChartJet<3> weighted = detail::zero_jet<3>();
+  for (int i = 0; i < count; ++i) {
+    const ChartJet<1>& b = shares[i].blend;
+    const ChartJet<3> e = charts_[shares[i].chart]->evaluate(shares[i].st);
+    sum.value += b.value;
+    sum.d += b.d;
+    for (int m = 0; m < 3; ++m) sum.dd[m] += b.dd[m];
+    detail::add_product(b, e, weighted);
+  }
+  if (!(sum.value(0) > 0.0)) throw_uncovered(c, st);
+  return detail::divide(weighted, sum);
+}
+
+ChartJet<3> Embedding::composed_jet(int c, const Eigen::Vector2d& st) const {
   ChartJet<1> sum = detail::zero_jet<1>();
   ChartJet<3> weighted = detail::zero_jet<3>();
   ChartJet<2> identity;
@@ -109,8 +190,7 @@ ChartJet<3> Embedding::jet(int c, const Eigen::Vector2d& st) const {
   // The n-holed torus's atlas has exact transitions of its own; the others compose through
   // the canonical surface, from α_c⁻¹ computed once.
   std::optional<ChartJet<3>> X;
-  if (!translations_ && atlas_->kind() != ManifoldKind::n_torus)
-    X = atlas_->chart_to_canonical(c, st);
+  if (atlas_->kind() != ManifoldKind::n_torus) X = atlas_->chart_to_canonical(c, st);
   for (int k : neighbours_[c]) {
     if (!charts_[k]) continue;
     std::optional<ChartJet<2>> psi;
@@ -129,11 +209,7 @@ ChartJet<3> Embedding::jet(int c, const Eigen::Vector2d& st) const {
     for (int m = 0; m < 3; ++m) sum.dd[m] += b.dd[m];
     detail::add_product(b, e, weighted);
   }
-  if (!(sum.value(0) > 0.0)) {
-    std::ostringstream m;
-    m << "no fitted chart covers the point (" << st.x() << ", " << st.y() << ") of chart " << c;
-    throw InputError(m.str());
-  }
+  if (!(sum.value(0) > 0.0)) throw_uncovered(c, st);
   return detail::divide(weighted, sum);
 }
 

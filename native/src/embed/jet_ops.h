@@ -21,16 +21,24 @@ ChartJet<N> compose(const ChartJet<N>& f, const ChartJet<2>& psi) {
   return r;
 }
 
-/// acc += b · e.
-template <int N>
-void add_product(const ChartJet<1>& b, const ChartJet<N>& e, ChartJet<N>& acc) {
+/// acc += b · e. x and y go through SSE2 operations two at a time, z alone; per coordinate the
+/// sums are those of (b e)_ab = b e_ab + b_ab e + b_a e_b + b_b e_a, in that order.
+inline void add_product(const ChartJet<1>& b, const ChartJet<3>& e, ChartJet<3>& acc) {
   const double bv = b.value(0);
-  acc.value += bv * e.value;
-  acc.d += bv * e.d + e.value * b.d;
+  const Eigen::Vector2d exy = e.value.head<2>();
+  const double ez = e.value(2);
+  acc.value.head<2>() += bv * exy;
+  acc.value(2) += bv * ez;
+  for (int a = 0; a < 2; ++a) {
+    acc.d.col(a).head<2>() += bv * e.d.col(a).head<2>() + exy * b.d(0, a);
+    acc.d(2, a) += bv * e.d(2, a) + ez * b.d(0, a);
+  }
   for (int m = 0; m < 3; ++m) {
     const int i = kPairs[m][0], j = kPairs[m][1];
-    acc.dd[m] +=
-        bv * e.dd[m] + b.dd[m](0) * e.value + b.d(0, i) * e.d.col(j) + b.d(0, j) * e.d.col(i);
+    const double bm = b.dd[m](0), bi = b.d(0, i), bj = b.d(0, j);
+    acc.dd[m].head<2>() += bv * e.dd[m].head<2>() + bm * exy + bi * e.d.col(j).head<2>() +
+                           bj * e.d.col(i).head<2>();
+    acc.dd[m](2) += bv * e.dd[m](2) + bm * ez + bi * e.d(2, j) + bj * e.d(2, i);
   }
 }
 

@@ -41,14 +41,27 @@ std::int64_t level_cell_key(std::int64_t i, std::int64_t j, std::int64_t interva
   return (j + 3) * (intervals + 6) + i + 3;
 }
 
-// Adds Σ_ab S_a T_b c(a, b) and its derivatives (scaled by ih = 1/h) to r.
-template <typename Control>
-void add_patch(const Basis& S, const Basis& T, double ih, const Control& c, ChartJet<3>& r) {
-  Eigen::Vector3d f = Eigen::Vector3d::Zero(), fs = f, ft = f, fss = f, fst = f, ftt = f;
+// Σ_ab S_a T_b c(a, b) and its derivatives in (u, v) for one lane of the coordinates: x and y
+// together as a Vector2d (one SSE2 operation for both) or z alone as a double, each summed in
+// the same order as a Vector3d would be; the two lanes keep within the 16 vector registers.
+// out: value, ∂u, ∂v, ∂uu, ∂uv, ∂vv.
+template <typename Lane>
+Lane zero_lane() {
+  return 0.0;
+}
+template <>
+Eigen::Vector2d zero_lane() {
+  return Eigen::Vector2d::Zero();
+}
+
+template <typename Lane, typename Control>
+void patch_lane(const Basis& S, const Basis& T, const Control& c, Lane (&out)[6]) {
+  const Lane zero = zero_lane<Lane>();
+  Lane f = zero, fs = zero, ft = zero, fss = zero, fst = zero, ftt = zero;
   for (int b = 0; b < 4; ++b) {
-    Eigen::Vector3d row = Eigen::Vector3d::Zero(), row_d = row, row_dd = row;
+    Lane row = zero, row_d = zero, row_dd = zero;
     for (int a = 0; a < 4; ++a) {
-      const Eigen::Vector3d& p = c(a, b);
+      const Lane p = c(a, b);
       row += S.b[a] * p;
       row_d += S.d[a] * p;
       row_dd += S.dd[a] * p;
@@ -60,12 +73,35 @@ void add_patch(const Basis& S, const Basis& T, double ih, const Control& c, Char
     fst += T.d[b] * row_d;
     ftt += T.dd[b] * row;
   }
-  r.value += f;
-  r.d.col(0) += fs * ih;
-  r.d.col(1) += ft * ih;
-  r.dd[0] += fss * (ih * ih);
-  r.dd[1] += fst * (ih * ih);
-  r.dd[2] += ftt * (ih * ih);
+  out[0] = f;
+  out[1] = fs;
+  out[2] = ft;
+  out[3] = fss;
+  out[4] = fst;
+  out[5] = ftt;
+}
+
+// Adds Σ_ab S_a T_b c(a, b) and its derivatives (scaled by ih = 1/h) to r; c(a, b) is a
+// control point (Vector3d).
+template <typename Control>
+void add_patch(const Basis& S, const Basis& T, double ih, const Control& c, ChartJet<3>& r) {
+  Eigen::Vector2d xy[6];
+  double z[6];
+  patch_lane<Eigen::Vector2d>(
+      S, T, [&](int a, int b) -> Eigen::Vector2d { return c(a, b).template head<2>(); }, xy);
+  patch_lane<double>(
+      S, T, [&](int a, int b) { return c(a, b)(2); }, z);
+  const double ih2 = ih * ih;
+  r.value.head<2>() += xy[0];
+  r.value(2) += z[0];
+  for (int k = 0; k < 2; ++k) {
+    r.d.col(k).head<2>() += xy[1 + k] * ih;
+    r.d(2, k) += z[1 + k] * ih;
+  }
+  for (int m = 0; m < 3; ++m) {
+    r.dd[m].head<2>() += xy[3 + m] * ih2;
+    r.dd[m](2) += z[3 + m] * ih2;
+  }
 }
 
 // 1-d Gram matrices ∫ B_a^(k) B_b^(k) over the n cells of width h, k = 0, 1, 2, as
@@ -138,6 +174,17 @@ void SplineEmbedding::add_level(
       }
   }
   levels_.push_back(std::move(level));
+}
+
+void SplineEmbedding::prefetch(const Eigen::Vector2d& st) const {
+  const int i = locate(st.x(), lo_.x(), h_, n_).first, j = locate(st.y(), lo_.y(), h_, n_).first;
+  const int stride = n_ + 3;
+  for (int b = 0; b < 4; ++b) {
+    // A row of 4 control points spans 96 bytes: its first and last byte cover its cache lines.
+    const char* row = reinterpret_cast<const char*>(&control_[(j + b) * stride + i]);
+    __builtin_prefetch(row);
+    __builtin_prefetch(row + 4 * sizeof(Eigen::Vector3d) - 1);
+  }
 }
 
 ChartJet<3> SplineEmbedding::evaluate(const Eigen::Vector2d& st) const {

@@ -53,6 +53,9 @@ class ChartEmbedding {
   virtual std::optional<RegularJet> regular_jet(const Eigen::Vector2d&) const {
     return std::nullopt;
   }
+  /// A hint, no effect on any result: starts loading the data evaluate(st) will read, so that
+  /// the blend (embedding.h) waits for the charts holding a point at once, not one by one.
+  virtual void prefetch(const Eigen::Vector2d&) const {}
 };
 
 }  // namespace manifold_uv

@@ -81,6 +81,8 @@ class SplineEmbedding : public ChartEmbedding {
   /// Cost: 16 control points per call, plus one hash look-up per level (16 more control points
   /// on levels that cover st). Outside the square the border cells extrapolate.
   ChartJet<3> evaluate(const Eigen::Vector2d& st) const override;
+  /// The 4 rows of 4 base control points evaluate(st) reads (levels not included).
+  void prefetch(const Eigen::Vector2d& st) const override;
   int intervals() const { return n_; }
   double side() const { return h_ * n_; }
   const Eigen::Vector2d& origin() const { return lo_; }
