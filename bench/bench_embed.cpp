@@ -1,8 +1,9 @@
 // The spline embedding on a ~100k-vertex mesh (issue #6, item 6): map and fit seconds, and the
 // evaluation rate of position + normal + curvature at mesh points, beside OpenSubdiv Bfr's
 // limit evaluation (LimitSurface::evaluate, with second derivatives and curvature) on the
-// same mesh in the same run. Rates are per CPU second of one thread; the fit is timed in wall
-// clock and in CPU seconds (CHOLMOD's BLAS may use both cores). Prints figures; not a test.
+// same mesh in the same run. Both evaluations run on one thread (neither uses threads), and
+// their rates are per CPU second of it; the fit is timed in wall clock and in CPU seconds
+// (CHOLMOD's BLAS may use both cores). Prints figures; not a test.
 //   bench_embed            a 448 x 224 quad torus (100,352 vertices), generated
 //   bench_embed MESH       the given OBJ / OFF / PLY file instead
 #include <time.h>
@@ -84,8 +85,10 @@ int main(int argc, char** argv) {
   double c0 = cpu_now();
   for (int k = 0; k < count; ++k) checksum += e.evaluate(triangle[k], bary[k]).gaussian;
   const double embed_rate = count / (cpu_now() - c0);
-  std::printf("embedding evaluation (position, normal, curvature at mesh points): %.3g points/s\n",
-              embed_rate);
+  std::printf(
+      "embedding evaluation (position, normal, curvature at mesh points, one thread): %.3g "
+      "points/s\n",
+      embed_rate);
 
   const LimitSurface limit(mesh);
   std::vector<int> face(count);
@@ -96,7 +99,7 @@ int main(int argc, char** argv) {
   for (int k = 0; k < count; ++k)
     checksum += limit.evaluate(face[k], bary[k].y(), bary[k].z()).gaussian;
   const double limit_rate = count / (cpu_now() - c0);
-  std::printf("OpenSubdiv Bfr limit evaluation (%s, with curvature): %.3g points/s\n",
+  std::printf("OpenSubdiv Bfr limit evaluation (%s, with curvature, one thread): %.3g points/s\n",
               limit.scheme().c_str(), limit_rate);
   std::printf("ratio embedding / Bfr: %.2f\n", embed_rate / limit_rate);
 

@@ -36,8 +36,8 @@ inline void add_product(const ChartJet<1>& b, const ChartJet<3>& e, ChartJet<3>&
   for (int m = 0; m < 3; ++m) {
     const int i = kPairs[m][0], j = kPairs[m][1];
     const double bm = b.dd[m](0), bi = b.d(0, i), bj = b.d(0, j);
-    acc.dd[m].head<2>() += bv * e.dd[m].head<2>() + bm * exy + bi * e.d.col(j).head<2>() +
-                           bj * e.d.col(i).head<2>();
+    acc.dd[m].head<2>() +=
+        bv * e.dd[m].head<2>() + bm * exy + bi * e.d.col(j).head<2>() + bj * e.d.col(i).head<2>();
     acc.dd[m](2) += bv * e.dd[m](2) + bm * ez + bi * e.d(2, j) + bj * e.d(2, i);
   }
 }

@@ -5,7 +5,9 @@
 // its proto-blend and chart embedding pulled back by a chain rule on full Hessians, weights
 // B_k / Σ B normalised by the product rule, then I, II and the shape operator I⁻¹ II with
 // Eigen's eigen-solver. The two share only the chart embeddings and the atlas's maps, and
-// agree to the round-off of the transitions (measured: positions 1e-15, curvatures 1e-12).
+// agree to the round-off of the transitions and of the two curvature formulas (measured, largest
+// over each mesh's points: positions 1.5e-15 of the size, normals 4.7e-15, curvatures 2.1e-12
+// relative on the sphere and at most 1.2e-13 elsewhere, area elements 2.7e-15).
 #include <gtest/gtest.h>
 
 #include <Eigen/Eigenvalues>
@@ -187,8 +189,8 @@ Agreement compare_with_reference(const ComponentEmbedding& e, int count) {
     const double bend = std::max(std::abs(ref.k1) + std::abs(ref.k2), 1e-3);
     a.position = std::max(a.position, (fast.position - ref.position).norm());
     a.normal = std::max(a.normal, (fast.normal - ref.normal).norm());
-    for (double d : {(fast.gaussian - ref.gaussian) / bend, fast.mean - ref.mean,
-                     fast.k1 - ref.k1, fast.k2 - ref.k2})
+    for (double d : {(fast.gaussian - ref.gaussian) / bend, fast.mean - ref.mean, fast.k1 - ref.k1,
+                     fast.k2 - ref.k2})
       a.curvature = std::max(a.curvature, std::abs(d) / bend);
     a.area = std::max(a.area, std::abs(fast.area_element - ref.area_element) / ref.area_element);
     // d1 is defined up to sign, and not at umbilics.
@@ -210,10 +212,10 @@ void expect_agreement(const char* name, const ComponentEmbedding& e, int count) 
       name, to_string(e.map.manifold).c_str(), e.map.charts, a.points, a.regular, a.position,
       a.normal, a.curvature, a.area);
   EXPECT_EQ(a.points, count);
-  EXPECT_LT(a.position, 1e-12);
-  EXPECT_LT(a.normal, 1e-10);
-  EXPECT_LT(a.curvature, 1e-9);
-  EXPECT_LT(a.area, 1e-10);
+  EXPECT_LT(a.position, 1e-13);
+  EXPECT_LT(a.normal, 1e-13);
+  EXPECT_LT(a.curvature, 1e-10);
+  EXPECT_LT(a.area, 1e-13);
 }
 
 TEST(EvaluationReference, Sphere) {
