@@ -24,6 +24,8 @@ Edge key(int a, int b) { return std::minmax(a, b); }
 constexpr int kLaneRounds = 3;
 // Base vertices tried for the shortest greedy system.
 constexpr int kBaseCandidates = 16;
+// Vertex moves without a corner vertex merged away before the moves keep to one vertex.
+constexpr int kStalledMoves = 8;
 
 class CutSurface {
  public:
@@ -474,6 +476,8 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
   CutSurface cs(s, std::move(cut), s.base_vertex);
   cs.prune();
   const int limit = 64 * static_cast<int>(cs.walk().size()) + 64;
+  // The corner vertex the vertex moves keep merging away once they stall (-1: none).
+  int merging = -1, stalled = 0, last_corners = std::numeric_limits<int>::max();
   for (int guard = 0;; ++guard) {
     if (guard > limit) throw std::logic_error("canonical_schema: the moves do not converge");
     const HalfedgeMesh& m = cs.he();
@@ -493,16 +497,30 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
         for (int h : side) l += (s.positions[m.head(h)] - s.positions[m.tail(h)]).norm();
         return l;
       };
+      // Each move takes a corner from P and gives one to Q. The shortest side overall, taken
+      // afresh each move, can hand corners back and forth between two vertices for ever
+      // (generated genus 8: five corner vertices for 50 moves, the refined surface growing
+      // 20k -> 200k triangles); after kStalledMoves moves without a corner vertex gone, the
+      // vertex being merged is kept until it is gone, which takes one move per corner it has.
+      if (static_cast<int>(corners.size()) < last_corners) {
+        last_corners = static_cast<int>(corners.size());
+        stalled = 0;
+      }
+      if (merging >= 0 && !cs.corner_vertex(merging)) merging = -1;
+      if (stalled < kStalledMoves) merging = -1;
+      ++stalled;
       int best = -1;
       double best_length = std::numeric_limits<double>::infinity();
       for (int i = 0; i < L; ++i) {
         const auto& a = w.sides[i];
         const int P = m.head(a.back());
-        if (P == s.base_vertex || m.tail(a.front()) == P) continue;
+        if (P == s.base_vertex || m.tail(a.front()) == P || (merging >= 0 && P != merging))
+          continue;
         const double l = length(a);
         if (l < best_length) best_length = l, best = i;
       }
       if (best < 0) throw std::logic_error("canonical_schema: no side into a corner to merge");
+      merging = m.head(w.sides[best].back());
       cs.cut_and_paste(w.sides[(best + L - 1) % L].back(), w.sides[(best + 1) % L].back(),
                        w.sides[(best + 1) % L]);
       ++s.vertex_moves;
