@@ -29,7 +29,10 @@ SLOW = {"couplingdown.off", "turbine.off", "refined_elephant.off"}
 # polygon; it maps with 0 folds since. couplingdown's lifts overflowed (a NaN vertex before);
 # they are finite now, but its harmonic map is crowded past the doubles (measured: 115 input
 # triangles not positive, of hyperbolic areas 1e-13 against shares of 5e-3, and the area
-# re-weighting's rounds fold more: 168, 172).
+# re-weighting's rounds fold more: 168, 172). The crowding is there in the refined surface's
+# harmonic map already (2,721 of its 169,524 triangles not positive, every refined triangle's
+# holonomy trivial, input edges stretched to hyperbolic length 17.9), and the input relax,
+# balanced to 2.6e-8 at every vertex, leaves 225 (docs/n_torus_map.md, Known limits).
 MAP_FAILS = {"couplingdown.off": "115 input triangles not positive (crowded to areas of 1e-13 in "
                                  "the harmonic map of the refined surface)"}
 RUN_SLOW = os.environ.get("MANIFOLD_UV_SLOW") == "1"

@@ -4,6 +4,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <ctime>
 
 #include "generated_meshes.h"
 #include "manifold_uv/atlas/fundamental_polygon.h"
@@ -96,6 +97,38 @@ TEST(NTorusMap, GeneratedGenus2To6) {
         m.face_count(), map.schema.triangles.size(), map.dividing_edges, map.schema.vertex_moves,
         map.schema.word_moves, map.area, polygon.area(), map.seam_error, map.lift_error,
         map.area_rms_before, map.area_rms, map.area_rounds_kept, map.area_rounds_tried, seconds);
+  }
+}
+
+// Genus 7 and 8: the loops' vertex moves used to hand corners back and forth between two
+// vertices on genus 8 (no result within 200 s); now both map bijectively in seconds.
+TEST(NTorusMap, GeneratedGenus7And8) {
+  for (int genus = 7; genus <= 8; ++genus) {
+    const PolygonMesh m = testing::subdivided_slab(genus, 2);
+    const std::clock_t c0 = std::clock();
+    const NTorusMap map = n_torus_map(m.positions, triangle_list(m));
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    const FundamentalPolygon polygon(genus);
+    EXPECT_EQ(map.schema.genus, genus);
+    EXPECT_EQ(map.refined_flipped, 0) << "genus " << genus;
+    EXPECT_TRUE(map.relax_converged) << "genus " << genus;
+    EXPECT_EQ(map.flipped, 0) << "genus " << genus;
+    EXPECT_NEAR(map.area, polygon.area(), 1e-8 * polygon.area()) << "genus " << genus;
+    EXPECT_LT(map.seam_error, 1e-9) << "genus " << genus;
+    for (int v = 0; v < m.vertex_count(); ++v)
+      ASSERT_TRUE(polygon.contains(map.vertex[v], 1e-9)) << "genus " << genus << " vertex " << v;
+    for (std::size_t x = 0; x < map.disk.vertex_of.size(); ++x)
+      ASSERT_LT(
+          std::abs(map.deck[x](map.disk_position[x]) - map.disk_position[map.disk.vertex_of[x]]),
+          1e-9);
+    // Well under a minute of CPU (measured 4-7 s); the cycling moves never finished.
+    EXPECT_LT(cpu, 60) << "genus " << genus;
+    std::printf(
+        "genus %d: %d triangles -> %zu refined, %d+%d moves, flipped after Tutte %d, final %d, "
+        "area %.12f / %.12f, seam %.2e, lift %.2e, %.2f s CPU\n",
+        genus, m.face_count(), map.schema.triangles.size(), map.schema.vertex_moves,
+        map.schema.word_moves, map.tutte_flipped, map.flipped, map.area, polygon.area(),
+        map.seam_error, map.lift_error, cpu);
   }
 }
 

@@ -32,6 +32,20 @@ TEST(CanonicalSchema, GeneratedGenus2To6) {
   }
 }
 
+// Genus 8 (the slab subdivided twice): the vertex moves, each taking the shortest side into a
+// corner vertex afresh, handed corners back and forth between two vertices (five corner
+// vertices left for 50+ moves while the refined surface grew past 200k triangles, no end);
+// stalled moves now keep to one vertex until it is gone (measured: 64 + 9 moves, 121,148
+// triangles, 4 s CPU).
+TEST(CanonicalSchema, GeneratedGenus8MovesTerminate) {
+  const auto [p, t] = surface(8, 2);
+  const CanonicalSchema s = canonical_schema(p, t);
+  testing::expect_canonical(s, 8, static_cast<int>(t.size()));
+  EXPECT_LT(s.triangles.size(), 200000u);
+  std::printf("genus 8: %zu -> %zu triangles, %d + %d moves, loops %.3f\n", t.size(),
+              s.triangles.size(), s.vertex_moves, s.word_moves, s.loops_length);
+}
+
 TEST(CanonicalSchema, Torus) {
   const PolygonMesh torus = testing::triangulated(testing::quad_grid(8, 6, true, true));
   std::vector<std::array<int, 3>> t;
