@@ -43,7 +43,7 @@ std::vector<SplineOptions> refined_fits(const EmbedOptions& options) {
     SplineOptions sparse = spline;
     sparse.smoothness = std::max(spline.smoothness, smoothness);
     sparse.samples_per_cell = std::max(spline.samples_per_cell, kSparseSamplesPerCell);
-      fits.push_back(sparse);
+    fits.push_back(sparse);
   }
   return fits;
 }
@@ -123,8 +123,8 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
                 "the surface fitted to the refined copy misses the input's vertices by " +
                 std::to_string(e.vertex_error_max) + " of the bounding diagonal" + peer);
           throw InputError("the surface fitted to the refined copy leaves the mesh by " +
-                           std::to_string(gap) +
-                           " of the bounding diagonal between its vertices" + peer);
+                           std::to_string(gap) + " of the bounding diagonal between its vertices" +
+                           peer);
         }
       } catch (const InputError& error) {
         last = error.what();

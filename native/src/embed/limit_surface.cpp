@@ -214,8 +214,9 @@ double LimitSurface::mesh_distance(const std::vector<int>& faces, int steps) con
       for (int j = 0; j <= steps; ++j)
         for (int i = 0; i <= steps; ++i) {
           const double u = i * h, v = j * h;
-          gap(u, v, (1 - u) * (1 - v) * corner[0] + u * (1 - v) * corner[1] + u * v * corner[2] +
-                        (1 - u) * v * corner[3]);
+          gap(u, v,
+              (1 - u) * (1 - v) * corner[0] + u * (1 - v) * corner[1] + u * v * corner[2] +
+                  (1 - u) * v * corner[3]);
         }
     } else {
       double uv[2];

@@ -54,7 +54,8 @@ TEST(LimitMeshDistance, CubeCornersAreTheCatmullClarkStencil) {
 
 // A length, like the surface: it moves with the mesh and scales with it.
 TEST(LimitMeshDistance, ScalesWithTheMeshAndIgnoresTranslation) {
-  const double d = LimitSurface(tetrahedron(1, Eigen::Vector3d::Zero())).mesh_distance({0, 1, 2, 3});
+  const double d =
+      LimitSurface(tetrahedron(1, Eigen::Vector3d::Zero())).mesh_distance({0, 1, 2, 3});
   const double moved =
       LimitSurface(tetrahedron(3, Eigen::Vector3d(5, -2, 7))).mesh_distance({0, 1, 2, 3});
   EXPECT_NEAR(moved, 3 * d, 1e-9 * moved);
