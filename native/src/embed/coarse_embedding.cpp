@@ -90,6 +90,7 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
     }
     return *limit_miss;
   };
+  std::optional<ComponentEmbedding> within_limit;
   for (const SplineOptions& spline : refined_fits(options))
     for (int level = 1; level <= levels; ++level) {
       const std::shared_ptr<const MeshRefinement> refinement = refinement_at(level);
@@ -126,6 +127,16 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
                            std::to_string(gap) + " of the bounding diagonal between its vertices" +
                            peer);
         }
+        // Within the limit surface's distance but not within kRefinedVertexErrorMax: kept
+        // only if no fit at any level passes kRefinedVertexErrorMax (the first such, in the
+        // same order), so meshes the fixed bound embeds keep their fit (beam.off's 2-level
+        // fit within its limit's distance is wavier: its tessellation area 9% off).
+        if (std::max(e.vertex_error_max, gap) > kRefinedVertexErrorMax) {
+          if (!within_limit) within_limit = e;
+          last = "the surface fitted to the refined copy leaves the mesh by " +
+                 std::to_string(std::max(e.vertex_error_max, gap)) + " of the bounding diagonal";
+          continue;
+        }
       } catch (const InputError& error) {
         last = error.what();
         continue;
@@ -134,6 +145,12 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
                   unrefined.seconds;
       return e;
     }
+  if (within_limit) {
+    within_limit->seconds =
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count() +
+        unrefined.seconds;
+    return std::move(*within_limit);
+  }
   std::string why = unrefined.failure;
   for (std::size_t t = 0; t < unrefined.map.triangle_chart.size(); ++t)
     if (unrefined.map.triangle_chart[t] < 0) {
