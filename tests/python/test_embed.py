@@ -13,7 +13,9 @@ import meshgen
 from manifold_uv import _native, core
 
 FIELDS = {"method", "vertex_error_max", "vertex_error_rms", "area", "opensubdiv", "seconds"}
-OSD_FIELDS = {"scheme", "distance_rms", "distance_max", "gaussian_rms_difference"}
+# mesh_distance_max: the limit surface's own distance from the mesh (beyond INTERFACES.md).
+OSD_FIELDS = {"scheme", "distance_rms", "distance_max", "gaussian_rms_difference",
+              "mesh_distance_max"}
 
 
 def torus(R=3.0, r=1.0, nu=48, nv=24):
