@@ -6,6 +6,7 @@
 
 #include "manifold_uv/embed/coarse_embedding.h"
 #include "manifold_uv/embed/corner_charts.h"
+#include "manifold_uv/embed/flat_points.h"
 #include "manifold_uv/embed/mesh_point.h"
 #include "manifold_uv/embed/mesh_refinement.h"
 #include "manifold_uv/embed/rbf_embedding.h"
@@ -128,76 +129,13 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
       const double third = std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 6;
       for (int k = 0; k < 3; ++k) samples[c].area[id[k]] += third;
     }
-  // Flat points: where a triangle is far wider in a chart than the chart's median spacing
-  // (SplineOptions::flat_far, sizes compared in the triangle's own chart), the chart gets points
-  // of the flat triangle (a barycentric grid of 8 steps, placed by the atlas's triangle_point,
-  // so they lie where evaluation puts them), so that the cells between distant vertices follow
-  // the mesh instead of the weak thin-plate term, which pleats there. Triangles the chart holds
-  // in part (across its border, where the blend still gives it weight) get them at a small
-  // weight: there they only have to hold up cells no vertex reaches. On an evenly sampled chart
-  // the vertices hold every cell, and flat points would only pull a coarse smooth mesh onto
-  // its facets.
-  constexpr double kBorderWeight = 1e-2;
-  // Flat points and refinement levels only on charts whose vertex spacing is uneven (the 95th
-  // over the 5th percentile of √area at least kUneven): real meshes' maps (elk, rotor, cactus:
-  // 4.5 to 18) pack some regions and stretch others, which a uniform grid can neither follow
-  // nor hold up between the vertices; the maps of analytic and coarse meshes (at most 4.0
-  // measured: the paraboloid's disk 1.45, the refined platonic solids 1.5 to 3.9) are even,
-  // and there the flat points in the paraboloid's corner fans and the levels on a refined
-  // cube's faces cost curvature (K RMS 5e4, Gauss–Bonnet 0.83).
-  constexpr double kUneven = 4.25;
-  std::vector<double> typical(charts, 0.0), uneven(charts, 1.0);
-  for (int c = 0; c < charts; ++c) {
-    std::vector<double> spacing;
-    for (double a : samples[c].area)
-      if (a > 0) spacing.push_back(std::sqrt(a));
-    if (spacing.empty()) continue;
-    std::sort(spacing.begin(), spacing.end());
-    typical[c] = spacing[spacing.size() / 2];
-    uneven[c] = spacing[spacing.size() * 95 / 100] / spacing[spacing.size() * 5 / 100];
-  }
-  constexpr int kSteps = 8, kPoints = (kSteps + 1) * (kSteps + 2) / 2;
-  for (std::size_t t = 0; t < map.triangles.size(); ++t) {
-    if (map.triangle_chart[t] < 0) continue;
-    const auto& tri = map.triangles[t];
-    const auto& q = map.corner_st[t];
-    const Eigen::Vector2d e1 = q[1] - q[0], e2 = q[2] - q[0];
-    const double area = std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 2;
-    const double size = std::max({e1.norm(), e2.norm(), (q[2] - q[1]).norm()});
-    std::vector<std::pair<int, double>> flat;  // chart, weight
-    for (int c = 0; c < charts; ++c) {
-      const int held =
-          (sample_of[c][tri[0]] >= 0) + (sample_of[c][tri[1]] >= 0) + (sample_of[c][tri[2]] >= 0);
-      if (held > 0 && uneven[c] >= kUneven && size > spline.flat_far * typical[c])
-        flat.emplace_back(c, held == 3 ? 1.0 : kBorderWeight);
-    }
-    if (flat.empty()) continue;
-    const double share = area / kPoints;
-    for (int j = 0; j <= kSteps; ++j)
-      for (int i = 0; i + j <= kSteps; ++i) {
-        const Eigen::Vector3d bary(double(kSteps - i - j) / kSteps, double(i) / kSteps,
-                                   double(j) / kSteps);
-        MeshPointChart p;
-        try {
-          p = mesh_point_chart(*atlas, map, static_cast<int>(t), bary);
-        } catch (const InputError&) {
-          continue;
-        }
-        const Eigen::Vector3d position =
-            bary[0] * positions[tri[0]] + bary[1] * positions[tri[1]] + bary[2] * positions[tri[2]];
-        for (const auto& [c, weight] : flat) {
-          std::optional<Eigen::Vector2d> st;
-          if (c == p.chart)
-            st = p.st;
-          else if (const auto psi = atlas->transition(p.chart, c, p.st))
-            st = psi->value;
-          if (!st) continue;
-          samples[c].extra_st.push_back(*st);
-          samples[c].extra_position.push_back(position);
-          samples[c].extra_area.push_back(weight * share);
-        }
-      }
-  }
+  // Flat points (flat_points.h) and refinement levels only on charts whose vertex spacing is
+  // uneven: real meshes' maps pack some regions and stretch others, which a uniform grid can
+  // neither follow nor hold up between the vertices; on the even maps of analytic and coarse
+  // meshes flat points and levels cost curvature.
+  std::vector<ChartSpacing> spacing(charts);
+  for (int c = 0; c < charts; ++c) spacing[c] = chart_spacing(samples[c]);
+  add_flat_points(*atlas, map, positions, sample_of, spacing, spline.flat_far, samples);
   // The refinement's tolerance is relative to the component's size, as vertex_error_max is.
   // The flat points are all given: the spline's own (linear in the chart) stay off.
   SplineOptions options = spline;
@@ -212,7 +150,7 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
   std::vector<std::unique_ptr<ChartEmbedding>> fitted(charts);
   for (int c = 0; c < charts; ++c) {
     SplineOptions chart_options = options;
-    if (uneven[c] < kUneven) chart_options.tolerance = 0;
+    if (spacing[c].uneven < kUnevenSpacing) chart_options.tolerance = 0;
     fitted[c] = fit_chart(samples[c], method, chart_options, rbf_centres);
   }
   // The square is singular at corners where the disk's boundary is smooth: corner charts there.
