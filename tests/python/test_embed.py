@@ -69,6 +69,8 @@ def test_report_has_the_interface_fields(torus_embedding):
     assert 0 <= c.vertex_error_rms <= c.vertex_error_max < 3e-2  # tangential: parameter corrections
     assert c.opensubdiv.distance_max < 1e-2
     assert abs(c.area - 4 * np.pi ** 2 * 3.0) / (4 * np.pi ** 2 * 3.0) < 1e-2
+    d = c.to_dict()  # the fit's own time is part of the whole (map included)
+    assert 0 < d["fit_seconds"] <= d["seconds"]
 
 
 def test_cli_json_equals_core(torus_embedding, cli, tmp_path):
@@ -80,7 +82,8 @@ def test_cli_json_equals_core(torus_embedding, cli, tmp_path):
     printed = json.loads(p.stdout)
     ours = r.to_dict()
     for a, b in zip(printed["components"], ours["components"]):
-        a.pop("seconds"), b.pop("seconds")
+        for timing in ("seconds", "fit_seconds"):
+            a.pop(timing), b.pop(timing)
         assert a.keys() == b.keys()
         for key in a:
             if isinstance(a[key], float):

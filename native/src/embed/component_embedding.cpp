@@ -129,13 +129,24 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
       const double third = std::abs(e1.x() * e2.y() - e1.y() * e2.x()) / 6;
       for (int k = 0; k < 3; ++k) samples[c].area[id[k]] += third;
     }
-  // Flat points (flat_points.h) and refinement levels only on charts whose vertex spacing is
-  // uneven: real meshes' maps pack some regions and stretch others, which a uniform grid can
-  // neither follow nor hold up between the vertices; on the even maps of analytic and coarse
-  // meshes flat points and levels cost curvature.
+  // Uneven charts (flat_points.h) get a finer grid, flat points and refinement levels: real
+  // meshes' maps pack some regions and stretch others, which a uniform grid of the spline's
+  // own size can neither follow nor hold up between the vertices; on the even maps of
+  // analytic and coarse meshes flat points and levels cost curvature.
   std::vector<ChartSpacing> spacing(charts);
-  for (int c = 0; c < charts; ++c) spacing[c] = chart_spacing(samples[c]);
-  add_flat_points(*atlas, map, positions, sample_of, spacing, spline.flat_far, samples);
+  std::vector<int> intervals(charts, 0);
+  std::vector<double> cell(charts, 0.0);
+  for (int c = 0; c < charts; ++c) {
+    spacing[c] = chart_spacing(samples[c]);
+    if (method != EmbedMethod::spline || spline.intervals > 0) continue;
+    intervals[c] = uneven_chart_intervals(samples[c], spacing[c], spline.samples_per_cell);
+    if (intervals[c] > 0) {
+      Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
+      for (const Eigen::Vector2d& st : samples[c].st) lo = lo.cwiseMin(st), hi = hi.cwiseMax(st);
+      cell[c] = (hi - lo).maxCoeff() / intervals[c];
+    }
+  }
+  add_flat_points(*atlas, map, positions, sample_of, spacing, spline.flat_far, cell, samples);
   // The refinement's tolerance is relative to the component's size, as vertex_error_max is.
   // The flat points are all given: the spline's own (linear in the chart) stay off.
   SplineOptions options = spline;
@@ -150,7 +161,8 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
   std::vector<std::unique_ptr<ChartEmbedding>> fitted(charts);
   for (int c = 0; c < charts; ++c) {
     SplineOptions chart_options = options;
-    if (spacing[c].uneven < kUnevenSpacing) chart_options.tolerance = 0;
+    if (!is_uneven(spacing[c])) chart_options.tolerance = 0;
+    if (intervals[c] > 0) chart_options.intervals = intervals[c];
     fitted[c] = fit_chart(samples[c], method, chart_options, rbf_centres);
   }
   // The square is singular at corners where the disk's boundary is smooth: corner charts there.
@@ -222,7 +234,8 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
     e.surface = nullptr;
     e.failure = error.what() + too_coarse(e.map.manifold);
   }
-  e.seconds = seconds_since(start) + e.map.seconds;
+  e.fit_seconds = seconds_since(start);
+  e.seconds = e.fit_seconds + e.map.seconds;
   return e;
 }
 

@@ -37,6 +37,7 @@ nlohmann::ordered_json to_json(const ComponentEmbedding& e) {
   // Coarse components are embedded through a refined copy (coarse_embedding.h).
   j["refinement_levels"] = e.refinement ? e.refinement->levels : 0;
   j["seconds"] = e.seconds;
+  j["fit_seconds"] = e.fit_seconds;
   return j;
 }
 

@@ -418,7 +418,8 @@ Fit fit_once(const ChartSamples& samples, const SampleDensity& density, int inte
 }
 
 int intervals_for(std::size_t count, double samples_per_cell) {
-  return std::clamp(static_cast<int>(std::lround(std::sqrt(count / samples_per_cell))), 4, 160);
+  return std::clamp(static_cast<int>(std::lround(std::sqrt(count / samples_per_cell))), 4,
+                    kMaxSplineIntervals);
 }
 
 // Parameter correction: each sample's (s, t) moves to its foot point on the current fit
@@ -549,7 +550,8 @@ double misfit(const SplineEmbedding& fit, const ChartSamples& samples,
               const SampleDensity& density) {
   double sum = 0;
   for (std::size_t k = 0; k < samples.st.size(); ++k)
-    sum += density.weight[k] * (fit.evaluate(samples.st[k]).value - samples.position[k]).squaredNorm();
+    sum +=
+        density.weight[k] * (fit.evaluate(samples.st[k]).value - samples.position[k]).squaredNorm();
   std::vector<Target> centroid;
   for (const auto& tri : samples.triangles) {
     centroid.clear();
@@ -752,11 +754,14 @@ void refine(SplineEmbedding& fit, const ChartSamples& samples, const SampleDensi
 
 }  // namespace
 
+int spline_intervals(std::size_t samples, double samples_per_cell) {
+  return intervals_for(samples, samples_per_cell);
+}
+
 std::unique_ptr<SplineEmbedding> fit_spline(const ChartSamples& samples,
                                             const SplineOptions& options) {
   check_samples(samples);
-  if (!(options.sagitta >= 0 && std::isfinite(options.sagitta)) ||
-      !(options.flat_far >= 0))
+  if (!(options.sagitta >= 0 && std::isfinite(options.sagitta)) || !(options.flat_far >= 0))
     throw InputError(
         "a spline chart embedding needs a finite sagitta >= 0 and flat_far >= 0 (infinity: no "
         "flat points), got " +

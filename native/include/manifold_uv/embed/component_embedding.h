@@ -49,7 +49,9 @@ struct ComponentEmbedding {
   /// Total area of the smooth surface (quadrature over the triangles' manifold images).
   double area = 0;
   std::optional<LimitComparison> opensubdiv;
-  double seconds = 0;
+  /// Wall seconds of the map (map.seconds), fit and measures together, and of the fit and
+  /// measures alone (the last fit's, for a component embedded through a refined copy).
+  double seconds = 0, fit_seconds = 0;
   /// Set when the component was too coarse for its charts and is embedded through a refined
   /// copy (coarse_embedding.h): map is then the induced map, and mesh points go through this.
   std::shared_ptr<const MeshRefinement> refinement;

@@ -94,6 +94,11 @@ class SplineEmbedding : public ChartEmbedding {
   std::vector<SplineLevel> levels_;
 };
 
+/// The knot intervals per side the spline picks by itself for #n samples (SplineOptions::
+/// intervals 0): round(√(n / samples_per_cell)) in [4, kMaxSplineIntervals].
+constexpr int kMaxSplineIntervals = 160;
+int spline_intervals(std::size_t samples, double samples_per_cell);
+
 /// Least-squares fit of samples (#n ≥ 1) with the thin-plate term, then the refinement levels.
 /// Cost: O(#n + N^1.5) with N = (intervals + 3)² unknowns (sparse LLᵀ), and per level
 /// O(#n) plus a sparse solve over the control points around the samples it refines. Throws
