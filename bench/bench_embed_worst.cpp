@@ -31,9 +31,8 @@ int main(int argc, char** argv) {
     std::printf("no surface: %s\n", e.failure.c_str());
     return 1;
   }
-  std::printf("%s: %zu triangles, vertex_error max %.10e rms %.10e, area %.10e, %.2f s\n",
-              argv[1], e.map.triangles.size(), e.vertex_error_max, e.vertex_error_rms, e.area,
-              e.seconds);
+  std::printf("%s: %zu triangles, vertex_error max %.10e rms %.10e, area %.10e, %.2f s\n", argv[1],
+              e.map.triangles.size(), e.vertex_error_max, e.vertex_error_rms, e.area, e.seconds);
   // The mesh's own area and the share of interior points whose normal opposes the mesh's.
   double flat = 0;
   long long samples = 0, flipped = 0;
@@ -60,21 +59,25 @@ int main(int argc, char** argv) {
     std::vector<Eigen::Vector3d> smooth, facet;
     for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
       const auto& tri = e.map.triangles[t];
-      smooth.push_back(e.evaluate(static_cast<int>(t), Eigen::Vector3d::Constant(1.0 / 3)).position);
-      facet.push_back((mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) / 3);
+      smooth.push_back(
+          e.evaluate(static_cast<int>(t), Eigen::Vector3d::Constant(1.0 / 3)).position);
+      facet.push_back((mesh.positions[tri[0]] + mesh.positions[tri[1]] + mesh.positions[tri[2]]) /
+                      3);
     }
     const auto a = limit.closest_points(smooth), b = limit.closest_points(facet);
     std::vector<std::pair<double, int>> order;
-    for (std::size_t t = 0; t < a.size(); ++t) order.push_back({a[t].distance, static_cast<int>(t)});
+    for (std::size_t t = 0; t < a.size(); ++t)
+      order.push_back({a[t].distance, static_cast<int>(t)});
     std::sort(order.rbegin(), order.rend());
     for (int k = 0; k < 5 && k < static_cast<int>(order.size()); ++k) {
       const int t = order[k].second;
       const auto& tri = e.map.triangles[t];
       double longest = 0;
       for (int i = 0; i < 3; ++i)
-        longest = std::max(longest, (mesh.positions[tri[i]] - mesh.positions[tri[(i + 1) % 3]]).norm());
-      std::printf("triangle %d (chart %d): smooth %.3e, facet %.3e, edge %.3e, smooth-facet %.3e\n", t,
-                  e.map.triangle_chart[t], a[t].distance / diagonal, b[t].distance / diagonal,
+        longest =
+            std::max(longest, (mesh.positions[tri[i]] - mesh.positions[tri[(i + 1) % 3]]).norm());
+      std::printf("triangle %d (chart %d): smooth %.3e, facet %.3e, edge %.3e, smooth-facet %.3e\n",
+                  t, e.map.triangle_chart[t], a[t].distance / diagonal, b[t].distance / diagonal,
                   longest / diagonal, (smooth[t] - facet[t]).norm() / diagonal);
     }
   }
@@ -114,7 +117,8 @@ int main(int argc, char** argv) {
   std::vector<int> first(nv, -1), corner(nv, -1);
   for (std::size_t t = 0; t < e.map.triangles.size(); ++t)
     for (int k = 0; k < 3; ++k)
-      if (first[e.map.triangles[t][k]] < 0) first[e.map.triangles[t][k]] = t, corner[e.map.triangles[t][k]] = k;
+      if (first[e.map.triangles[t][k]] < 0)
+        first[e.map.triangles[t][k]] = t, corner[e.map.triangles[t][k]] = k;
   std::vector<std::pair<double, int>> errors;
   for (int v = 0; v < nv; ++v) {
     if (first[v] < 0) continue;

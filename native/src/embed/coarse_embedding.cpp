@@ -33,7 +33,9 @@ double refined_face_gap(const Embedding& surface, const MeshRefinement& refineme
 // The fits tried on each refined copy: the caller's, then (splines only) stiffer ones for
 // sparse data.
 std::vector<SplineOptions> refined_fits(const EmbedOptions& options) {
-  const SplineOptions& spline = options.spline;
+  // A refined copy keeps the spline's own grid on uneven charts (SplineOptions::uneven_grid).
+  SplineOptions spline = options.spline;
+  spline.uneven_grid = false;
   std::vector<SplineOptions> fits = {spline};
   if (options.method != EmbedMethod::spline) return fits;
   for (const double smoothness : kSparseSmoothness) {

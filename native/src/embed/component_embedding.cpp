@@ -138,7 +138,7 @@ std::shared_ptr<const Embedding> fit_embedding(const ComponentMap& map,
   std::vector<double> cell(charts, 0.0);
   for (int c = 0; c < charts; ++c) {
     spacing[c] = chart_spacing(samples[c]);
-    if (method != EmbedMethod::spline || spline.intervals > 0) continue;
+    if (method != EmbedMethod::spline || spline.intervals > 0 || !spline.uneven_grid) continue;
     intervals[c] = uneven_chart_intervals(samples[c], spacing[c], spline.samples_per_cell);
     if (intervals[c] > 0) {
       Eigen::Vector2d lo = Eigen::Vector2d::Constant(INFINITY), hi = -lo;
@@ -264,6 +264,7 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
         map.vertex_ids.size() <= static_cast<std::size_t>(kSmoothSphereMaxVertices))
       if (std::optional<ComponentMap> smooth = smooth_sphere_map(mesh, map))
         map = std::move(*smooth);
+    const auto fit_start = std::chrono::steady_clock::now();
     ComponentEmbedding e = embed_component(mesh, std::move(map), options);
     if (!e.surface && options.refine_max_levels > 0) e = embed_refined(mesh, std::move(e), options);
     // Some points of a coarse component's triangles may leave its charts between the points
@@ -278,6 +279,8 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
         if (refined.surface) e = std::move(refined);
       }
     }
+    // A refined copy's own map counts as part of its fit.
+    e.fit_seconds = seconds_since(fit_start);
     result.components.push_back(std::move(e));
   }
   if (options.compare_limit) {

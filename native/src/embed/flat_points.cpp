@@ -71,7 +71,9 @@ void add_flat_points(const Atlas& atlas, const ComponentMap& map,
       const bool far_apart = size > far * spacing[c].typical;
       const bool wide = cell[c] > 0 && size > cell[c];
       if (!far_apart && !wide) continue;
-      flat.emplace_back(c, kFlatWeight * (held == 3 ? 1.0 : kFlatBorderWeight));
+      // Beside a vertex in every cell the facets weigh less (the fit follows the vertices first).
+      const double weight = cell[c] > 0 ? kFlatWeight : 1.0;
+      flat.emplace_back(c, weight * (held == 3 ? 1.0 : kFlatBorderWeight));
       if (far_apart) steps = std::max(steps, kFlatSteps);
       if (wide)
         steps = std::max(steps, static_cast<int>(std::ceil(kFlatPointsPerCell * size / cell[c])));

@@ -101,7 +101,7 @@ Measured embed_cgal(const std::string& name) {
 
 const char* const kMeshes[] = {"elk.off", "rotor.off", "cactus.off", "eight.off"};
 
-// Measured: elk 1.037, rotor 1.009, cactus 1.044, eight 1.014 (before the uneven charts' finer
+// Measured: elk 1.038, rotor 1.010, cactus 1.046, eight 1.014 (before the uneven charts' finer
 // grid: 1.065, 1.052, 1.027, 1.014; main's fit before the flat points: 15.9, 10.8, 8.0, 1.014).
 TEST(SplineCgal, AreaIsTheMeshsWithinTenPercent) {
   for (const char* name : kMeshes) {
@@ -112,7 +112,7 @@ TEST(SplineCgal, AreaIsTheMeshsWithinTenPercent) {
   }
 }
 
-// Measured: flipped elk 1.4%, rotor 0.03%, cactus 1.0%, eight 0 (main's fit 14%, 7.6%, 5.6%, 0).
+// Measured: flipped elk 1.4%, rotor 0.03%, cactus 0.97%, eight 0 (main's fit 14%, 7.6%, 5.6%, 0).
 TEST(SplineCgal, NormalsAgreeWithTheMeshs) {
   for (const char* name : kMeshes) {
     SCOPED_TRACE(name);
@@ -123,7 +123,7 @@ TEST(SplineCgal, NormalsAgreeWithTheMeshs) {
 }
 
 // Measured distance rms: elk 0.11%, rotor 0.46%, cactus 0.14%, eight 0.44%; vertex error rms
-// 0.12%, 0.034%, 0.015%, 0.79%.
+// 0.096%, 0.032%, 0.014%, 0.79%.
 TEST(SplineCgal, SurfaceFollowsTheMeshOnAverage) {
   for (const char* name : kMeshes) {
     SCOPED_TRACE(name);
@@ -134,8 +134,8 @@ TEST(SplineCgal, SurfaceFollowsTheMeshOnAverage) {
 }
 
 // The uneven charts' finer grid (flat_points.h) follows the packed regions' vertices: the worst
-// vertex of elk 7.6e-3, rotor 3.4e-3, cactus 1.1e-3 of the diagonal (before: 5.9e-2, 1.3e-2,
-// 1.1e-1), and the worst triangle centroid of elk 8.2e-3 and cactus 7.8e-3 from OpenSubdiv's
+// vertex of elk 6.0e-3, rotor 3.4e-3, cactus 1.1e-3 of the diagonal (before: 5.9e-2, 1.3e-2,
+// 1.1e-1), and the worst triangle centroid of elk 8.5e-3 and cactus 7.6e-3 from OpenSubdiv's
 // limit (before: 2.5e-2, 2.9e-2).
 TEST(SplineCgal, WorstPointsWithinOnePercent) {
   for (const char* name : {"elk.off", "rotor.off", "cactus.off"}) {

@@ -21,8 +21,9 @@
 ///   chart's median spacing, gets the points of a barycentric grid of kFlatPointsPerCell steps
 ///   per cell its longest side spans (at least kFlatSteps for the far ones, at most
 ///   kMaxFlatSteps), placed by the atlas's triangle_point (where evaluation puts those mesh
-///   points). Each weighs kFlatWeight × its share of the triangle's chart area (the vertices
-///   weigh their full share: the fit follows them first and the flat facets between them),
+///   points). Each weighs kFlatWeight × its share of the triangle's chart area on a chart with
+///   the finer grid (the vertices weigh their full share: the fit follows them first and the
+///   flat facets between them), its full share without it,
 ///   and kFlatBorderWeight times less in triangles the chart holds only in part (across its
 ///   border, where the blend still gives it weight), where they only hold up cells no vertex
 ///   reaches.
@@ -37,7 +38,7 @@ namespace manifold_uv {
 constexpr double kUnevenSpacing = 4.25;
 constexpr double kUnevenCellSpacing = 0.7;
 constexpr int kFlatSteps = 8;
-constexpr double kFlatPointsPerCell = 2;
+constexpr double kFlatPointsPerCell = 1;
 constexpr int kMaxFlatSteps = 128;
 constexpr double kFlatWeight = 0.1;
 constexpr double kFlatBorderWeight = 1e-2;

@@ -56,6 +56,11 @@ struct SplineOptions {
   /// the chart; fit_embedding places them through the atlas (ChartSamples::extra_*, where the
   /// evaluation puts those mesh points) and passes infinity here (no linear ones).
   double flat_far = 4;
+  /// fit_embedding: uneven charts get the finer grid and the flat points at cell resolution
+  /// (flat_points.h). Off, they keep the spline's own grid and only the flat points of
+  /// triangles wider than flat_far × the median spacing (a coarse mesh's refined copy, whose
+  /// fits coarse_embedding.h judges against the input's vertices).
+  bool uneven_grid = true;
 };
 
 /// One refinement level: a cubic B-spline of `intervals` cells per side over the base square
