@@ -50,7 +50,8 @@ struct ComponentEmbedding {
   double area = 0;
   std::optional<LimitComparison> opensubdiv;
   /// Wall seconds of the map (map.seconds), fit and measures together, and of the fit and
-  /// measures alone (the last fit's, for a component embedded through a refined copy).
+  /// measures alone (set by embed(): for a component embedded through a refined copy, every
+  /// attempt and the refined copies' maps; the OpenSubdiv comparison is not part of it).
   double seconds = 0, fit_seconds = 0;
   /// Set when the component was too coarse for its charts and is embedded through a refined
   /// copy (coarse_embedding.h): map is then the induced map, and mesh points go through this.
