@@ -139,11 +139,12 @@ def test_a_torus_with_one_loop_less_is_refused():
         core.parameterize(V, (loops, sizes))
 
 
-# Faces no chart holds whole (measured with the disk charts at 0.98 of the inradius): their
-# hyperbolic diameter (1 to 4 on these coarse meshes) is beyond the windows, and the edge
-# charts are at their injectivity limit already. Strict, so each entry goes once it is 0.
-WITHOUT_CHART = {"joint.off": 35, "elephant.off": 19, "helmet.off": 44, "3torus.off": 32,
-                 "anchor.off": 104}
+# Faces no chart holds whole, after the map's chart fit (map/chart_fit_relax.h: stiffer springs
+# on them, then single vertex moves; before it joint 35, elephant 19, helmet 44, anchor 104,
+# 3torus 32, all 0 now but 3torus). 3torus has 46 triangles for genus 3 (8π of hyperbolic area,
+# 0.55 a face): the fit keeps no stiffening round (each one leaves more faces out) and its
+# moves stop at 16. Strict, so the entry goes once it is 0.
+WITHOUT_CHART = {"3torus.off": 16}
 
 
 def chart_cases():
@@ -153,7 +154,7 @@ def chart_cases():
         marks = []
         if n in WITHOUT_CHART:
             marks.append(pytest.mark.xfail(strict=True, reason=f"issue 5: {WITHOUT_CHART[n]} faces "
-                                           "larger than every chart window (measured)"))
+                                           "held by no chart after the chart fit (measured)"))
         yield pytest.param(n, marks=marks)
 
 

@@ -3,37 +3,13 @@
 
 #include "component_builders.h"
 #include "manifold_uv/atlas/n_torus.h"
+#include "manifold_uv/map/chart_fit_relax.h"
 #include "manifold_uv/map/n_torus_map.h"
 
 namespace manifold_uv::detail {
 namespace {
 
 Eigen::Vector3d point(Complex z) { return {z.real(), z.imag(), 0}; }
-
-// Chart c holding the connected triangle copy z: the copy is moved by the deck transformation
-// that takes its Klein centroid to the chart's own copy of it, and read through the chart's
-// single cover LFT, so the three corners are one connected piece of the chart.
-bool n_torus_chart(const NTorusAtlas& atlas, const std::array<Complex, 3>& z, int c,
-                   std::array<Eigen::Vector2d, 3>& st, double& margin) {
-  const FundamentalPolygon& polygon = atlas.polygon();
-  const Complex centre = klein_to_poincare(
-      (poincare_to_klein(z[0]) + poincare_to_klein(z[1]) + poincare_to_klein(z[2])) / 3.0);
-  const auto jet = atlas.canonical_to_chart(c, point(polygon.reduction(centre)(centre)));
-  if (!jet) return false;
-  const Lft& cover = atlas.chart_cover(c);
-  const Complex w = cover(to_complex(jet->value));
-  // centre -> its representative -> the chart's copy w.
-  const Lft deck = (polygon.reduction(w).inverse() * polygon.reduction(centre)).normalized();
-  const Lft back = cover.inverse();
-  margin = 1e300;
-  const bool disk = atlas.chart_shape(c) == ChartShape::disk;
-  for (int k = 0; k < 3; ++k) {
-    st[k] = to_vector(back(deck(z[k])));
-    if (!atlas.in_chart(c, st[k])) return false;
-    margin = std::min(margin, disk ? 0.5 - st[k].norm() : 0.5 - st[k].cwiseAbs().maxCoeff());
-  }
-  return margin >= 0;
-}
 
 }  // namespace
 
@@ -53,12 +29,13 @@ ComponentImage build_n_torus(const LocalSurface& s, const Atlas& atlas, double d
   for (int t = 0; t < T; ++t) {
     const auto& z = map.corners[t];
     b.corners.push_back({point(z[0]), point(z[1]), point(z[2])});
-    double best = -1;
+    // The chart holding the triangle with the widest margin (chart_fit_relax.h).
+    double best = 0;
     for (int c = 0; c < atlas.chart_count(); ++c) {
       std::array<Eigen::Vector2d, 3> st;
-      double margin;
-      if (n_torus_chart(nt, z, c, st, margin) && margin > best)
-        best = margin, b.triangle_chart[t] = c, b.corner_st[t] = st;
+      const double excess = n_torus_chart_excess(nt, z, c, st);
+      if (excess <= best && (b.triangle_chart[t] < 0 || excess < best))
+        best = excess, b.triangle_chart[t] = c, b.corner_st[t] = st;
     }
   }
   b.flipped = map.flipped;

@@ -10,6 +10,8 @@
 #include <string>
 
 #include "manifold_uv/atlas/fundamental_polygon.h"
+#include "manifold_uv/atlas/n_torus.h"
+#include "manifold_uv/map/chart_fit_relax.h"
 #include "manifold_uv/error.h"
 #include "manifold_uv/map/disk_mesh.h"
 #include "manifold_uv/map/distortion.h"
@@ -519,6 +521,9 @@ NTorusMap n_torus_map(const std::vector<Eigen::Vector3d>& positions,
       out.relax_converged = out.relax_converged && r.converged;
     }
   }
+  // Every face whole in one chart window (chart_fit_relax.h): stiffer springs on the faces no
+  // chart holds, then single vertex moves; each kept step folds nothing.
+  out.chart_fit = chart_fit_relax(NTorusAtlas(s.genus), triangles, edges, corner_lift, p);
   // Back into the central polygon: each vertex by its own deck transformation, each
   // triangle's connected copy by the one of its corner 0 (a single isometry, so the copy keeps
   // its orientation exactly as evaluated; conjugating the lifts instead would stack long LFT

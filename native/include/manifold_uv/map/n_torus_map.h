@@ -16,6 +16,7 @@
 #include <vector>
 
 #include "manifold_uv/atlas/hyperbolic.h"
+#include "manifold_uv/map/chart_fit_relax.h"
 #include "manifold_uv/topology/canonical_schema.h"
 
 namespace manifold_uv {
@@ -82,6 +83,9 @@ struct NTorusMap {
   double area_rms_before = 0, area_log_max_before = 0, area_rms = 0, area_log_max = 0;
   /// ... and its rounds (each kept round folds no more triangles and lowers the RMS).
   int area_rounds_tried = 0, area_rounds_kept = 0;
+  /// The chart fit after the relaxation (chart_fit_relax.h): faces held by no chart window
+  /// before and after it, its rounds and moves.
+  ChartFitReport chart_fit;
   /// Sum of the input triangles' hyperbolic areas (4π(n − 1) for a bijection).
   double area = 0;
   /// Largest |deck(position) − canonical point| over the seam copies (0 up to rounding).
