@@ -153,13 +153,12 @@ def test_cgal_meshes_report_finite_fields(name):
         assert np.isfinite([d["opensubdiv"][k] for k in OSD_FIELDS - {"scheme"}]).all()
 
 
-def test_faces_in_no_chart_exit_3(cli, tmp_path):
-    # The coarse genus-2 slab maps bijectively, but some of its stretched faces lie in no
-    # single chart of the n-torus atlas, so no smooth surface can be evaluated on them
-    # (without the coarse-mesh refinement, test_embed_coarse.py).
-    V, F = meshgen.holed_slab(2)
-    path = str(tmp_path / "slab.obj")
-    write_obj(path, V, F)
+def test_faces_in_no_chart_exit_3(cli):
+    # CGAL's 3torus (46 triangles for genus 3) maps bijectively, but 16 of its faces lie in no
+    # single chart of the n-torus atlas even after the map's chart fit (test_map_n_torus.py),
+    # so no smooth surface can be evaluated on them (without the coarse-mesh refinement,
+    # test_embed_coarse.py). The coarse genus-2 slab that showed this before fits now.
+    path = cgal_data.mesh_path("3torus.off")
     mapped = json.loads(run(cli, "map", path, "--json").stdout)["components"][0]
     assert mapped["bijective"] and mapped["faces_without_chart"] > 0
     p = run(cli, "embed", path, "--json", "--refine-levels", "0")
