@@ -155,14 +155,14 @@ ChartFitReport chart_fit_relax(const NTorusAtlas& atlas,
   // Faces held by no chart (their excess into `out`), or -1 when a triangle is not positive.
   auto misses = [&](const std::vector<Complex>& q, const std::vector<std::array<Lft, 2>>& lift,
                     std::vector<double>& out) {
-    int count = 0;
+    int n = 0;
     for (int t = 0; t < T; ++t) {
       const auto z = copy(q, lift, t);
       if (!positive(z)) return -1;
       out[t] = n_torus_chart_excess(atlas, z);
-      count += out[t] > -options.margin;
+      n += out[t] > -options.margin;
     }
-    return count;
+    return n;
   };
   int count = misses(p, corner_lift, excess);
   report.without_chart_before = report.without_chart = count;
