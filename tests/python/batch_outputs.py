@@ -10,9 +10,9 @@ DIGEST = os.path.join(HERE, "blend_digest.py")
 
 
 def without_seconds(value):
-    """`value` with every "seconds" field removed, at any depth (they time the run)."""
+    """`value` with every timing field ("seconds", "fit_seconds", ...) removed, at any depth."""
     if isinstance(value, dict):
-        return {k: without_seconds(v) for k, v in value.items() if k != "seconds"}
+        return {k: without_seconds(v) for k, v in value.items() if not k.endswith("seconds")}
     if isinstance(value, list):
         return [without_seconds(v) for v in value]
     return value
