@@ -71,6 +71,8 @@ def test_report_has_the_interface_fields(torus_embedding):
     assert 0 <= c.vertex_error_rms <= c.vertex_error_max < 3e-2  # tangential: parameter corrections
     assert c.opensubdiv.distance_max < 1e-2
     assert abs(c.area - 4 * np.pi ** 2 * 3.0) / (4 * np.pi ** 2 * 3.0) < 1e-2
+    d = c.to_dict()  # the fit's own time is part of the whole (map included)
+    assert 0 < d["fit_seconds"] <= d["seconds"]
 
 
 def test_cli_json_equals_core(torus_embedding, cli, tmp_path):
@@ -82,7 +84,8 @@ def test_cli_json_equals_core(torus_embedding, cli, tmp_path):
     printed = json.loads(p.stdout)
     ours = r.to_dict()
     for a, b in zip(printed["components"], ours["components"]):
-        a.pop("seconds"), b.pop("seconds")
+        for timing in ("seconds", "fit_seconds"):
+            a.pop(timing), b.pop(timing)
         assert a.keys() == b.keys()
         for key in a:
             if isinstance(a[key], float):
@@ -155,13 +158,12 @@ def test_cgal_meshes_report_finite_fields(name):
         assert np.isfinite([d["opensubdiv"][k] for k in OSD_FIELDS - {"scheme"}]).all()
 
 
-def test_faces_in_no_chart_exit_3(cli, tmp_path):
-    # The coarse genus-2 slab maps bijectively, but some of its stretched faces lie in no
-    # single chart of the n-torus atlas, so no smooth surface can be evaluated on them
-    # (without the coarse-mesh refinement, test_embed_coarse.py).
-    V, F = meshgen.holed_slab(2)
-    path = str(tmp_path / "slab.obj")
-    write_obj(path, V, F)
+def test_faces_in_no_chart_exit_3(cli):
+    # CGAL's 3torus (46 triangles for genus 3) maps bijectively, but 16 of its faces lie in no
+    # single chart of the n-torus atlas even after the map's chart fit (test_map_n_torus.py),
+    # so no smooth surface can be evaluated on them (without the coarse-mesh refinement,
+    # test_embed_coarse.py). The coarse genus-2 slab that showed this before fits now.
+    path = cgal_data.mesh_path("3torus.off")
     mapped = json.loads(run(cli, "map", path, "--json").stdout)["components"][0]
     assert mapped["bijective"] and mapped["faces_without_chart"] > 0
     p = run(cli, "embed", path, "--json", "--refine-levels", "0")
