@@ -45,6 +45,17 @@ inline PolygonMesh quad_grid(int nu, int nv, bool wrap_u, bool wrap_v, bool twis
   return m;
 }
 
+/// The cube [-1,1]^3 as six quads, wound outward.
+inline PolygonMesh quad_cube() {
+  PolygonMesh m;
+  for (int i = 0; i < 8; ++i)
+    m.positions.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
+  for (const auto& f : std::vector<std::vector<int>>{
+           {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}})
+    m.add_face(f);
+  return m;
+}
+
 /// Subdivided icosahedron on the unit sphere, counter-clockwise seen from outside.
 inline PolygonMesh icosphere(int levels) {
   const double t = (1 + std::sqrt(5.0)) / 2;

@@ -38,6 +38,14 @@ double hyperbolic_distance(Complex z, Complex w) {
   return 2.0 * std::atanh(std::abs((z - w) / (1.0 - std::conj(w) * z)));
 }
 
+Complex geodesic_point(Complex a, Complex b, double t) {
+  const Lft m = to_origin(a);
+  const Complex e = m(b);
+  const double r = std::abs(e);
+  if (r == 0) return a;
+  return m.inverse()(std::tanh(t * std::atanh(r)) * e / r);
+}
+
 Complex poincare_to_klein(Complex p) { return 2.0 * p / (1.0 + std::norm(p)); }
 
 Complex klein_to_poincare(Complex k) {

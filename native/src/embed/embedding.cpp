@@ -133,6 +133,15 @@ bool in_square(const Eigen::Vector2d& st) {
   return st.x() >= 0.0 && st.x() <= 1.0 && st.y() >= 0.0 && st.y() <= 1.0;
 }
 
+// One chart's term of eq. 52: its blend b into the partition's sum, b · E into the numerator.
+void add_share(const ChartJet<1>& b, const ChartJet<3>& e, ChartJet<1>& sum,
+               ChartJet<3>& weighted) {
+  sum.value += b.value;
+  sum.d += b.d;
+  for (int m = 0; m < 3; ++m) sum.dd[m] += b.dd[m];
+  detail::add_product(b, e, weighted);
+}
+
 }  // namespace
 
 ChartJet<3> Embedding::translated_jet(int c, const Eigen::Vector2d& st) const {
@@ -171,10 +180,7 @@ ChartJet<3> Embedding::translated_jet(int c, const Eigen::Vector2d& st) const {
   for (int i = 0; i < count; ++i) {
     const ChartJet<1>& b = shares[i].blend;
     const ChartJet<3> e = charts_[shares[i].chart]->evaluate(shares[i].st);
-    sum.value += b.value;
-    sum.d += b.d;
-    for (int m = 0; m < 3; ++m) sum.dd[m] += b.dd[m];
-    detail::add_product(b, e, weighted);
+    add_share(b, e, sum, weighted);
   }
   if (!(sum.value(0) > 0.0)) throw_uncovered(c, st);
   return detail::divide(weighted, sum);
@@ -204,10 +210,7 @@ ChartJet<3> Embedding::composed_jet(int c, const Eigen::Vector2d& st) const {
     if (!(proto.value(0) > 0.0)) continue;
     const ChartJet<1> b = detail::compose(proto, *psi);
     const ChartJet<3> e = detail::compose(charts_[k]->evaluate(psi->value), *psi);
-    sum.value += b.value;
-    sum.d += b.d;
-    for (int m = 0; m < 3; ++m) sum.dd[m] += b.dd[m];
-    detail::add_product(b, e, weighted);
+    add_share(b, e, sum, weighted);
   }
   if (!(sum.value(0) > 0.0)) throw_uncovered(c, st);
   return detail::divide(weighted, sum);

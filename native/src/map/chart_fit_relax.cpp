@@ -12,18 +12,6 @@
 namespace manifold_uv {
 namespace {
 
-// The Möbius map taking a to 0 (an isometry of the disk).
-Lft to_origin(Complex a) { return {1.0, -a, -std::conj(a), 1.0}; }
-
-// The point at fraction t of the hyperbolic distance along the geodesic from a to b.
-Complex geodesic_point(Complex a, Complex b, double t) {
-  const Lft m = to_origin(a);
-  const Complex e = m(b);
-  const double r = std::abs(e);
-  if (r == 0) return a;
-  return m.inverse()(std::tanh(t * std::atanh(r)) * e / r);
-}
-
 bool inside_disk(Complex z) {
   return std::isfinite(z.real()) && std::isfinite(z.imag()) && std::norm(z) < 1;
 }

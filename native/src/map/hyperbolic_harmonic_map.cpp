@@ -13,9 +13,6 @@
 namespace manifold_uv {
 namespace {
 
-// The disk isometry taking a to 0 without rotation (its inverse is the boost taking 0 to a).
-Lft to_origin(Complex a) { return {1.0, -a, -std::conj(a), 1.0}; }
-
 // cosh d(u, v) − 1 without cancellation.
 double cosh_distance_minus_one(Complex u, Complex v) {
   return 2 * std::norm(u - v) / ((1 - std::norm(u)) * (1 - std::norm(v)));

@@ -11,8 +11,8 @@
 
 #include "manifold_uv/atlas/fundamental_polygon.h"
 #include "manifold_uv/atlas/n_torus.h"
-#include "manifold_uv/map/chart_fit_relax.h"
 #include "manifold_uv/error.h"
+#include "manifold_uv/map/chart_fit_relax.h"
 #include "manifold_uv/map/disk_mesh.h"
 #include "manifold_uv/map/distortion.h"
 #include "manifold_uv/map/floater_weights.h"
@@ -24,19 +24,6 @@
 
 namespace manifold_uv {
 namespace {
-
-// The Möbius map taking a to 0 (an isometry of the disk).
-Lft to_origin(Complex a) { return {1.0, -a, -std::conj(a), 1.0}; }
-
-// The point at fraction t of the hyperbolic distance along the geodesic from a to b.
-Complex geodesic_point(Complex a, Complex b, double t) {
-  const Lft m = to_origin(a);
-  const Complex e = m(b);
-  const double d = 2 * std::atanh(std::abs(e));
-  if (d == 0) return a;
-  const Complex q = std::tanh(t * d / 2) * e / std::abs(e);
-  return m.inverse()(q);
-}
 
 // Boundary indices of the sides holding boundary index k (one, or two at a corner).
 std::vector<int> sides_at(const CutDisk& d, int k) {

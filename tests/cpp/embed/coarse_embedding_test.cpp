@@ -38,17 +38,6 @@ PolygonMesh octahedron() {
       {{0, 2, 4}, {2, 1, 4}, {1, 3, 4}, {3, 0, 4}, {2, 0, 5}, {1, 2, 5}, {3, 1, 5}, {0, 3, 5}});
 }
 
-// Six quads, wound outward.
-PolygonMesh cube() {
-  PolygonMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.positions.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
-  for (const auto& f : std::vector<std::vector<int>>{
-           {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}})
-    m.add_face(f);
-  return m;
-}
-
 PolygonMesh torus_24x12() { return torus_surface(3.0, 1.0, 24, 12).mesh; }
 
 PolygonMesh cgal(const std::string& name) {
@@ -173,7 +162,7 @@ void expect_embeds(const char* name, const PolygonMesh& mesh, int euler) {
 
 TEST(CoarseEmbedding, PlatonicSolidsEmbed) {
   expect_embeds("octahedron", octahedron(), 2);
-  expect_embeds("cube (quads)", cube(), 2);
+  expect_embeds("cube (quads)", quad_cube(), 2);
   expect_embeds("icosahedron", icosphere(0), 2);
 }
 

@@ -21,17 +21,6 @@ PolygonMesh tetrahedron(double scale, const Eigen::Vector3d& shift) {
   return m;
 }
 
-// Six quads, wound outward.
-PolygonMesh cube() {
-  PolygonMesh m;
-  for (int i = 0; i < 8; ++i)
-    m.positions.push_back({i & 1 ? 1.0 : -1.0, i & 2 ? 1.0 : -1.0, i & 4 ? 1.0 : -1.0});
-  for (const auto& f : std::vector<std::vector<int>>{
-           {0, 2, 3, 1}, {4, 5, 7, 6}, {0, 1, 5, 4}, {2, 6, 7, 3}, {0, 4, 6, 2}, {1, 3, 7, 5}})
-    m.add_face(f);
-  return m;
-}
-
 // Loop's limit stencil at a valence-3 vertex is 2/5 v + 1/5 Σ neighbours; on a regular
 // tetrahedron centred at 0 (Σ neighbours = −v) that is v/5, 0.8 |v| = 0.8 √3 inside. With one
 // step per side only the corners are measured.
@@ -47,7 +36,7 @@ TEST(LimitMeshDistance, TetrahedronCornersAreTheLoopStencil) {
 // on the cube's corner (1, 1, 1), Σ e = (1, 1, 1) and Σ f = −(1, 1, 1), so the limit point is
 // (1, 1, 1) / 2, √3 / 2 away.
 TEST(LimitMeshDistance, CubeCornersAreTheCatmullClarkStencil) {
-  const LimitSurface limit(cube());
+  const LimitSurface limit(testing::quad_cube());
   ASSERT_EQ(limit.scheme(), "catmark");
   EXPECT_NEAR(limit.mesh_distance({0, 1, 2, 3, 4, 5}, 1), std::sqrt(3.0) / 2, 1e-12);
 }

@@ -45,6 +45,13 @@ Lft operator*(const Lft& f, const Lft& g);
 /// Hyperbolic distance in the Poincaré disk (curvature -1): 2 artanh |(z - w) / (1 - conj(w) z)|.
 double hyperbolic_distance(Complex z, Complex w);
 
+/// The disk isometry taking a to 0 without rotation, z -> (z - a) / (1 - conj(a) z) (its
+/// inverse is the boost taking 0 to a).
+inline Lft to_origin(Complex a) { return {1.0, -a, -std::conj(a), 1.0}; }
+
+/// The point at fraction t of the hyperbolic distance along the geodesic from a to b.
+Complex geodesic_point(Complex a, Complex b, double t);
+
 /// Poincaré -> Klein-Beltrami: K = 2P / (1 + |P|^2). Geodesics become straight chords.
 Complex poincare_to_klein(Complex p);
 /// Klein-Beltrami -> Poincaré: P = K / (1 + sqrt(1 - |K|^2)).
