@@ -20,8 +20,7 @@ int main(int argc, char** argv) {
     const Topology topo = analyze(mesh);
     const Triangulation tri = triangulate(mesh);
     const CappedComponent cap = cap_holes(mesh, topo, 0, tri);
-    std::vector<Eigen::Vector3d> positions = mesh.positions;
-    positions.insert(positions.end(), cap.virtual_positions.begin(), cap.virtual_positions.end());
+    std::vector<Eigen::Vector3d> positions = capped_positions(mesh, cap);
     Eigen::Vector3d lo = positions[0], hi = positions[0];
     for (const auto& p : positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
     const auto t0 = std::chrono::steady_clock::now();

@@ -26,8 +26,7 @@ int main(int argc, char** argv) {
     const Topology topo = analyze(mesh);
     const Triangulation tri = triangulate(mesh);
     const CappedComponent cap = cap_holes(mesh, topo, 0, tri);
-    std::vector<Eigen::Vector3d> positions = mesh.positions;
-    positions.insert(positions.end(), cap.virtual_positions.begin(), cap.virtual_positions.end());
+    std::vector<Eigen::Vector3d> positions = capped_positions(mesh, cap);
     const auto t0 = std::chrono::steady_clock::now();
     const std::clock_t c0 = std::clock();
     try {

@@ -39,4 +39,10 @@ CappedComponent cap_holes(const PolygonMesh& mesh, const Topology& topology, int
   return capped;
 }
 
+std::vector<Eigen::Vector3d> capped_positions(const PolygonMesh& mesh, const CappedComponent& cap) {
+  std::vector<Eigen::Vector3d> positions = mesh.positions;
+  positions.insert(positions.end(), cap.virtual_positions.begin(), cap.virtual_positions.end());
+  return positions;
+}
+
 }  // namespace manifold_uv

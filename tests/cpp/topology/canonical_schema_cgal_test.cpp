@@ -37,8 +37,7 @@ TEST_P(CanonicalSchemaCgal, LoopsAreACanonicalSystem) {
   ASSERT_EQ(topo.components.size(), 1u);
   // The surface the map sees: holes capped by a virtual fan (double-torus-3-holes).
   const CappedComponent cap = cap_holes(mesh, topo, 0, triangulate(mesh));
-  std::vector<Eigen::Vector3d> positions = mesh.positions;
-  positions.insert(positions.end(), cap.virtual_positions.begin(), cap.virtual_positions.end());
+  const std::vector<Eigen::Vector3d> positions = capped_positions(mesh, cap);
   Eigen::Vector3d lo = positions[0], hi = positions[0];
   for (const auto& p : positions) lo = lo.cwiseMin(p), hi = hi.cwiseMax(p);
   const std::clock_t start = std::clock();

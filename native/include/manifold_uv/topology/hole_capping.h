@@ -29,4 +29,8 @@ struct CappedComponent {
 CappedComponent cap_holes(const PolygonMesh& mesh, const Topology& topology, int component,
                           const Triangulation& triangulation);
 
+/// The positions the capped triangles index: the mesh's, then the virtual vertices'
+/// (#V + #virtual by 3). O(#V).
+std::vector<Eigen::Vector3d> capped_positions(const PolygonMesh& mesh, const CappedComponent& cap);
+
 }  // namespace manifold_uv
