@@ -1,6 +1,7 @@
 #include "manifold_uv/topology/canonical_schema.h"
 
 #include <algorithm>
+#include <cmath>
 #include <limits>
 #include <memory>
 #include <queue>
@@ -24,6 +25,8 @@ Edge key(int a, int b) { return std::minmax(a, b); }
 constexpr int kLaneRounds = 3;
 // Base vertices tried for the shortest greedy system.
 constexpr int kBaseCandidates = 16;
+// Tightening adds lanes for a side only where a way across triangles is this much shorter.
+constexpr double kLaneGain = 0.9;
 // Vertex moves without a corner vertex merged away before the moves keep to one vertex.
 constexpr int kStalledMoves = 8;
 
@@ -82,6 +85,75 @@ class CutSurface {
     if (any) rebuild_cut();
   }
 
+  // The shortest path along edges between interior vertices from the corner after walk step
+  // pe to the corner after walk step qe (named by their ends, as refinement renumbers
+  // halfedges), as vertices, the corners' vertex at both ends; empty when there is none.
+  std::vector<int> edge_path(const Edge& pe, const Edge& qe) const {
+    std::vector<int> out;
+    for (const Step& st : find_path(halfedge(pe), halfedge(qe), true, false))
+      out.push_back(st.vertex);
+    return out;
+  }
+
+  // The length of the shortest way between the same corners through the disk's interior,
+  // across triangles (centroids, edge midpoints) where no edge is left: what a path could
+  // gain once lanes are added.
+  double interior_length(const Edge& pe, const Edge& qe) const {
+    find_path(halfedge(pe), halfedge(qe), true, true, 1.0);
+    return dist_[he_->vertex_count() + he_->face_count()];  // END
+  }
+
+  // Lengths of the shortest edge paths through the disk's interior from the corner after walk
+  // step `from` to the corner after each of `to` (infinity where there is none): one search.
+  std::vector<double> corner_distances(const Edge& from, const std::vector<Edge>& to) const {
+    const HalfedgeMesh& m = *he_;
+    auto edge_length = [&](int h) {
+      return (s_.positions[m.head(h)] - s_.positions[m.tail(h)]).norm();
+    };
+    dist_.assign(m.vertex_count(), std::numeric_limits<double>::infinity());
+    using Item = std::pair<double, int>;
+    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
+    auto relax = [&](int y, double d) {
+      if (degree_[y] == 0 && d < dist_[y]) dist_[y] = d, queue.push({d, y});
+    };
+    for (int g : corner_halfedges(halfedge(from))) relax(m.head(g), edge_length(g));
+    while (!queue.empty()) {
+      const auto [d, x] = queue.top();
+      queue.pop();
+      if (d > dist_[x]) continue;
+      const int h0 = m.vertex_halfedge(x);
+      int h = h0;
+      do relax(m.head(h), d + edge_length(h)), h = m.rotate(h);
+      while (h != h0);
+    }
+    std::vector<double> out;
+    for (const Edge& e : to) {
+      double best = std::numeric_limits<double>::infinity();
+      for (int g : corner_halfedges(halfedge(e)))
+        best = std::min(best, dist_[m.head(g)] + edge_length(g));
+      out.push_back(best);
+    }
+    return out;
+  }
+
+  // One round of lanes round the cut vertices next to that way.
+  void lanes_along(const Edge& pe, const Edge& qe) {
+    std::vector<char> crowded(s_.positions.size(), 0);
+    for (const Step& st : find_path(halfedge(pe), halfedge(qe), true, true))
+      if (st.face >= 0)
+        for (int v : s_.triangles[st.face])
+          if (degree_[v] > 0) crowded[v] = 1;
+    add_lanes(crowded);
+  }
+
+  // Takes the edges of vertex path `old_side` out of the cut and those of `new_side` in; the
+  // caller keeps the cut one disk.
+  void replace(const std::vector<int>& old_side, const std::vector<int>& new_side) {
+    for (std::size_t i = 0; i + 1 < old_side.size(); ++i) cut_.erase(key(old_side[i], old_side[i + 1]));
+    for (std::size_t i = 0; i + 1 < new_side.size(); ++i) cut_.insert(key(new_side[i], new_side[i + 1]));
+    rebuild_cut();
+  }
+
   // Cuts the disk along a path from the corner after walk halfedge p to the corner after
   // walk halfedge q through the disk's interior, then glues it back along the side made of
   // halfedges `side`. The path follows edges between interior vertices where it can; where
@@ -93,19 +165,8 @@ class CutSurface {
     std::vector<Edge> side_edges;
     for (int h : side) side_edges.push_back({he_->tail(h), he_->head(h)});
     const Edge pe{he_->tail(p), he_->head(p)}, qe{he_->tail(q), he_->head(q)};
-    std::vector<Step> path = find_path(p, q, true, false);
-    // Where no edge path is left (no interior vertex between two parts of the cut), the cut
-    // vertices on the way through triangles get lanes and the path is searched again.
-    for (int round = 0; path.empty() && round < kLaneRounds; ++round) {
-      std::vector<char> crowded(s_.positions.size(), 0);
-      for (const Step& st : find_path(p, q, true, true))
-        if (st.face >= 0)
-          for (int v : s_.triangles[st.face])
-            if (degree_[v] > 0) crowded[v] = 1;
-      add_lanes(crowded);
-      p = halfedge(pe), q = halfedge(qe);
-      path = find_path(p, q, true, false);
-    }
+    std::vector<Step> path = laned_path(pe, qe);
+    p = halfedge(pe), q = halfedge(qe);
     if (path.empty()) path = find_path(p, q, true, true);
     if (path.empty())
       throw std::logic_error("canonical_schema: no path inside the disk between two corners");
@@ -245,6 +306,18 @@ class CutSurface {
     int vertex = -1, face = -1, via = -1;
   };
 
+  // find_path along edges from the corner after walk step pe to the corner after qe. Where no
+  // edge path is left (no interior vertex between two parts of the cut), the cut vertices on
+  // the way through triangles get lanes and the path is searched again.
+  std::vector<Step> laned_path(const Edge& pe, const Edge& qe) {
+    std::vector<Step> path = find_path(halfedge(pe), halfedge(qe), true, false);
+    for (int round = 0; path.empty() && round < kLaneRounds; ++round) {
+      lanes_along(pe, qe);
+      path = find_path(halfedge(pe), halfedge(qe), true, false);
+    }
+    return path;
+  }
+
   // Non-cut halfedges leaving head(h) inside the corner after walk halfedge h.
   std::vector<int> corner_halfedges(int h) const {
     std::vector<int> out;
@@ -255,11 +328,12 @@ class CutSurface {
   // Shortest path from corner p to corner q inside the disk over interior vertices (edges,
   // when `vertices`) and face centroids (when `faces`, weighted 1000x, so they are used only
   // where no edge path is left). Empty when there is none.
-  std::vector<Step> find_path(int p, int q, bool vertices, bool faces) const {
+  std::vector<Step> find_path(int p, int q, bool vertices, bool faces,
+                              double face_weight = 1e3) const {
     const HalfedgeMesh& m = *he_;
     const int V = m.vertex_count(), F = m.face_count(), END = V + F, START = V + F + 1;
     const int from = m.head(p), to = m.head(q);
-    constexpr double kFace = 1e3;
+    const double kFace = face_weight;
     std::vector<char> end_face(F, 0), end_halfedge(m.halfedge_count(), 0);
     for (int f : corner_faces(q)) end_face[f] = 1;
     for (int g : corner_halfedges(q)) end_halfedge[g] = 1;
@@ -395,10 +469,257 @@ std::vector<char> commutator_blocks(const Word& w, int& count, int& first) {
   return in_block;
 }
 
+// The cyclic word after cutting the disk from corner i (the start of side i) to corner j and
+// gluing along side x: entries are old sides, L for the new side from corner i to corner j,
+// L + 1 for it reversed. Empty when x and its partner lie on the same side of the cut.
+std::vector<int> word_after(const std::vector<int>& pair, int i, int j, int x) {
+  const int L = static_cast<int>(pair.size());
+  std::vector<int> p1, p2;  // the two pieces, each closed by the new side
+  for (int k = i; k != j; k = (k + 1) % L) p1.push_back(k);
+  p1.push_back(L + 1);
+  for (int k = j; k != i; k = (k + 1) % L) p2.push_back(k);
+  p2.push_back(L);
+  const bool in_p1 = std::find(p1.begin(), p1.end(), x) != p1.end();
+  std::vector<int>& with_x = in_p1 ? p1 : p2;
+  std::vector<int>& other = in_p1 ? p2 : p1;
+  const auto at = std::find(other.begin(), other.end(), pair[x]);
+  if (at == other.end()) return {};
+  // with_x reads x U round its piece, so x̄ = U: U takes x̄'s place in the other piece.
+  const auto xi = std::find(with_x.begin(), with_x.end(), x);
+  std::vector<int> u(xi + 1, with_x.end());
+  u.insert(u.end(), with_x.begin(), xi);
+  std::vector<int> out(other.begin(), at);
+  out.insert(out.end(), u.begin(), u.end());
+  out.insert(out.end(), at + 1, other.end());
+  return out;
+}
+
+// Whether a cyclic word of sides (pairs by `partner`) is a product of commutator blocks.
+bool canonical_word(const std::vector<int>& word, const std::vector<int>& partner) {
+  const int L = static_cast<int>(word.size());
+  std::vector<int> position(partner.size(), -1);
+  for (int k = 0; k < L; ++k) position[word[k]] = k;
+  for (int r = 0; r < 4; ++r) {
+    bool all = true;
+    for (int k = r; k < r + L && all; k += 4)
+      all = position[partner[word[k % L]]] == (k + 2) % L &&
+            position[partner[word[(k + 1) % L]]] == (k + 3) % L;
+    if (all) return true;
+  }
+  return false;
+}
+
+void check_tightening(int passes, double margin) {
+  if (passes < 0)
+    throw InputError("tightening passes must be >= 0, got " + std::to_string(passes));
+  if (!(margin >= 0 && margin < 1))
+    throw InputError("the tightening margin must lie in [0, 1), got " + std::to_string(margin));
+}
+
+double path_length(const CanonicalSchema& s, const std::vector<int>& path) {
+  double l = 0;
+  for (std::size_t i = 0; i + 1 < path.size(); ++i)
+    l += (s.positions[path[i + 1]] - s.positions[path[i]]).norm();
+  return l;
+}
+
+// The sides' shape, read from the sides alone: 4n of them, base to base along refined
+// edges, side 4k+2 = side 4k reversed and 4k+3 = 4k+1 reversed. Whether they cut one disk is
+// left to CutSurface, which reads the disk's boundary.
+void check_sides(const CanonicalSchema& s) {
+  const int nv = static_cast<int>(s.positions.size());
+  if (s.genus < 1) throw InputError("the schema's genus must be >= 1, got " + std::to_string(s.genus));
+  if (s.sides.size() != static_cast<std::size_t>(4 * s.genus))
+    throw InputError("a genus-" + std::to_string(s.genus) + " schema needs " +
+                     std::to_string(4 * s.genus) + " sides, got " + std::to_string(s.sides.size()));
+  if (s.base_vertex < 0 || s.base_vertex >= nv)
+    throw InputError("the base vertex " + std::to_string(s.base_vertex) + " is outside 0.." +
+                     std::to_string(nv - 1));
+  std::set<Edge> edges;
+  for (const auto& t : s.triangles)
+    for (int k = 0; k < 3; ++k) {
+      if (t[k] < 0 || t[k] >= nv)
+        throw InputError("a refined triangle names vertex " + std::to_string(t[k]) +
+                         ", outside 0.." + std::to_string(nv - 1));
+      edges.insert(key(t[k], t[(k + 1) % 3]));
+    }
+  for (std::size_t i = 0; i < s.sides.size(); ++i) {
+    const auto& side = s.sides[i];
+    const std::string name = "side " + std::to_string(i);
+    if (side.size() < 3 || side.front() != s.base_vertex || side.back() != s.base_vertex)
+      throw InputError(name + " must run from the base vertex back to it over at least 2 edges");
+    for (std::size_t k = 0; k + 1 < side.size(); ++k)
+      if (!edges.count(key(side[k], side[k + 1])))
+        throw InputError(name + " steps from " + std::to_string(side[k]) + " to " +
+                         std::to_string(side[k + 1]) + ", which is no edge");
+    if (i % 4 < 2 && !std::equal(side.begin(), side.end(), s.sides[i + 2].rbegin(),
+                                 s.sides[i + 2].rend()))
+      throw InputError("side " + std::to_string(i + 2) + " must be " + name + " reversed");
+  }
+}
+
 }  // namespace
 
+namespace {
+
+// The cut surface of a schema's sides, checked: they must be the cut disk's boundary walk in
+// order, each side between two corners.
+std::unique_ptr<CutSurface> open_cut(CanonicalSchema& s) {
+  check_sides(s);
+  std::set<Edge> cut;
+  for (const auto& side : s.sides)
+    for (std::size_t k = 0; k + 1 < side.size(); ++k) cut.insert(key(side[k], side[k + 1]));
+  std::unique_ptr<CutSurface> cs;
+  try {
+    cs = std::make_unique<CutSurface>(s, std::move(cut), s.base_vertex);
+  } catch (const std::logic_error&) {
+    throw InputError("the schema's sides do not cut its surface into one disk");
+  }
+  const int L = static_cast<int>(s.sides.size());
+  std::set<Edge> walk;
+  for (int h : cs->walk()) walk.insert({cs->he().tail(h), cs->he().head(h)});
+  for (int i = 0; i < L; ++i)
+    for (std::size_t k = 0; k + 1 < s.sides[i].size(); ++k)
+      if (!walk.count({s.sides[i][k], s.sides[i][k + 1]}) ||
+          (k > 0 && cs->degree(s.sides[i][k]) != 2))
+        throw InputError("side " + std::to_string(i) +
+                         " does not follow the cut disk's boundary between two corners");
+  for (int i = 0; i < L; ++i) {
+    const auto& side = s.sides[i];
+    const auto& after = s.sides[(i + 1) % L];
+    const int h = cs->next_boundary(cs->halfedge({side[side.size() - 2], side.back()}));
+    if (cs->he().head(h) != after[1])
+      throw InputError("side " + std::to_string((i + 1) % L) + " does not follow side " +
+                       std::to_string(i) + " round the cut disk");
+  }
+  return cs;
+}
+
+// The sides read off a canonical cut, from its first commutator block, and their length.
+void store_sides(const CutSurface& cs, CanonicalSchema& s) {
+  const Word w = read_word(cs);
+  const HalfedgeMesh& m = cs.he();
+  const int L = static_cast<int>(w.sides.size());
+  int blocks, first;
+  commutator_blocks(w, blocks, first);
+  if (4 * blocks != L) throw std::logic_error("canonical_schema: the word is not canonical");
+  s.sides.clear();
+  for (int i = 0; i < L; ++i) {
+    const auto& side = w.sides[(first + i) % L];
+    std::vector<int> path{m.tail(side.front())};
+    for (int h : side) path.push_back(m.head(h));
+    s.sides.push_back(std::move(path));
+  }
+  s.loops_length = 0;
+  for (int i = 0; i < L; ++i)
+    if (i % 4 < 2) s.loops_length += path_length(s, s.sides[i]);
+}
+
+// Handle slides: cut-and-paste moves on a canonical disk that keep the word canonical and
+// shorten the loops. A path through the disk from corner i to corner j replaces a side x whose
+// partner lies across it; among all (i, j, x) whose word stays canonical, the one gaining most
+// length is made, until none gains the margin or `limit` moves. The classes may change (a
+// Dehn twist b -> b a^±1, or a slide over another handle); the tightening of a side in its
+// class is the case j = i + 1, x = side i. Returns the moves made.
+int make_slides(CutSurface& cs, CanonicalSchema& s, int limit, double margin) {
+  int moves = 0;
+  for (; moves < limit; ++moves) {
+    const Word w = read_word(cs);
+    const HalfedgeMesh& m = cs.he();
+    const int L = static_cast<int>(w.sides.size());
+    std::vector<Edge> corner;  // corner k: after the last step of side k - 1
+    std::vector<double> length;
+    for (int k = 0; k < L; ++k) {
+      const int h = w.sides[(k + L - 1) % L].back();
+      corner.push_back({m.tail(h), m.head(h)});
+      double l = 0;
+      for (int g : w.sides[k]) l += (s.positions[m.head(g)] - s.positions[m.tail(g)]).norm();
+      length.push_back(l);
+    }
+    std::vector<int> partner = w.pair;
+    partner.push_back(L + 1), partner.push_back(L);
+    double best_gain = 0;
+    int bi = -1, bj = -1, bx = -1;
+    for (int i = 0; i < L; ++i) {
+      const std::vector<double> d = cs.corner_distances(corner[i], corner);
+      for (int j = 0; j < L; ++j) {
+        if (j == i || !std::isfinite(d[j])) continue;
+        for (int x = 0; x < L; ++x) {
+          const double gain = length[x] - d[j];
+          if (gain <= margin * length[x] || gain <= best_gain) continue;
+          const std::vector<int> word = word_after(w.pair, i, j, x);
+          if (word.empty() || !canonical_word(word, partner)) continue;
+          best_gain = gain, bi = i, bj = j, bx = x;
+        }
+      }
+    }
+    if (bx < 0) break;
+    std::vector<int> side{m.tail(w.sides[bx].front())};
+    for (int h : w.sides[bx]) side.push_back(m.head(h));
+    cs.replace(side, cs.edge_path(corner[bi], corner[bj]));
+    store_sides(cs, s);  // also checks the word
+  }
+  return moves;
+}
+
+}  // namespace
+
+int slide_handles(CanonicalSchema& s, int limit, double margin) {
+  if (limit < 0) throw InputError("handle slides must be >= 0, got " + std::to_string(limit));
+  check_tightening(0, margin);
+  std::unique_ptr<CutSurface> cs = open_cut(s);
+  const int moves = make_slides(*cs, s, limit, margin);
+  store_sides(*cs, s);
+  s.slide_moves += moves;
+  return moves;
+}
+
+int tighten_loops(CanonicalSchema& s, int passes, double margin) {
+  check_tightening(passes, margin);
+  std::unique_ptr<CutSurface> cs = open_cut(s);
+  const int L = static_cast<int>(s.sides.size());
+  int replaced = 0;
+  for (int pass = 0; pass < passes; ++pass) {
+    bool shortened = false;
+    for (int i = 0; i < L; ++i) {
+      const auto& before = s.sides[(i + L - 1) % L];
+      const auto& side = s.sides[i];
+      const Edge pe{before[before.size() - 2], before.back()};
+      const Edge qe{side[side.size() - 2], side.back()};
+      const double length = path_length(s, side);
+      std::vector<int> path = cs->edge_path(pe, qe);
+      auto shorter = [&] { return !path.empty() && path_length(s, path) < (1 - margin) * length; };
+      // Lanes only where the way across the triangles promises a real gain: they refine the
+      // surface, and a path one ring off a tight side is never shorter.
+      for (int round = 0; !shorter() && round < kLaneRounds &&
+                          cs->interior_length(pe, qe) < kLaneGain * length;
+           ++round) {
+        cs->lanes_along(pe, qe);
+        path = cs->edge_path(pe, qe);
+      }
+      if (!shorter()) continue;
+      cs->replace(side, path);
+      // 4k <-> 4k+2, 4k+1 <-> 4k+3.
+      s.sides[i ^ 2].assign(path.rbegin(), path.rend());
+      s.sides[i] = std::move(path);
+      ++replaced;
+      shortened = true;
+    }
+    if (!shortened) break;
+  }
+  s.loops_length = 0;
+  for (int i = 0; i < L; ++i)
+    if (i % 4 < 2) s.loops_length += path_length(s, s.sides[i]);
+  s.tighten_moves += replaced;
+  return replaced;
+}
+
 CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
-                                 const std::vector<std::array<int, 3>>& triangles) {
+                                 const std::vector<std::array<int, 3>>& triangles,
+                                 const CanonicalSchemaOptions& options) {
+  check_tightening(options.tighten_passes, options.tighten_margin);
+  if (options.slide_moves < 0)
+    throw InputError("handle slides must be >= 0, got " + std::to_string(options.slide_moves));
   CanonicalSchema s;
   s.positions = positions;
   s.triangles = triangles;
@@ -530,14 +851,11 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     int blocks, first;
     const std::vector<char> in_block = commutator_blocks(w, blocks, first);
     if (4 * blocks == L) {
-      for (int i = 0; i < L; ++i) {
-        const auto& side = w.sides[(first + i) % L];
-        std::vector<int> path{m.tail(side.front())};
-        for (int h : side) path.push_back(m.head(h));
-        s.sides.push_back(std::move(path));
-      }
-      for (const auto& [a, b] : cs.cut())
-        s.loops_length += (s.positions[a] - s.positions[b]).norm();
+      store_sides(cs, s);
+      if (options.slide_moves > 0)
+        slide_handles(s, options.slide_moves * s.genus, options.tighten_margin);
+      if (options.tighten_passes > 0)
+        tighten_loops(s, options.tighten_passes, options.tighten_margin);
       return s;
     }
     auto at = [&](int i) { return ((i % L) + L) % L; };

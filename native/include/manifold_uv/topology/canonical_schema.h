@@ -6,8 +6,9 @@
 /// homology_basis.h and is brought into canonical form by the cut-and-paste moves of the
 /// classification proof (Lazarus, Pocchiola, Vegter & Verroust 2001): each move cuts the disk
 /// along a path between two of its corners and glues it back along a paired side. A move's
-/// path runs through triangle centroids and edge midpoints, so the surface is refined where
-/// paths run; every refined triangle remembers the input triangle it lies in.
+/// path runs along edges between interior vertices, the surface refined beside the cut where
+/// there are none; every refined triangle remembers the input triangle it lies in. Once the
+/// word is canonical, tighten_loops pulls each loop tight without changing the word.
 #include <Eigen/Core>
 #include <array>
 #include <map>
@@ -37,6 +38,22 @@ struct CanonicalSchema {
   /// Cut-and-paste moves made: merging the corners into one vertex, then making the word
   /// canonical.
   int vertex_moves = 0, word_moves = 0;
+  /// Handle slides made once the word was canonical: moves that keep it canonical and shorten
+  /// the loops, changing their classes.
+  int slide_moves = 0;
+  /// Sides replaced by shorter ones in their classes (tighten_loops).
+  int tighten_moves = 0;
+};
+
+struct CanonicalSchemaOptions {
+  /// At most this many handle slides per handle once the word is canonical (0: none): a path
+  /// through the disk between two corners replaces a longer side, where the word stays
+  /// canonical, the longest gain first.
+  int slide_moves = 8;
+  /// Passes of tighten_loops over the 4n sides once the word is canonical (0: none).
+  int tighten_passes = 16;
+  /// A side is replaced only by a path shorter than (1 - tighten_margin) times its length.
+  double tighten_margin = 1e-3;
 };
 
 /// The canonical system of a closed, consistently oriented manifold triangle surface (positions
@@ -47,7 +64,33 @@ struct CanonicalSchema {
 /// Cost O(moves · #T' log #T'); moves grow with the genus and the branching of the tree–cotree
 /// cut graph (2 to 50 on the tested meshes), #T' with the refinement the moves need.
 CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
-                                 const std::vector<std::array<int, 3>>& triangles);
+                                 const std::vector<std::array<int, 3>>& triangles,
+                                 const CanonicalSchemaOptions& options = {});
+
+/// Handle slides on a canonical system: cut-and-paste moves that keep the word canonical but
+/// may change the loops' classes (a Dehn twist b -> b a^±1 within a handle, a slide of one
+/// handle's loop over another), made only where they shorten the loops. A path along edges
+/// through the disk's interior from corner i to corner j replaces a side x whose partner lies
+/// across it; of all (i, j, x) whose new word is still a product of commutators, the one that
+/// gains most length is made, until none gains more than margin · |x| or `limit` moves are
+/// made. The sides are then read again from the first block. Returns the moves (also added to
+/// slide_moves). InputError as tighten_loops, and for limit < 0. Cost O(moves · n · #T'
+/// log #T' + moves · n⁴).
+int slide_handles(CanonicalSchema& schema, int limit, double margin = 1e-3);
+
+/// Shortens the loops without changing the word: side i (from the disk's corner i-1 to its
+/// corner i, both at the base) is replaced by the shortest path along edges through the
+/// disk's interior between those corners when that is shorter by the margin, and its paired
+/// side by the path reversed. In the disk the path is homotopic to the side, and it is simple
+/// and disjoint from the other loops, so the result is again a canonical system with the same
+/// word, each loop pulled tight on one side and then the other (a cut-and-paste move whose
+/// cut piece is the digon between side and path). Each pass tries the 4n sides in order; the
+/// passes stop when none shortens. Nothing is refined: a side whose corners have no interior
+/// path between them stays. Returns the sides replaced (also added to tighten_moves) and
+/// updates loops_length. InputError when the sides are not a canonical system of the surface
+/// (4n sides from base to base along edges, paired as above, cutting one disk), for passes < 0
+/// or a margin outside [0, 1). Cost O(passes · n · #T' log #T').
+int tighten_loops(CanonicalSchema& schema, int passes = 16, double margin = 1e-3);
 
 /// Splits refined edges (vertex pairs, either order; none may lie on a loop) at their
 /// midpoints, keeping the sides and the record of splits. InputError for a pair that is not an
