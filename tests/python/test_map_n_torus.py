@@ -26,15 +26,11 @@ HIGHER_GENUS = sorted(n for n, r in CENSUS.items()
 SLOW = {"couplingdown.off", "turbine.off", "refined_elephant.off"}
 # turbine's cut gives far lifts (input edges crossing many parallel loop strands: entries of
 # 1e6), so its relaxation runs on the refined surface first, every vertex kept in the central
-# polygon; it maps with 0 folds since. couplingdown's lifts overflowed (a NaN vertex before);
-# they are finite now, but its harmonic map is crowded past the doubles (measured: 115 input
-# triangles not positive, of hyperbolic areas 1e-13 against shares of 5e-3, and the area
-# re-weighting's rounds fold more: 168, 172). The crowding is there in the refined surface's
-# harmonic map already (2,721 of its 169,524 triangles not positive, every refined triangle's
-# holonomy trivial, input edges stretched to hyperbolic length 17.9), and the input relax,
-# balanced to 2.6e-8 at every vertex, leaves 225 (docs/n_torus_map.md, Known limits).
-MAP_FAILS = {"couplingdown.off": "115 input triangles not positive (crowded to areas of 1e-13 in "
-                                 "the harmonic map of the refined surface)"}
+# polygon; it maps with 0 folds since. couplingdown (genus 9) maps since its loops are drawn
+# from the best of three bases (29.4 diagonals instead of 58.6): bijective, 0 flips, 922 faces
+# in no chart (2,366 before, when its map folded 106 to 115 input triangles), but crowded
+# (area_max 1.7e11, docs/n_torus_map.md).
+MAP_FAILS = {}
 RUN_SLOW = os.environ.get("MANIFOLD_UV_SLOW") == "1"
 def load(name):
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path(name))

@@ -27,6 +27,10 @@ constexpr int kLaneRounds = 3;
 constexpr int kBaseCandidates = 16;
 // Tightening adds lanes for a side only where a way across triangles is this much shorter.
 constexpr double kLaneGain = 0.9;
+// Bases tried in all where the loops from the best greedy system end longer than
+// kRetryRatio times that system.
+constexpr int kBaseTrials = 3;
+constexpr double kRetryRatio = 2.0;
 // Vertex moves without a corner vertex merged away before the moves keep to one vertex.
 constexpr int kStalledMoves = 8;
 
@@ -714,71 +718,22 @@ int tighten_loops(CanonicalSchema& s, int passes, double margin) {
   return replaced;
 }
 
-CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
-                                 const std::vector<std::array<int, 3>>& triangles,
-                                 const CanonicalSchemaOptions& options) {
-  check_tightening(options.tighten_passes, options.tighten_margin);
-  if (options.slide_moves < 0)
-    throw InputError("handle slides must be >= 0, got " + std::to_string(options.slide_moves));
-  CanonicalSchema s;
-  s.positions = positions;
-  s.triangles = triangles;
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    s.triangle_origin.push_back(static_cast<int>(t));
-  if (triangles.empty()) throw InputError("canonical_schema needs triangles, got none");
-  for (std::size_t t = 0; t < triangles.size(); ++t)
-    for (int v : triangles[t])
-      if (v < 0 || v >= static_cast<int>(positions.size()))
-        throw InputError("triangle " + std::to_string(t) + " names vertex " + std::to_string(v) +
-                         ", outside 0.." + std::to_string(positions.size() - 1));
-  auto halfedges = [&] {
-    PolygonMesh pm;
-    pm.positions = s.positions;
-    for (const auto& t : s.triangles) pm.add_face({t[0], t[1], t[2]});
-    return HalfedgeMesh(pm, std::vector<char>(pm.face_count(), 0));
-  };
-  {
-    // Validates the surface (closed) and picks the base; the base's star is then split until
-    // every one of its 4n corners in the final disk can hold an interior vertex, so loops can
-    // leave the base along edges instead of through triangles.
-    const HalfedgeMesh he = halfedges();
-    const HomologyBasis probe = homology_basis(he, s.positions);
-    s.genus = static_cast<int>(probe.loops.size()) / 2;
-    if (s.genus < 1)
-      throw InputError("canonical_schema needs a surface of genus >= 1, this one has genus 0");
-    s.base_vertex = probe.base_vertex;
-    // Erickson & Whittlesey's shortest system tries every base; a few spread over the surface
-    // (farthest-point samples from the one nearest the centroid) already find a shorter
-    // greedy system than the centroid's, and the moves' sides grow from it.
-    const int nv = static_cast<int>(s.positions.size());
-    std::vector<double> far(nv, std::numeric_limits<double>::infinity());
-    double best = probe.total_length;
-    for (int k = 0, v = probe.base_vertex; k < kBaseCandidates; ++k) {
-      if (k > 0) {
-        const double length = homology_basis(he, s.positions, v).total_length;
-        if (length < best) best = length, s.base_vertex = v;
-      }
-      int next = -1;
-      for (int u = 0; u < nv; ++u) {
-        if (he.vertex_halfedge(u) < 0) continue;
-        far[u] = std::min(far[u], (s.positions[u] - s.positions[v]).squaredNorm());
-        if (next < 0 || far[u] > far[next]) next = u;
-      }
-      v = next;
-    }
-  }
-  // A coarse surface leaves the moves' paths no interior vertices to run through, so they
-  // would cut through triangles again and again: subdivide it first (1 -> 4, midpoints).
-  while (static_cast<int>(s.triangles.size()) < 2000 * s.genus) {
-    std::set<Edge> all;
-    for (const auto& t : s.triangles)
-      for (int k = 0; k < 3; ++k) all.insert(key(t[k], t[(k + 1) % 3]));
-    std::vector<std::array<int, 2>> edges;
-    for (const auto& [a, b] : all) edges.push_back({a, b});
-    split_edges(s, edges);
-  }
+namespace {
+
+HalfedgeMesh surface_halfedges(const CanonicalSchema& s) {
+  PolygonMesh pm;
+  pm.positions = s.positions;
+  for (const auto& t : s.triangles) pm.add_face({t[0], t[1], t[2]});
+  return HalfedgeMesh(pm, std::vector<char>(pm.face_count(), 0));
+}
+
+// The loops from s.base_vertex on the subdivided surface s: the base's star refined, the
+// greedy system, the vertex and word moves, then the handle slides and the tightening. False
+// (s left half done) once the vertex moves refine past `budget` triangles (0: no limit).
+bool loops_from_base(CanonicalSchema& s, const CanonicalSchemaOptions& options,
+                     std::size_t budget) {
   for (;;) {
-    const HalfedgeMesh he = halfedges();
+    const HalfedgeMesh he = surface_halfedges(s);
     std::vector<std::array<int, 2>> star;
     const int h0 = he.vertex_halfedge(s.base_vertex);
     int h = h0;
@@ -788,7 +743,7 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     if (static_cast<int>(star.size()) >= 12 * s.genus + 8) break;
     split_edges(s, star);
   }
-  const HalfedgeMesh he = halfedges();
+  const HalfedgeMesh he = surface_halfedges(s);
   const HomologyBasis basis = homology_basis(he, s.positions, s.base_vertex);
   std::set<Edge> cut;
   for (const auto& loop : basis.loops)
@@ -809,6 +764,7 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     const Word w = read_word(cs);
     const int L = static_cast<int>(w.sides.size());
     if (corners.size() > 1) {
+      if (budget > 0 && s.triangles.size() > budget) return false;
       // A side a from Q into a corner vertex P != Q, P not the base, and the side b after
       // it: cut from the corner before a to the corner after b, glue along b. P loses one
       // corner. The new side runs beside a and b, so the cut grows by about a: the
@@ -856,7 +812,7 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
         slide_handles(s, options.slide_moves * s.genus, options.tighten_margin);
       if (options.tighten_passes > 0)
         tighten_loops(s, options.tighten_passes, options.tighten_margin);
-      return s;
+      return true;
     }
     auto at = [&](int i) { return ((i % L) + L) % L; };
     // Three consecutive free sides a c ā: cut from the corner before ā to the corner before
@@ -887,6 +843,85 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     ++s.word_moves;
     cs.prune();
   }
+}
+
+}  // namespace
+
+CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
+                                 const std::vector<std::array<int, 3>>& triangles,
+                                 const CanonicalSchemaOptions& options) {
+  check_tightening(options.tighten_passes, options.tighten_margin);
+  if (options.slide_moves < 0)
+    throw InputError("handle slides must be >= 0, got " + std::to_string(options.slide_moves));
+  CanonicalSchema s;
+  s.positions = positions;
+  s.triangles = triangles;
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    s.triangle_origin.push_back(static_cast<int>(t));
+  if (triangles.empty()) throw InputError("canonical_schema needs triangles, got none");
+  for (std::size_t t = 0; t < triangles.size(); ++t)
+    for (int v : triangles[t])
+      if (v < 0 || v >= static_cast<int>(positions.size()))
+        throw InputError("triangle " + std::to_string(t) + " names vertex " + std::to_string(v) +
+                         ", outside 0.." + std::to_string(positions.size() - 1));
+  std::vector<std::pair<double, int>> bases;  // (greedy system's length, base)
+  {
+    // Validates the surface (closed) and picks the base; the base's star is then split until
+    // every one of its 4n corners in the final disk can hold an interior vertex, so loops can
+    // leave the base along edges instead of through triangles.
+    const HalfedgeMesh he = surface_halfedges(s);
+    const HomologyBasis probe = homology_basis(he, s.positions);
+    s.genus = static_cast<int>(probe.loops.size()) / 2;
+    if (s.genus < 1)
+      throw InputError("canonical_schema needs a surface of genus >= 1, this one has genus 0");
+    s.base_vertex = probe.base_vertex;
+    // Erickson & Whittlesey's shortest system tries every base; a few spread over the surface
+    // (farthest-point samples from the one nearest the centroid) already find a shorter
+    // greedy system than the centroid's, and the moves' sides grow from it.
+    const int nv = static_cast<int>(s.positions.size());
+    std::vector<double> far(nv, std::numeric_limits<double>::infinity());
+    for (int k = 0, v = probe.base_vertex; k < kBaseCandidates; ++k) {
+      bases.push_back({k == 0 ? probe.total_length
+                              : homology_basis(he, s.positions, v).total_length,
+                       v});
+      int next = -1;
+      for (int u = 0; u < nv; ++u) {
+        if (he.vertex_halfedge(u) < 0) continue;
+        far[u] = std::min(far[u], (s.positions[u] - s.positions[v]).squaredNorm());
+        if (next < 0 || far[u] > far[next]) next = u;
+      }
+      v = next;
+    }
+  }
+  // A coarse surface leaves the moves' paths no interior vertices to run through, so they
+  // would cut through triangles again and again: subdivide it first (1 -> 4, midpoints).
+  while (static_cast<int>(s.triangles.size()) < 2000 * s.genus) {
+    std::set<Edge> all;
+    for (const auto& t : s.triangles)
+      for (int k = 0; k < 3; ++k) all.insert(key(t[k], t[(k + 1) % 3]));
+    std::vector<std::array<int, 2>> edges;
+    for (const auto& [a, b] : all) edges.push_back({a, b});
+    split_edges(s, edges);
+  }
+  // The shortest greedy system first (ties in sampling order); where the moves from it end
+  // far longer than it (couplingdown: 4.9x, loops of 58.6 diagonals; measured 29.4 from its
+  // third base), the next bases are tried too, each stopped once it refines past twice the
+  // first's triangles, and the shortest loops are kept.
+  std::stable_sort(bases.begin(), bases.end(),
+                   [](const auto& x, const auto& y) { return x.first < y.first; });
+  const CanonicalSchema subdivided = s;
+  s.base_vertex = bases[0].second;
+  loops_from_base(s, options, 0);
+  if (s.loops_length > kRetryRatio * bases[0].first) {
+    const std::size_t budget = 2 * s.triangles.size();
+    for (int k = 1; k < kBaseTrials && k < static_cast<int>(bases.size()); ++k) {
+      CanonicalSchema trial = subdivided;
+      trial.base_vertex = bases[k].second;
+      if (loops_from_base(trial, options, budget) && trial.loops_length < s.loops_length)
+        s = std::move(trial);
+    }
+  }
+  return s;
 }
 
 void split_edges(CanonicalSchema& s, const std::vector<std::array<int, 2>>& edges) {
