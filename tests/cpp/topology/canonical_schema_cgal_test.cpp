@@ -23,6 +23,9 @@ struct Case {
   const char* file;
   int genus;
   bool slow;
+  // Ceiling on the loops' length in bounding diagonals (0: none). couplingdown's loops from
+  // its best greedy system were 58.6 (its map folded); from the best of three bases 29.4.
+  double max_loops = 0;
 };
 
 class CanonicalSchemaCgal : public ::testing::TestWithParam<Case> {};
@@ -44,6 +47,7 @@ TEST_P(CanonicalSchemaCgal, LoopsAreACanonicalSystem) {
   const CanonicalSchema s = canonical_schema(positions, cap.triangles);
   const double cpu = static_cast<double>(std::clock() - start) / CLOCKS_PER_SEC;
   testing::expect_canonical(s, c.genus, static_cast<int>(cap.triangles.size()));
+  if (c.max_loops > 0) EXPECT_LT(s.loops_length / (hi - lo).norm(), c.max_loops);
   std::printf("%s: genus %d, %zu -> %zu triangles, %d + %d moves, loops %.2f diagonals, %.2f s\n",
               c.file, s.genus, cap.triangles.size(), s.triangles.size(), s.vertex_moves,
               s.word_moves, s.loops_length / (hi - lo).norm(), cpu);
@@ -56,7 +60,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"double-torus-3-holes.off", 2, false}, Case{"femur.off", 2, false},
                       Case{"3torus.off", 3, false}, Case{"elephant.off", 3, false},
                       Case{"helmet.off", 3, false}, Case{"anchor.off", 4, false},
-                      Case{"anchor_dense.off", 4, false}, Case{"couplingdown.off", 9, true},
+                      Case{"anchor_dense.off", 4, false}, Case{"couplingdown.off", 9, true, 32},
                       Case{"turbine.off", 11, true}, Case{"refined_elephant.off", 3, true}),
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string name = info.param.file;
