@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
     const std::clock_t c0 = std::clock();
     CanonicalSchemaOptions moves_only;
     moves_only.slide_moves = moves_only.tighten_passes = 0;
-    const int slides_per_handle = CanonicalSchemaOptions().slide_moves;
+    const int slides_per_handle = 8;  // the bench measures the slides, off in canonical_schema
     CanonicalSchema s = canonical_schema(positions, cap.triangles, moves_only);
     const double cpu_moves = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
     const CanonicalSchema before = s;

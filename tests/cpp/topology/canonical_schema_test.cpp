@@ -247,10 +247,11 @@ TEST(CanonicalSchema, HandleSlidesKeepTheSystemCanonical) {
     EXPECT_EQ(slid.slide_moves, made);
     EXPECT_LE(slid.loops_length, moves.loops_length + 1e-12);
     if (made > 0) EXPECT_LT(slid.loops_length, moves.loops_length);
-    // canonical_schema slides by default, to the same loops before its tightening (where it
+    // canonical_schema slides when asked, to the same loops before its tightening (where it
     // keeps the same base: which bases it tries depends on the loops it ends with).
     CanonicalSchemaOptions slides_only;
     slides_only.tighten_passes = 0;
+    slides_only.slide_moves = 8;
     const CanonicalSchema direct = canonical_schema(p, t, slides_only);
     if (direct.base_vertex == slid.base_vertex) EXPECT_EQ(direct.sides, slid.sides);
     // No slide left that gains: a second call makes none.

@@ -48,8 +48,10 @@ struct CanonicalSchema {
 struct CanonicalSchemaOptions {
   /// At most this many handle slides per handle once the word is canonical (0: none): a path
   /// through the disk between two corners replaces a longer side, where the word stays
-  /// canonical, the longest gain first.
-  int slide_moves = 8;
+  /// canonical, the longest gain first. Off by default: slides change the loops' classes, so
+  /// the map's marking, and shorter loops did not make better maps (3torus: 16 -> 24 faces in
+  /// no chart; anchor: conformal_max 7444 -> 10900).
+  int slide_moves = 0;
   /// Passes of tighten_loops over the 4n sides once the word is canonical (0: none).
   int tighten_passes = 16;
   /// A side is replaced only by a path shorter than (1 - tighten_margin) times its length.
