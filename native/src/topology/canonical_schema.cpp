@@ -28,9 +28,13 @@ constexpr int kBaseCandidates = 16;
 // Tightening adds lanes for a side only where a way across triangles is this much shorter.
 constexpr double kLaneGain = 0.9;
 // Bases tried in all where the loops from the best greedy system end longer than
-// kRetryRatio times that system.
+// kRetryRatio times that system (measured: couplingdown 4.9; generated genus 4–6 2.2–2.5,
+// helmet 2.0, every other CGAL mesh of genus 2–4 at most 1.6).
 constexpr int kBaseTrials = 3;
-constexpr double kRetryRatio = 2.0;
+constexpr double kRetryRatio = 3.0;
+// Handle slides per handle and tightening passes there.
+constexpr int kTwistedSlides = 8;
+constexpr int kTwistedPasses = 16;
 // Vertex moves without a corner vertex merged away before the moves keep to one vertex.
 constexpr int kStalledMoves = 8;
 
@@ -904,20 +908,29 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     split_edges(s, edges);
   }
   // The shortest greedy system first (ties in sampling order); where the moves from it end
-  // far longer than it (couplingdown: 4.9x, loops of 58.6 diagonals; measured 29.4 from its
-  // third base), the next bases are tried too, each stopped once it refines past twice the
-  // first's triangles, and the shortest loops are kept.
+  // far longer than it (couplingdown: 4.9x, loops of 58.6 diagonals; 29.4 from its third
+  // base, with handle slides), the marking is twisted: handle slides are made, the next bases
+  // are tried too, each stopped once it refines past twice the first's triangles, and the
+  // shortest loops are kept.
   std::stable_sort(bases.begin(), bases.end(),
                    [](const auto& x, const auto& y) { return x.first < y.first; });
   const CanonicalSchema subdivided = s;
   s.base_vertex = bases[0].second;
   loops_from_base(s, options, 0);
   if (s.loops_length > kRetryRatio * bases[0].first) {
+    // A twisted marking: the next bases, and handle slides on each.
+    CanonicalSchemaOptions twisted = options;
+    twisted.slide_moves = std::max(options.slide_moves, kTwistedSlides);
+    twisted.tighten_passes = std::max(options.tighten_passes, kTwistedPasses);
+    if (options.slide_moves < kTwistedSlides || options.tighten_passes < kTwistedPasses) {
+      slide_handles(s, twisted.slide_moves * s.genus, options.tighten_margin);
+      tighten_loops(s, twisted.tighten_passes, options.tighten_margin);
+    }
     const std::size_t budget = 2 * s.triangles.size();
     for (int k = 1; k < kBaseTrials && k < static_cast<int>(bases.size()); ++k) {
       CanonicalSchema trial = subdivided;
       trial.base_vertex = bases[k].second;
-      if (loops_from_base(trial, options, budget) && trial.loops_length < s.loops_length)
+      if (loops_from_base(trial, twisted, budget) && trial.loops_length < s.loops_length)
         s = std::move(trial);
     }
   }

@@ -193,9 +193,10 @@ TEST(CanonicalSchema, TighteningShortensLoopsAndKeepsTheWord) {
       EXPECT_LE(path_length(tight, tight.sides[i]), path_length(moves, moves.sides[i]) + 1e-12)
           << "genus " << genus << ", side " << i;
     EXPECT_LE(tight.loops_length, moves.loops_length);
-    // canonical_schema tightens by default, to the same loops (from the same base).
+    // canonical_schema tightens when asked, to the same loops (from the same base).
     CanonicalSchemaOptions no_slides;
     no_slides.slide_moves = 0;
+    no_slides.tighten_passes = 16;
     const CanonicalSchema direct = canonical_schema(p, t, no_slides);
     if (direct.base_vertex == tight.base_vertex) EXPECT_EQ(direct.sides, tight.sides);
     // Tight loops stay: a second call replaces nothing.

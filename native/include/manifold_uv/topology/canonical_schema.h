@@ -52,8 +52,11 @@ struct CanonicalSchemaOptions {
   /// the map's marking, and shorter loops did not make better maps (3torus: 16 -> 24 faces in
   /// no chart; anchor: conformal_max 7444 -> 10900).
   int slide_moves = 0;
-  /// Passes of tighten_loops over the 4n sides once the word is canonical (0: none).
-  int tighten_passes = 16;
+  /// Passes of tighten_loops over the 4n sides once the word is canonical (0: none). Off by
+  /// default: tightening keeps the classes, so the map's marking and harmonic map, and it
+  /// moved a corner of the generated genus-2 map across a polygon side (NTorusParameterize.
+  /// Genus2EndToEnd). A twisted marking (see canonical_schema) is tightened regardless.
+  int tighten_passes = 0;
   /// A side is replaced only by a path shorter than (1 - tighten_margin) times its length.
   double tighten_margin = 1e-3;
 };
@@ -63,8 +66,11 @@ struct CanonicalSchemaOptions {
 /// checks it). A surface of fewer than 2000·n triangles is first subdivided 1 -> 4, and the
 /// base's star is refined until the base has 12n + 8 neighbours, so the moves' paths can run
 /// along edges. Throws InputError for no triangles, an index out of range, a boundary, genus 0.
-/// Cost O(moves · #T' log #T'); moves grow with the genus and the branching of the tree–cotree
-/// cut graph (2 to 50 on the tested meshes), #T' with the refinement the moves need.
+/// Where the loops end over 3 times the greedy system's length (a twisted marking:
+/// couplingdown), handle slides and tightening are made and two more bases tried, the shortest
+/// loops kept. Cost O(moves · #T' log #T'); moves grow with the genus and the branching of the
+/// tree–cotree cut graph (2 to 100 on the tested meshes), #T' with the refinement the moves
+/// need; three times that for a twisted marking.
 CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
                                  const std::vector<std::array<int, 3>>& triangles,
                                  const CanonicalSchemaOptions& options = {});
