@@ -38,7 +38,9 @@ MESHES = [
 # Still refused, with the measured reason (exit 3, a component without a surface). mpi.off's
 # torus map is distorted (area_max 1.4e4, conformal_max 4e5) and 10 faces have no chart; its
 # refined fits leave the mesh by 0.27 of the diagonal at best, against 0.18 for its limit
-# surface. A strict list: a mesh that starts to embed fails here.
+# surface. The cause is its faces: 52 polygons of up to 10 sides whose ear clipping leaves
+# needles (test_mpi_fanned_round_centroids_embeds). A strict list: a mesh that starts to embed
+# fails here.
 REFUSED = {
     "mpi.off": "leaves the mesh by 0.2",
 }
@@ -110,3 +112,42 @@ def test_refused_meshes_say_why(cli, name):
     for c in out["components"]:
         if "failure" in c:
             assert c["area"] is None and c["opensubdiv"] is None
+
+
+def fan_round_centroids(path, out):
+    """The OFF mesh at path written to out with every face of more than 3 sides split into a
+    fan round its vertices' centroid (a new vertex per face)."""
+    rows = [l.split() for l in open(path) if l.strip() and not l.startswith("#")]
+    nv, nf = int(rows[1][0]), int(rows[1][1])
+    V = [[float(x) for x in r[:3]] for r in rows[2:2 + nv]]
+    T = []
+    for r in rows[2 + nv:2 + nv + nf]:
+        f = [int(x) for x in r[1:1 + int(r[0])]]
+        if len(f) == 3:
+            T.append(f)
+            continue
+        V.append(list(np.mean([V[i] for i in f], axis=0)))
+        T += [[len(V) - 1, f[k], f[(k + 1) % len(f)]] for k in range(len(f))]
+    with open(out, "w") as o:
+        o.write(f"OFF\n{len(V)} {len(T)} 0\n")
+        o.writelines(" ".join(repr(x) for x in v) + "\n" for v in V)
+        o.writelines("3 " + " ".join(map(str, t)) + "\n" for t in T)
+    return len(V), len(T)
+
+
+def test_mpi_fanned_round_centroids_embeds(cli, tmp_path):
+    """mpi.off's refusal comes from its triangulation, not its shape: the same polygons fanned
+    round their centroids (129 vertices, 258 triangles) embed, through one refinement level,
+    within the refined fit's bound of every vertex (measured 2026-12-15: vertex_error_max
+    0.078, distance_max 0.041, 0.6 s), while the ear-clipped input is refused (REFUSED)."""
+    path = tmp_path / "mpi_centroid_fans.off"
+    assert fan_round_centroids(cgal_data.mesh_path("mpi.off"), path) == (129, 258)
+    p = subprocess.run([cli, "embed", str(path), "--json"], capture_output=True, text=True)
+    assert p.returncode == 0, p.stdout[:2000] + p.stderr
+    (c,) = json.loads(p.stdout)["components"]
+    assert c["manifold"] == "torus" and c["refinement_levels"] >= 1
+    values = [c[k] for k in FIELDS] + [c["opensubdiv"][k] for k in LIMIT_FIELDS]
+    assert all(isinstance(x, float) and math.isfinite(x) for x in values), c
+    # kRefinedVertexErrorMax (coarse_embedding.h): the fixed bound, not the limit-surface one.
+    assert c["vertex_error_max"] < 0.1, c
+    assert c["opensubdiv"]["distance_max"] < 0.1, c
