@@ -47,6 +47,10 @@ std::vector<SplineOptions> refined_fits(const EmbedOptions& options) {
     sparse.samples_per_cell = std::max(spline.samples_per_cell, kSparseSamplesPerCell);
     fits.push_back(sparse);
   }
+  // Last, the caller's fit with its uneven-chart grid (fit_embedding): a distorted map of a
+  // few polygons whose ear clipping leaves needles (mpi.off's 10-gons) packs some of the
+  // refined copy's charts and stretches others, which the spline's own grid cannot follow.
+  if (options.spline.uneven_grid) fits.push_back(options.spline);
   return fits;
 }
 
@@ -95,6 +99,9 @@ ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unr
   std::optional<ComponentEmbedding> within_limit;
   for (const SplineOptions& spline : refined_fits(options))
     for (int level = 1; level <= levels; ++level) {
+      // The uneven-grid fit comes after every fit the coarse meshes embed by and never
+      // replaces one within the limit surface's distance, so their results stay as they were.
+      if (spline.uneven_grid && within_limit) break;
       const std::shared_ptr<const MeshRefinement> refinement = refinement_at(level);
       if (!refinement) continue;
       ComponentEmbedding e;

@@ -26,6 +26,10 @@ constexpr double kRefinedVertexErrorMax = 0.1;
 /// corners, missing a vertex by 0.115).
 constexpr double kSparseSmoothness[] = {1e-2, 2e-2, 5e-2, 1e-1};
 constexpr double kSparseSamplesPerCell = 10;
+/// After them, where nothing passed nor came within the limit surface's distance, the
+/// caller's fit with its uneven-chart grid (fit_embedding) over all levels: mpi.off (52
+/// polygons of up to 10 sides, ear-clipped into needles) misses by 0.27 with the others and
+/// by 0.020 with it, at one level.
 
 /// The unrefined attempt `unrefined` (its map is the input's, its failure why it has no
 /// surface) embedded again through a refinement of at most options.refine_max_levels levels
