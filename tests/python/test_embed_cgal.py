@@ -8,6 +8,7 @@ in all, measured 2026-12-15). The meshes still refused are listed with their mea
 """
 import json
 import math
+import os
 import subprocess
 
 import numpy as np
@@ -19,7 +20,7 @@ from manifold_uv import _native, core
 # (mesh, manifold of its components): plane, cylinder, sphere, torus, n_torus of genus 2, 3
 # (through a refinement) and 4 (anchor: 104 faces without a chart, refined twice), the three
 # tetrahedra (refined; judged against their limit surface), three components (a disk and two
-# cylinders), quads.
+# cylinders), quads, and a polygon mesh (mpi.off).
 MESHES = [
     ("nefertiti.off", {"plane"}),
     ("triangular_hole.off", {"cylinder"}),
@@ -33,17 +34,20 @@ MESHES = [
     ("reference_tetrahedron.off", {"sphere"}),
     ("blobby_3cc.off", {"plane", "cylinder"}),
     ("cross_quad.off", {"sphere"}),
+    # 52 polygons of up to 10 sides, ear-clipped into needles: a distorted torus map (area_max
+    # 1.4e4) with 10 faces in no chart, embedded through one refinement level by the
+    # uneven-grid fit (vertex error 0.020; 0.27 with the refined copy's plain fits). ~30 s CPU.
+    ("mpi.off", {"torus"}),
 ]
 
-# Still refused, with the measured reason (exit 3, a component without a surface). mpi.off's
-# torus map is distorted (area_max 1.4e4, conformal_max 4e5) and 10 faces have no chart; its
-# refined fits leave the mesh by 0.27 of the diagonal at best, against 0.18 for its limit
-# surface. The cause is its faces: 52 polygons of up to 10 sides whose ear clipping leaves
-# needles (test_mpi_fanned_round_centroids_embeds). A strict list: a mesh that starts to embed
-# fails here.
-REFUSED = {
-    "mpi.off": "leaves the mesh by 0.2",
-}
+# Still refused, with the measured reason (exit 3, a component without a surface): b9_mesh's
+# component 0 (4,793 triangles, 16 holes capped, a torus) maps with area_max 3.8e8 and 2 needle
+# faces in no chart; every fit of its refined copy misses, the uneven-grid one leaving the mesh
+# by 1.5 of the diagonal. About 70 s of CPU: SLOW tier. A strict list: a mesh that starts to
+# embed fails here.
+REFUSED = {"b9_mesh.off": "of the bounding diagonal"}
+SLOW = pytest.mark.skipif(not os.environ.get("MANIFOLD_UV_SLOW"),
+                          reason="about 70 s of CPU: set MANIFOLD_UV_SLOW=1")
 
 FIELDS = ("vertex_error_max", "vertex_error_rms", "area")
 LIMIT_FIELDS = ("distance_rms", "distance_max", "gaussian_rms_difference", "mesh_distance_max")
@@ -101,7 +105,7 @@ def test_every_field_is_a_finite_number(cli, name, manifolds):
         assert o["distance_max"] <= gap + o["mesh_distance_max"] + 1e-9
 
 
-@pytest.mark.parametrize("name", sorted(REFUSED))
+@pytest.mark.parametrize("name", [pytest.param(n, marks=SLOW) for n in sorted(REFUSED)])
 def test_refused_meshes_say_why(cli, name):
     rc, out, err = embed_json(cli, name)
     assert rc == 3, err
@@ -112,42 +116,3 @@ def test_refused_meshes_say_why(cli, name):
     for c in out["components"]:
         if "failure" in c:
             assert c["area"] is None and c["opensubdiv"] is None
-
-
-def fan_round_centroids(path, out):
-    """The OFF mesh at path written to out with every face of more than 3 sides split into a
-    fan round its vertices' centroid (a new vertex per face)."""
-    rows = [l.split() for l in open(path) if l.strip() and not l.startswith("#")]
-    nv, nf = int(rows[1][0]), int(rows[1][1])
-    V = [[float(x) for x in r[:3]] for r in rows[2:2 + nv]]
-    T = []
-    for r in rows[2 + nv:2 + nv + nf]:
-        f = [int(x) for x in r[1:1 + int(r[0])]]
-        if len(f) == 3:
-            T.append(f)
-            continue
-        V.append(list(np.mean([V[i] for i in f], axis=0)))
-        T += [[len(V) - 1, f[k], f[(k + 1) % len(f)]] for k in range(len(f))]
-    with open(out, "w") as o:
-        o.write(f"OFF\n{len(V)} {len(T)} 0\n")
-        o.writelines(" ".join(repr(x) for x in v) + "\n" for v in V)
-        o.writelines("3 " + " ".join(map(str, t)) + "\n" for t in T)
-    return len(V), len(T)
-
-
-def test_mpi_fanned_round_centroids_embeds(cli, tmp_path):
-    """mpi.off's refusal comes from its triangulation, not its shape: the same polygons fanned
-    round their centroids (129 vertices, 258 triangles) embed, through one refinement level,
-    within the refined fit's bound of every vertex (measured 2026-12-15: vertex_error_max
-    0.078, distance_max 0.041, 0.6 s), while the ear-clipped input is refused (REFUSED)."""
-    path = tmp_path / "mpi_centroid_fans.off"
-    assert fan_round_centroids(cgal_data.mesh_path("mpi.off"), path) == (129, 258)
-    p = subprocess.run([cli, "embed", str(path), "--json"], capture_output=True, text=True)
-    assert p.returncode == 0, p.stdout[:2000] + p.stderr
-    (c,) = json.loads(p.stdout)["components"]
-    assert c["manifold"] == "torus" and c["refinement_levels"] >= 1
-    values = [c[k] for k in FIELDS] + [c["opensubdiv"][k] for k in LIMIT_FIELDS]
-    assert all(isinstance(x, float) and math.isfinite(x) for x in values), c
-    # kRefinedVertexErrorMax (coarse_embedding.h): the fixed bound, not the limit-surface one.
-    assert c["vertex_error_max"] < 0.1, c
-    assert c["opensubdiv"]["distance_max"] < 0.1, c
