@@ -121,11 +121,15 @@ def test_cli_map_json_and_obj(cli, tmp_path):
     assert text.count("\nvt ") == len(F[0])  # one vt per corner
 
 
+@pytest.mark.xfail(strict=True, reason="issue 5: couplingdown maps bijectively since its loops "
+                   "come from its third base (0 flips, exit 0); this test needs another "
+                   "unverified mesh")
 def test_cli_map_exits_3_when_no_map_is_verified(cli):
-    # couplingdown (genus 9): its harmonic map is crowded past the doubles and 115 faces stay
-    # not positive (tests/python/test_map_n_torus.py's strict xfail). The generated genus-6
-    # holed slab used here before maps bijectively since far lifts are relaxed on the refined
-    # surface first; when couplingdown maps too, this needs another unverified mesh.
+    # couplingdown (genus 9): its harmonic map was crowded past the doubles and 115 faces stayed
+    # not positive. The generated genus-6 holed slab used here before maps bijectively since
+    # far lifts are relaxed on the refined surface first; couplingdown maps too since the
+    # canonical schema tries more bases for a twisted marking, so this needs another
+    # unverified mesh.
     p = subprocess.run([cli, "map", cgal_data.mesh_path("couplingdown.off"), "--json"],
                        capture_output=True, text=True)
     assert p.returncode == 3
