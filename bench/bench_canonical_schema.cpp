@@ -60,9 +60,9 @@ int main(int argc, char** argv) {
       std::size_t most = 0;
       for (const auto& [a, b] : edges) {
         const std::vector<int> chain = edge_chain(x, a, b);
-        most = std::max<std::size_t>(
-            most, std::count_if(chain.begin() + 1, chain.end() - 1,
-                                [&](int v) { return on_loop.count(v) > 0; }));
+        most =
+            std::max<std::size_t>(most, std::count_if(chain.begin() + 1, chain.end() - 1,
+                                                      [&](int v) { return on_loop.count(v) > 0; }));
       }
       return most;
     };

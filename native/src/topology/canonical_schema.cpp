@@ -157,8 +157,10 @@ class CutSurface {
   // Takes the edges of vertex path `old_side` out of the cut and those of `new_side` in; the
   // caller keeps the cut one disk.
   void replace(const std::vector<int>& old_side, const std::vector<int>& new_side) {
-    for (std::size_t i = 0; i + 1 < old_side.size(); ++i) cut_.erase(key(old_side[i], old_side[i + 1]));
-    for (std::size_t i = 0; i + 1 < new_side.size(); ++i) cut_.insert(key(new_side[i], new_side[i + 1]));
+    for (std::size_t i = 0; i + 1 < old_side.size(); ++i)
+      cut_.erase(key(old_side[i], old_side[i + 1]));
+    for (std::size_t i = 0; i + 1 < new_side.size(); ++i)
+      cut_.insert(key(new_side[i], new_side[i + 1]));
     rebuild_cut();
   }
 
@@ -518,8 +520,7 @@ bool canonical_word(const std::vector<int>& word, const std::vector<int>& partne
 }
 
 void check_tightening(int passes, double margin) {
-  if (passes < 0)
-    throw InputError("tightening passes must be >= 0, got " + std::to_string(passes));
+  if (passes < 0) throw InputError("tightening passes must be >= 0, got " + std::to_string(passes));
   if (!(margin >= 0 && margin < 1))
     throw InputError("the tightening margin must lie in [0, 1), got " + std::to_string(margin));
 }
@@ -536,7 +537,8 @@ double path_length(const CanonicalSchema& s, const std::vector<int>& path) {
 // left to CutSurface, which reads the disk's boundary.
 void check_sides(const CanonicalSchema& s) {
   const int nv = static_cast<int>(s.positions.size());
-  if (s.genus < 1) throw InputError("the schema's genus must be >= 1, got " + std::to_string(s.genus));
+  if (s.genus < 1)
+    throw InputError("the schema's genus must be >= 1, got " + std::to_string(s.genus));
   if (s.sides.size() != static_cast<std::size_t>(4 * s.genus))
     throw InputError("a genus-" + std::to_string(s.genus) + " schema needs " +
                      std::to_string(4 * s.genus) + " sides, got " + std::to_string(s.sides.size()));
@@ -560,8 +562,8 @@ void check_sides(const CanonicalSchema& s) {
       if (!edges.count(key(side[k], side[k + 1])))
         throw InputError(name + " steps from " + std::to_string(side[k]) + " to " +
                          std::to_string(side[k + 1]) + ", which is no edge");
-    if (i % 4 < 2 && !std::equal(side.begin(), side.end(), s.sides[i + 2].rbegin(),
-                                 s.sides[i + 2].rend()))
+    if (i % 4 < 2 &&
+        !std::equal(side.begin(), side.end(), s.sides[i + 2].rbegin(), s.sides[i + 2].rend()))
       throw InputError("side " + std::to_string(i + 2) + " must be " + name + " reversed");
   }
 }
@@ -699,8 +701,8 @@ int tighten_loops(CanonicalSchema& s, int passes, double margin) {
       auto shorter = [&] { return !path.empty() && path_length(s, path) < (1 - margin) * length; };
       // Lanes only where the way across the triangles promises a real gain: they refine the
       // surface, and a path one ring off a tight side is never shorter.
-      for (int round = 0; !shorter() && round < kLaneRounds &&
-                          cs->interior_length(pe, qe) < kLaneGain * length;
+      for (int round = 0;
+           !shorter() && round < kLaneRounds && cs->interior_length(pe, qe) < kLaneGain * length;
            ++round) {
         cs->lanes_along(pe, qe);
         path = cs->edge_path(pe, qe);
@@ -885,9 +887,8 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     const int nv = static_cast<int>(s.positions.size());
     std::vector<double> far(nv, std::numeric_limits<double>::infinity());
     for (int k = 0, v = probe.base_vertex; k < kBaseCandidates; ++k) {
-      bases.push_back({k == 0 ? probe.total_length
-                              : homology_basis(he, s.positions, v).total_length,
-                       v});
+      bases.push_back(
+          {k == 0 ? probe.total_length : homology_basis(he, s.positions, v).total_length, v});
       int next = -1;
       for (int u = 0; u < nv; ++u) {
         if (he.vertex_halfedge(u) < 0) continue;

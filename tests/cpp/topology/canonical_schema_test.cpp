@@ -142,8 +142,7 @@ CanonicalSchema detoured(CanonicalSchema s, int i) {
   for (int v = 0; v < nv; ++v)
     if (from_start[v] > -2 && from_end[v] > -2) candidates.push_back(v);
   auto away = [&](int v) { return (s.positions[v] - s.positions[s.base_vertex]).norm(); };
-  std::sort(candidates.begin(), candidates.end(),
-            [&](int x, int y) { return away(x) > away(y); });
+  std::sort(candidates.begin(), candidates.end(), [&](int x, int y) { return away(x) > away(y); });
   std::vector<int> out, back;
   for (std::size_t c = 0; c < candidates.size() && c < 50 && back.empty(); ++c) {
     const int far = candidates[c];
