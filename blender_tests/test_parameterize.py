@@ -10,6 +10,9 @@ import numpy as np
 
 import cgal_data
 import helpers
+
+sys.path.append(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "python"))
+import meshgen  # noqa: E402  (the Python tests' generated meshes)
 from manifold_uv import core, mesh_io, native, operators
 
 CGAL = ("elk.off", "head.off", "mesh_with_border.off")  # torus, sphere, plane
@@ -196,44 +199,6 @@ class LayerChecks:
         return result, len(np.unique(labels))
 
 
-class _UnverifiedComponent:
-    """A component's map report as given when no map verifies."""
-
-    bijective = False
-
-    def __init__(self, component):
-        self._component = component
-
-    def __getattr__(self, name):
-        return getattr(self._component, name)
-
-    def to_dict(self):
-        return {**self._component.to_dict(), "bijective": False,
-                "failure": "3 faces are not positive"}
-
-
-class _UnverifiedResult:
-    def __init__(self, result):
-        self._result = result
-        self.components = [_UnverifiedComponent(c) for c in result.components]
-
-    def __getattr__(self, name):
-        return getattr(self._result, name)
-
-
-class _CoreWithUnverifiedMaps:
-    """The core module, its maps reported as unverified."""
-
-    def __init__(self, core):
-        self._core = core
-
-    def __getattr__(self, name):
-        return getattr(self._core, name)
-
-    def parameterize(self, *args, **kwargs):
-        return _UnverifiedResult(self._core.parameterize(*args, **kwargs))
-
-
 class ParameterizeTest(LayerChecks, unittest.TestCase):
     def setUp(self):
         reset()
@@ -367,28 +332,22 @@ class ParameterizeTest(LayerChecks, unittest.TestCase):
         self.assertEqual(len(bpy.context.scene.manifold_uv.maps), 0)
 
     def test_unverified_map_leaves_the_mesh_untouched(self):
-        # The operator's side of a map that does not verify: no mesh in the default run fails
-        # here (couplingdown, which fails in doubles and makes `manifold-uv map` exit 3 in
-        # tests/python/test_map.py, verifies from Blender's float32 coordinates), so the real
-        # torus map's report is shown to the operator as unverified.
-        bpy.ops.mesh.primitive_torus_add(major_segments=24, minor_segments=8)
-        torus = bpy.data.objects["Torus"]
-        torus.data.uv_layers.new(name="Mine")
-        before = full_snapshot(torus.data)
-        fake = helpers.Reports()
-        real = operators.core_or_report
-        operators.core_or_report = lambda operator: _CoreWithUnverifiedMaps(real(operator))
-        try:
-            status = operators.MANIFOLD_UV_OT_parameterize.execute(fake, bpy.context)
-        finally:
-            operators.core_or_report = real
-        self.assertEqual(status, {'CANCELLED'})
-        self.assertEqual(len(fake.reports), 1)
-        kind, message = fake.reports[0]
-        self.assertEqual(kind, {'ERROR'})
-        self.assertTrue(message.startswith("Torus: component 0 (genus 1 torus) has no "
-                                           "bijective map: 3 faces are not positive"), message)
-        self.assert_same(before, full_snapshot(torus.data))
+        # A real map that does not verify: a capsule 100 times longer than wide, whose sphere
+        # map crushes the ends past what doubles resolve (`manifold-uv map` exits 3 on it in
+        # tests/python/test_map.py). The operator cancels, says why, and writes nothing.
+        V, F = meshgen.capsule(100)
+        mesh = bpy.data.meshes.new("Capsule")
+        mesh.from_pydata(V.tolist(), [], F.tolist())
+        capsule = helpers.add_object("Capsule", mesh)
+        capsule.data.uv_layers.new(name="Mine")
+        before = full_snapshot(capsule.data)
+        helpers.select_only(capsule)
+        with self.assertRaises(RuntimeError) as raised:
+            bpy.ops.manifold_uv.parameterize()
+        message = str(raised.exception)
+        self.assertIn("Capsule: component 0 (genus 0 sphere) has no bijective map", message)
+        self.assertIn("fold", message)
+        self.assert_same(before, full_snapshot(capsule.data))
         self.assertEqual(len(bpy.context.scene.manifold_uv.maps), 0)
 
     def test_a_bad_object_cancels_the_good_ones(self):

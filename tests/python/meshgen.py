@@ -127,3 +127,23 @@ def subdivided_holed_slab(n, levels):
             G += [(a, ab, ca), (b, bc, ab), (c, ca, bc), (ab, bc, ca)]
         T = G
     return np.array(V, float), (np.array(T, np.int32).ravel(), np.full(len(T), 3, np.int32))
+
+
+def capsule(length, segments=12, rings_per_unit=2):
+    """(V, F) closed genus-0 triangle mesh: a tube of radius 1 and the given length along z,
+    `segments` around and rings_per_unit · length rings along, closed by one apex at each end.
+    Its conformal map onto the sphere crushes the ends like e^(−length): past about 85 the
+    points near the poles are closer than doubles on the unit sphere resolve."""
+    rings = int(round(rings_per_unit * length))
+    V = [(np.cos(2 * np.pi * i / segments), np.sin(2 * np.pi * i / segments), length * j / rings)
+         for j in range(rings + 1) for i in range(segments)]
+    at = lambda i, j: j * segments + i % segments
+    F = []
+    for j in range(rings):
+        for i in range(segments):
+            F += [(at(i, j), at(i + 1, j), at(i + 1, j + 1)), (at(i, j), at(i + 1, j + 1), at(i, j + 1))]
+    bottom, top = len(V), len(V) + 1
+    V += [(0, 0, -0.5), (0, 0, length + 0.5)]
+    for i in range(segments):
+        F += [(bottom, at(i + 1, 0), at(i, 0)), (top, at(i, rings), at(i + 1, rings))]
+    return np.array(V, float), np.array(F, np.int64)

@@ -121,20 +121,20 @@ def test_cli_map_json_and_obj(cli, tmp_path):
     assert text.count("\nvt ") == len(F[0])  # one vt per corner
 
 
-@pytest.mark.xfail(strict=True, reason="issue 5: couplingdown maps bijectively since its loops "
-                   "come from its third base (0 flips, exit 0); this test needs another "
-                   "unverified mesh")
-def test_cli_map_exits_3_when_no_map_is_verified(cli):
-    # couplingdown (genus 9): its harmonic map was crowded past the doubles and 115 faces stayed
-    # not positive. The generated genus-6 holed slab used here before maps bijectively since
-    # far lifts are relaxed on the refined surface first; couplingdown maps too since the
-    # canonical schema tries more bases for a twisted marking, so this needs another
-    # unverified mesh.
-    p = subprocess.run([cli, "map", cgal_data.mesh_path("couplingdown.off"), "--json"],
-                       capture_output=True, text=True)
-    assert p.returncode == 3
+def test_cli_map_exits_3_when_no_map_is_verified(cli, tmp_path):
+    # A capsule 100 times longer than wide: its sphere map crushes the ends past what doubles
+    # on the unit sphere resolve, so faces fold even after the repair. The CLI must say so with
+    # exit 3 and a report naming the failure, not write a map it could not verify.
+    V, F = meshgen.capsule(100)
+    path = tmp_path / "capsule.obj"
+    path.write_text("".join("v %r %r %r\n" % tuple(v) for v in V) +
+                    "".join("f %d %d %d\n" % tuple(f + 1) for f in F))
+    p = subprocess.run([cli, "map", str(path), "--json"], capture_output=True, text=True)
+    assert p.returncode == 3, p.stderr
     component = json.loads(p.stdout)["components"][0]
+    assert component["manifold"] == "sphere"
     assert component["bijective"] is False and component["flipped_faces"] > 0
+    assert "fold" in component["failure"]
 
 
 def test_non_orientable_is_refused():
