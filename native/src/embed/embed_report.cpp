@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "manifold_uv/embed/mesh_refinement.h"
+#include "manifold_uv/embed/total_curvature.h"
 
 namespace manifold_uv {
 namespace {
@@ -11,7 +12,40 @@ nlohmann::ordered_json number(double x) {
   return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
 }
 
+// The input triangle (index into e.map.triangles) holding triangle t of the quadrature's map.
+int input_triangle(const ComponentEmbedding& e, int t) {
+  if (!e.refinement) return t;
+  const std::vector<int>& rows = e.refinement->map_triangle;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i] == t) return static_cast<int>(i >> (2 * e.refinement->levels));
+  return -1;
+}
+
 }  // namespace
+
+nlohmann::ordered_json gauss_bonnet_json(const ComponentEmbedding& e) {
+  const std::optional<int> chi = closed_euler_characteristic(e.map);
+  if (!e.surface || !chi) return nullptr;
+  // Over the triangles the surface was fitted to: the refined copy's for a coarse component.
+  const TotalCurvature tc = total_curvature(*e.surface, e.refinement ? e.refinement->map : e.map);
+  const double expected = 2 * M_PI * *chi;
+  nlohmann::ordered_json j;
+  j["euler_characteristic"] = *chi;
+  j["total_curvature"] = number(tc.integral);
+  j["expected"] = expected;
+  j["quadrature_error"] = number(tc.error);
+  j["immersion"] = !tc.fold.has_value();
+  j["holds"] = !tc.fold && std::abs(tc.integral - expected) <= tc.error + 1e-9 * 4 * M_PI;
+  if (tc.fold) {
+    const Eigen::Vector3d& p = tc.fold->position;
+    j["fold"] = {{"triangle", input_triangle(e, tc.fold->triangle)},
+                 {"position", {p.x(), p.y(), p.z()}},
+                 {"area_ratio", number(tc.fold->area_ratio)}};
+  } else {
+    j["fold"] = nullptr;
+  }
+  return j;
+}
 
 nlohmann::ordered_json to_json(const LimitComparison& c) {
   nlohmann::ordered_json j;
@@ -34,6 +68,7 @@ nlohmann::ordered_json to_json(const ComponentEmbedding& e) {
   j["vertex_error_rms"] = fitted ? number(e.vertex_error_rms) : nullptr;
   j["area"] = fitted ? number(e.area) : nullptr;
   j["opensubdiv"] = e.opensubdiv ? to_json(*e.opensubdiv) : nlohmann::ordered_json(nullptr);
+  j["gauss_bonnet"] = gauss_bonnet_json(e);
   if (!fitted) j["failure"] = e.failure;
   // Coarse components are embedded through a refined copy (coarse_embedding.h).
   j["refinement_levels"] = e.refinement ? e.refinement->levels : 0;

@@ -8,6 +8,13 @@
 namespace manifold_uv {
 
 nlohmann::ordered_json to_json(const LimitComparison& comparison);
+/// Gauss–Bonnet on a closed component's surface (null for one with boundary or no surface):
+/// {"euler_characteristic" χ, "total_curvature" ∫K dA (total_curvature.h), "expected" 2πχ,
+/// "quadrature_error" (the adaptive rule's bound), "immersion" (no fold found), "holds"
+/// (an immersion and |∫K dA − 2πχ| within quadrature_error), "fold" null or {"triangle" (an
+/// index into the component's triangles), "position", "area_ratio"}}. Computed here, not at
+/// embedding: cost about 4 to 100 quadrature cells of 28 evaluations per fitted triangle.
+nlohmann::ordered_json gauss_bonnet_json(const ComponentEmbedding& component);
 nlohmann::ordered_json to_json(const ComponentEmbedding& component);
 nlohmann::ordered_json to_json(const MeshEmbedding& embedding);
 

@@ -1,0 +1,68 @@
+#pragma once
+/// \file Gauss–Bonnet on the embedded surface: ∫K dA over the manifold images of the mesh
+/// triangles by an adaptive quadrature, and whether the surface is an immersion. For a closed
+/// immersed surface ∫K dA = 2πχ whatever the fit's accuracy; where the area element |E_s × E_t|
+/// vanishes (a cusp, or a fold where the blend turns the surface over) K dA is not integrable
+/// and the theorem does not apply, so the quadrature reports the point instead.
+#include <cmath>
+#include <optional>
+
+#include "manifold_uv/embed/embedding.h"
+#include "manifold_uv/map/parameterization.h"
+
+namespace manifold_uv {
+
+struct TotalCurvatureOptions {
+  /// A cell is split in 4 while its 7-point rule and its children's differ by more than
+  /// tolerance · 4π · (its share of the mesh triangles), or the normals at its corners turn by
+  /// more than max_turn radians from each other.
+  /// The splines are C² only, so K's gradient kinks at knot lines and the rule converges as
+  /// h³ there, not h⁶: 1e-3 costs eight.off 32 cells per triangle, 1e-2 about 4 (error bound
+  /// 3e-3 · 4π, actual miss 1.3e-4 · 4π).
+  double tolerance = 1e-2;
+  double max_turn = M_PI / 2;
+  /// Deepest split: cells of 1/2^max_depth of a triangle's edge.
+  int max_depth = 6;
+};
+
+/// Where the surface is not an immersion: in a cell of the deepest split whose corner normals
+/// still turn by more than π/2, two of 64 samples along its most turning edge whose normals
+/// differ by more than π/2 (the normal flips between them: E_s × E_t passes through 0).
+struct Fold {
+  /// Index into map.triangles, barycentric coordinates and position between the two samples.
+  int triangle = -1;
+  Eigen::Vector3d bary, position;
+  /// The angle between the two samples' normals (radians).
+  double turn = 0;
+  /// The smaller area element of the two samples over the median of the triangles' smallest
+  /// ones at the 7-point rule's nodes (both |E_s × E_t| times the barycentric Jacobian).
+  double area_ratio = 0;
+};
+
+struct TotalCurvature {
+  /// ∫K dA over the triangles that a chart holds (radians).
+  double integral = 0;
+  /// ∫|K| dA: 4π on a convex sphere; far more where the surface wrinkles.
+  double absolute = 0;
+  /// Σ |children's rule − cell's rule| over the cells used: a bound on the quadrature error
+  /// where the integrand is smooth at the cells' scale (the children's sum is kept, which is
+  /// far more accurate than this difference).
+  double error = 0;
+  /// Cells the quadrature used, and how many of them reached max_depth unresolved.
+  long long cells = 0, unresolved = 0;
+  /// Set when the surface is not an immersion (the worst fold, by turn).
+  std::optional<Fold> fold;
+};
+
+/// ∫K dA over map's triangles. Every triangle is integrated in its chart (mesh_point_chart)
+/// by Dunavant's 7-point rule on cells split adaptively (options). Cost: 7 + 28 surface
+/// evaluations per triangle where one level suffices, 28 more per split cell. Throws
+/// InputError for a tolerance or max_turn that is not positive or a max_depth outside 0..12.
+TotalCurvature total_curvature(const Embedding& surface, const ComponentMap& map,
+                               const TotalCurvatureOptions& options = {});
+
+/// 2 − 2·genus for a closed component (sphere, torus, n_torus with no hole capped), nullopt for
+/// one with boundary (plane, cylinder, or virtual caps left out of map.triangles).
+std::optional<int> closed_euler_characteristic(const ComponentMap& map);
+
+}  // namespace manifold_uv
