@@ -113,10 +113,10 @@ int main(int argc, char** argv) {
       if (tc.fold)
         std::printf(
             "  fold: triangle %d bary (%.4f %.4f %.4f) at (%.4f, %.4f, %.4f), turn %.3f, "
-            "area ratio %.3e\n",
+            "area ratio %.3e, gap %.3e, step %.3e\n",
             tc.fold->triangle, tc.fold->bary.x(), tc.fold->bary.y(), tc.fold->bary.z(),
             tc.fold->position.x(), tc.fold->position.y(), tc.fold->position.z(), tc.fold->turn,
-            tc.fold->area_ratio);
+            tc.fold->area_ratio, tc.fold->gap, tc.fold->step);
     }
     for (int k : steps) {
       int turn_t = -1;

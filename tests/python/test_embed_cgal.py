@@ -83,6 +83,24 @@ def test_every_field_is_a_finite_number(cli, name, manifolds):
         assert o["scheme"] == ("loop" if triangles_only else "catmark")
         assert 0 <= o["distance_rms"] <= o["distance_max"]
         assert c["seconds"] >= 0
+        # Gauss-Bonnet on every closed component: ∫K dA = 2πχ within the quadrature's own bound
+        # wherever the surface is an immersion; otherwise the fold is named.
+        g = c["gauss_bonnet"]
+        if c["manifold"] in ("plane", "cylinder"):
+            assert g is None, c
+            continue
+        if g is None:  # holes capped virtually: the surface has a boundary
+            continue
+        assert g["euler_characteristic"] == 2 - 2 * c["genus"]
+        assert g["expected"] == pytest.approx(2 * math.pi * g["euler_characteristic"])
+        assert math.isfinite(g["total_curvature"]) and g["quadrature_error"] >= 0
+        print(f"{name}: ∫K dA / 4π {g['total_curvature'] / (4 * math.pi):.5f}, bound "
+              f"{g['quadrature_error'] / (4 * math.pi):.2e}, immersion {g['immersion']}")
+        if g["immersion"] is True:
+            assert g["holds"] and g["fold"] is None, g
+            assert abs(g["total_curvature"] - g["expected"]) <= g["quadrature_error"] + 1e-8
+        else:
+            assert not g["holds"] and len(g["fold"]["position"]) == 3, g
     if not triangles_only:
         return
     # Each sample E(c_t) lies within |E(c_t) - c_t| of the flat centroid c_t, and c_t within

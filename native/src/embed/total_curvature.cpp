@@ -105,51 +105,79 @@ class Quadrature {
         f.position = sample(t, mid).position;
         f.turn = jump;
         f.area_ratio = std::min(previous.da, next.da);
+        f.gap = (next.position - previous.position).norm();
+        f.step = (x - (a + (b - a) * (double(i - 1) / kFoldSteps))).norm() *
+                 std::sqrt(0.5 * (previous.da + next.da));
         out.fold = f;
       }
       previous = next;
     }
   }
 
-  // The cell's integral, splitting it while its rule and its children's disagree or its
-  // corner normals turn too far.
-  void integrate(int t, const Cell& c, const std::array<Eigen::Vector3d, 3>& normals,
-                 const Rule& whole, int depth, TotalCurvature& out) const {
-    const Eigen::Vector2d m01 = (c[0] + c[1]) / 2, m12 = (c[1] + c[2]) / 2, m20 = (c[2] + c[0]) / 2;
-    const std::array<Cell, 4> children = {Cell{c[0], m01, m20}, Cell{m01, c[1], m12},
-                                          Cell{m20, m12, c[2]}, Cell{m12, m20, m01}};
+  // A cell with its own rule, its four children's, and how far the two disagree.
+  struct Candidate {
+    int t, depth;
+    Cell cell;
+    std::array<Eigen::Vector3d, 3> normals;
+    Rule whole;
     std::array<Rule, 4> parts;
-    double split = 0, absolute = 0;
+    double split = 0, absolute = 0, error = 0, turn = 0;
+    // > 1: to be split (its error over its share of the tolerance, or its normals' turn).
+    double priority = 0;
+  };
+
+  static std::array<Cell, 4> children(const Cell& c) {
+    const Eigen::Vector2d m01 = (c[0] + c[1]) / 2, m12 = (c[1] + c[2]) / 2, m20 = (c[2] + c[0]) / 2;
+    return {Cell{c[0], m01, m20}, Cell{m01, c[1], m12}, Cell{m20, m12, c[2]}, Cell{m12, m20, m01}};
+  }
+
+  Candidate candidate(int t, int depth, const Cell& c,
+                      const std::array<Eigen::Vector3d, 3>& normals, const Rule& whole) const {
+    Candidate x{t, depth, c, normals, whole};
+    const std::array<Cell, 4> cells = children(c);
     for (int k = 0; k < 4; ++k) {
-      parts[k] = rule(t, children[k]);
-      split += parts[k].integral;
-      absolute += parts[k].absolute;
+      x.parts[k] = rule(t, cells[k]);
+      x.split += x.parts[k].integral;
+      x.absolute += x.parts[k].absolute;
     }
-    double turn = 0;
+    x.error = std::abs(x.split - whole.integral);
     for (int k = 0; k < 3; ++k)
-      turn = std::max(turn, std::acos(std::clamp(normals[k].dot(normals[(k + 1) % 3]), -1.0, 1.0)));
+      x.turn =
+          std::max(x.turn, std::acos(std::clamp(normals[k].dot(normals[(k + 1) % 3]), -1.0, 1.0)));
     const double share =
         std::abs((c[1] - c[0]).x() * (c[2] - c[0]).y() - (c[1] - c[0]).y() * (c[2] - c[0]).x());
-    const bool resolved =
-        std::abs(split - whole.integral) <= tolerance_ * share && !(turn > options_.max_turn);
-    if (resolved || depth >= options_.max_depth) {
-      out.integral += split;
-      out.absolute += absolute;
-      out.error += std::abs(split - whole.integral);
-      ++out.cells;
-      if (!resolved) ++out.unresolved;
-      if (!resolved && turn > M_PI / 2) confirm_fold(t, c, normals, out);
-      return;
-    }
-    const Eigen::Vector3d n01 = sample(t, m01).normal, n12 = sample(t, m12).normal,
-                          n20 = sample(t, m20).normal;
-    const std::array<std::array<Eigen::Vector3d, 3>, 4> corner_normals = {
-        std::array<Eigen::Vector3d, 3>{normals[0], n01, n20},
-        std::array<Eigen::Vector3d, 3>{n01, normals[1], n12},
-        std::array<Eigen::Vector3d, 3>{n20, n12, normals[2]},
+    x.priority = x.error / (tolerance_ * share);
+    if (x.turn > options_.max_turn) x.priority = std::max(x.priority, 1 + x.turn);
+    return x;
+  }
+
+  std::array<Candidate, 4> split(const Candidate& x) const {
+    const std::array<Cell, 4> cells = children(x.cell);
+    const Cell& c = x.cell;
+    const Eigen::Vector3d n01 = sample(x.t, (c[0] + c[1]) / 2).normal,
+                          n12 = sample(x.t, (c[1] + c[2]) / 2).normal,
+                          n20 = sample(x.t, (c[2] + c[0]) / 2).normal;
+    const std::array<std::array<Eigen::Vector3d, 3>, 4> normals = {
+        std::array<Eigen::Vector3d, 3>{x.normals[0], n01, n20},
+        std::array<Eigen::Vector3d, 3>{n01, x.normals[1], n12},
+        std::array<Eigen::Vector3d, 3>{n20, n12, x.normals[2]},
         std::array<Eigen::Vector3d, 3>{n12, n20, n01}};
+    std::array<Candidate, 4> out;
     for (int k = 0; k < 4; ++k)
-      integrate(t, children[k], corner_normals[k], parts[k], depth + 1, out);
+      out[k] = candidate(x.t, x.depth + 1, cells[k], normals[k], x.parts[k]);
+    return out;
+  }
+
+  // A cell kept: its children's sum, and the fold check where it is kept unresolved.
+  void keep(const Candidate& x, TotalCurvature& out) const {
+    out.integral += x.split;
+    out.absolute += x.absolute;
+    out.error += x.error;
+    ++out.cells;
+    if (x.priority > 1) {
+      ++out.unresolved;
+      if (x.turn > M_PI / 2) confirm_fold(x.t, x.cell, x.normals, out);
+    }
   }
 
  private:
@@ -170,6 +198,9 @@ TotalCurvature total_curvature(const Embedding& surface, const ComponentMap& map
   if (options.max_depth < 0 || options.max_depth > 12)
     throw InputError("the total curvature's max_depth must lie in 0..12, got " +
                      std::to_string(options.max_depth));
+  if (options.max_cells_per_triangle < 1)
+    throw InputError("the total curvature's max_cells_per_triangle must be at least 1, got " +
+                     std::to_string(options.max_cells_per_triangle));
   std::vector<int> held;
   for (std::size_t t = 0; t < map.triangles.size(); ++t)
     if (map.triangle_chart[t] >= 0) held.push_back(static_cast<int>(t));
@@ -187,11 +218,42 @@ TotalCurvature total_curvature(const Embedding& surface, const ComponentMap& map
   // Fold area ratios are against the median of the triangles' smallest area elements.
   std::nth_element(da.begin(), da.begin() + da.size() / 2, da.end());
   const double median = da[da.size() / 2];
+  // Level by level, every cell still to be split is split, the worst first once the budget of
+  // cells would run out (the rest are kept as they are, their error in the bound).
+  std::vector<Quadrature::Candidate> level;
   for (std::size_t i = 0; i < held.size(); ++i) {
     const int t = held[i];
-    const std::array<Eigen::Vector3d, 3> normals = {
-        q.sample(t, whole[0]).normal, q.sample(t, whole[1]).normal, q.sample(t, whole[2]).normal};
-    q.integrate(t, whole, normals, first[i], 0, out);
+    level.push_back(q.candidate(
+        t, 0, whole,
+        {q.sample(t, whole[0]).normal, q.sample(t, whole[1]).normal, q.sample(t, whole[2]).normal},
+        first[i]));
+  }
+  long long budget = static_cast<long long>(options.max_cells_per_triangle) * held.size();
+  budget -= static_cast<long long>(level.size());
+  while (!level.empty()) {
+    std::vector<std::size_t> wanted;
+    for (std::size_t i = 0; i < level.size(); ++i)
+      if (level[i].priority > 1 && level[i].depth < options.max_depth) wanted.push_back(i);
+    const long long affordable = std::max(0LL, budget / 3);
+    if (static_cast<long long>(wanted.size()) > affordable) {
+      std::stable_sort(wanted.begin(), wanted.end(), [&](std::size_t a, std::size_t b) {
+        return level[a].priority > level[b].priority;
+      });
+      wanted.resize(affordable);
+      std::sort(wanted.begin(), wanted.end());
+    }
+    std::vector<char> splitting(level.size(), 0);
+    for (std::size_t i : wanted) splitting[i] = 1;
+    std::vector<Quadrature::Candidate> next;
+    for (std::size_t i = 0; i < level.size(); ++i) {
+      if (!splitting[i]) {
+        q.keep(level[i], out);
+        continue;
+      }
+      for (Quadrature::Candidate& child : q.split(level[i])) next.push_back(std::move(child));
+    }
+    budget -= 3 * static_cast<long long>(wanted.size());
+    level = std::move(next);
   }
   if (out.fold) out.fold->area_ratio /= median;
   return out;

@@ -259,13 +259,12 @@ TEST(CoarseEmbedding, TetrahedraEmbedNoFartherThanTheirLimitSurface) {
     // The grid's points lie between the refined copy's probes: a little slack for them.
     EXPECT_LE(gap, 1.1 * peer) << name;
     EXPECT_LT(f.seam_gap, 1e-9) << name;
-    // A known gap (a strict expected failure: it fails the day it closes): CGAL's three
-    // tetrahedra are embedded at 3 levels, and their surfaces' ∫K dA / 4π is -0.22, 1.58 and
-    // 2.77 (the generated one's, at 2 levels, 1.048): their curvature is not yet trustworthy.
-    if (name == "generated")
-      EXPECT_NEAR(f.gauss_bonnet, 1.0, 0.1) << name;
-    else
-      EXPECT_GT(std::abs(f.gauss_bonnet - 1.0), 0.1) << name << ": Gauss-Bonnet holds now";
+    // Gauss–Bonnet is checked in total_curvature_test.cpp by the adaptive quadrature: these
+    // fixed cells (1024 per face) measure CGAL's tetrahedra at -0.22, 1.58 and 2.77, as they
+    // miss tet-shuffled's tight wrinkles (the adaptive rule: 1 within its bound) and cross
+    // the folds of tetrahedron.off's and reference_tetrahedron.off's fits (not immersions,
+    // so the theorem does not apply; the report names the fold).
+    if (name == "generated") EXPECT_NEAR(f.gauss_bonnet, 1.0, 0.1) << name;
     // Both surfaces are within `peer` of the mesh (ours at its probes), so of each other.
     EXPECT_LT(e.opensubdiv->distance_max, 2 * peer) << name;
   }

@@ -10,10 +10,13 @@ namespace manifold_uv {
 nlohmann::ordered_json to_json(const LimitComparison& comparison);
 /// Gauss–Bonnet on a closed component's surface (null for one with boundary or no surface):
 /// {"euler_characteristic" χ, "total_curvature" ∫K dA (total_curvature.h), "expected" 2πχ,
-/// "quadrature_error" (the adaptive rule's bound), "immersion" (no fold found), "holds"
+/// "quadrature_error" (the adaptive rule's bound), "immersion" (true: no flip of the normal
+/// found; false: a fold, a flip where the area element is below kFoldAreaRatio of the median;
+/// null: a flip where it is regular, curvature finer than the quadrature resolves), "holds"
 /// (an immersion and |∫K dA − 2πχ| within quadrature_error), "fold" null or {"triangle" (an
 /// index into the component's triangles), "position", "area_ratio"}}. Computed here, not at
-/// embedding: cost about 4 to 100 quadrature cells of 28 evaluations per fitted triangle.
+/// embedding, with a budget of 8 quadrature cells per fitted triangle (16384 in all on small
+/// meshes): about 35 to 300 surface evaluations per triangle.
 nlohmann::ordered_json gauss_bonnet_json(const ComponentEmbedding& component);
 nlohmann::ordered_json to_json(const ComponentEmbedding& component);
 nlohmann::ordered_json to_json(const MeshEmbedding& embedding);

@@ -23,6 +23,9 @@ struct TotalCurvatureOptions {
   double max_turn = M_PI / 2;
   /// Deepest split: cells of 1/2^max_depth of a triangle's edge.
   int max_depth = 6;
+  /// At most this many cells per triangle on average: past it the cells whose rules disagree
+  /// most are split first, and the rest enter the error bound unsplit.
+  int max_cells_per_triangle = 64;
 };
 
 /// Where the surface is not an immersion: in a cell of the deepest split whose corner normals
@@ -37,7 +40,17 @@ struct Fold {
   /// The smaller area element of the two samples over the median of the triangles' smallest
   /// ones at the 7-point rule's nodes (both |E_s × E_t| times the barycentric Jacobian).
   double area_ratio = 0;
+  /// The distance between the two samples' positions, and what a continuous surface would put
+  /// between them (the barycentric step times √ of their mean area element): a gap far above
+  /// the step is a jump of the evaluation, not a fold.
+  double gap = 0, step = 0;
 };
+
+/// A flip whose area element is below this fraction of the median is a fold (E_s × E_t → 0:
+/// measured 4e-4 to 2e-2 on the refined tetrahedra and elk); above it (0.72 on joint.off and
+/// elephant.off) the normal turns over within a cell of the deepest split while the surface
+/// stays regular, which the quadrature cannot tell from a fold.
+constexpr double kFoldAreaRatio = 0.05;
 
 struct TotalCurvature {
   /// ∫K dA over the triangles that a chart holds (radians).
@@ -55,9 +68,11 @@ struct TotalCurvature {
 };
 
 /// ∫K dA over map's triangles. Every triangle is integrated in its chart (mesh_point_chart)
-/// by Dunavant's 7-point rule on cells split adaptively (options). Cost: 7 + 28 surface
-/// evaluations per triangle where one level suffices, 28 more per split cell. Throws
-/// InputError for a tolerance or max_turn that is not positive or a max_depth outside 0..12.
+/// by Dunavant's 7-point rule on cells split adaptively (options), level by level. Cost: 7 + 28
+/// surface evaluations per triangle where one level suffices, 115 more per split cell, at most
+/// about 40 · max_cells_per_triangle per triangle. Throws
+/// InputError for a tolerance or max_turn that is not positive, a max_depth outside 0..12 or
+/// max_cells_per_triangle below 1.
 TotalCurvature total_curvature(const Embedding& surface, const ComponentMap& map,
                                const TotalCurvatureOptions& options = {});
 

@@ -1,0 +1,237 @@
+// Gauss–Bonnet on every closed embedding the embed tests use (issue #6): ∫K dA = 2πχ for any
+// smooth immersed closed surface, whatever the fit's accuracy, so the adaptive quadrature
+// (total_curvature.h) must land within its own error bound of 2πχ wherever it finds no fold;
+// and where the fit is not an immersion (CGAL's tetrahedra) it must name the fold.
+//
+// The tolerance: the quadrature's own bound Σ |children's rule − cell's rule| (it keeps the
+// children's sum, far more accurate than that difference), plus 1e-9 · 4π for rounding. The
+// bound itself must stay small (at most 2 × the requested 1e-2 · 4π), or the check would be
+// empty.
+#include "manifold_uv/embed/total_curvature.h"
+
+#include <cmath>
+#include <nlohmann/json.hpp>
+
+#include "embed_test_support.h"
+#include "manifold_uv/embed/embed_report.h"
+#include "manifold_uv/embed/mesh_point.h"
+#include "manifold_uv/embed/mesh_refinement.h"
+#include "manifold_uv/error.h"
+#include "manifold_uv/io/mesh_io.h"
+#include "map/map_test_support.h"
+
+namespace manifold_uv::testing {
+namespace {
+
+PolygonMesh cgal(const std::string& name) {
+  const std::string dir = cgal_meshes_dir();
+  EXPECT_FALSE(dir.empty()) << "tests/cgal_data.py could not extract CGAL's meshes";
+  return read_mesh(dir + "/" + name);
+}
+
+const ComponentMap& fitted_map(const ComponentEmbedding& e) {
+  return e.refinement ? e.refinement->map : e.map;
+}
+
+ComponentEmbedding embed_one(const PolygonMesh& mesh) {
+  MeshEmbedding m = embed(mesh);
+  EXPECT_EQ(m.components.size(), 1u);
+  return std::move(m.components.at(0));
+}
+
+// The theorem on an immersed closed surface, and the report's "gauss_bonnet" saying so.
+void expect_gauss_bonnet(const char* name, const ComponentEmbedding& e, int euler) {
+  ASSERT_TRUE(e.surface) << name << ": " << e.failure;
+  ASSERT_EQ(closed_euler_characteristic(e.map), std::optional<int>(euler)) << name;
+  const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e));
+  const double expected = 2 * M_PI * euler;
+  std::printf(
+      "[ figures  ] %s: ∫K dA / 4π %.7f (expected %.1f), error bound %.2e, ∫|K| dA / 4π %.3f, "
+      "%.1f cells per triangle, fold %s\n",
+      name, tc.integral / (4 * M_PI), expected / (4 * M_PI), tc.error / (4 * M_PI),
+      tc.absolute / (4 * M_PI), double(tc.cells) / fitted_map(e).triangles.size(),
+      tc.fold ? "yes" : "none");
+  EXPECT_FALSE(tc.fold) << name << ": a fold at (" << tc.fold->position.transpose() << ")";
+  EXPECT_LE(tc.error, 2 * 1e-2 * 4 * M_PI) << name;
+  EXPECT_NEAR(tc.integral, expected, tc.error + 1e-9 * 4 * M_PI) << name;
+  // ∫|K| dA ≥ |∫K dA|, with equality only where K keeps one sign (the sphere's).
+  EXPECT_GE(tc.absolute, std::abs(tc.integral) * (1 - 1e-12)) << name;
+  const nlohmann::ordered_json j = gauss_bonnet_json(e);
+  EXPECT_EQ(j["euler_characteristic"], euler) << name;
+  EXPECT_EQ(j["immersion"], true) << name;
+  EXPECT_EQ(j["holds"], true) << name;
+  EXPECT_TRUE(j["fold"].is_null()) << name;
+  EXPECT_DOUBLE_EQ(j["total_curvature"].get<double>(), tc.integral) << name;
+}
+
+TEST(TotalCurvature, SphereMapped) {
+  const ComponentEmbedding e = embed_one(icosphere(3));
+  expect_gauss_bonnet("icosphere 642 v", e, 2);
+  // A convex surface: K > 0 everywhere, so ∫|K| dA = ∫K dA.
+  const TotalCurvature tc = total_curvature(*e.surface, e.map);
+  EXPECT_NEAR(tc.absolute, tc.integral, 1e-6 * tc.absolute);
+}
+
+TEST(TotalCurvature, TorusMapped) {
+  expect_gauss_bonnet("torus 48 x 24", embed_one(torus_surface(3.0, 1.0, 48, 24).mesh), 0);
+}
+
+// Genus 2: eight (even charts, the plain fit).
+TEST(TotalCurvature, CgalEight) {
+  expect_gauss_bonnet("eight.off", embed_one(cgal("eight.off")), -2);
+}
+
+// A known gap (fails the day it closes): elk's fit (uneven charts, flat points) is not an
+// immersion. Measured: a fold at triangle 1216 where the area element is 1.2e-3 of the median;
+// ∫K dA / 4π −2.0 against 0, with an error bound of 58 (× 4π) from the cells around it
+// (cgal_fit_test's 1.4% of elk's normals against the mesh's are the same pleats).
+TEST(TotalCurvature, KnownGapElkFolds) {
+  const ComponentEmbedding e = embed_one(cgal("elk.off"));
+  ASSERT_TRUE(e.surface) << e.failure;
+  ASSERT_EQ(closed_euler_characteristic(e.map), std::optional<int>(0));
+  const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e));
+  std::printf("[ figures  ] elk.off: ∫K dA / 4π %.4f, error bound %.2e, fold %s, area ratio %.2e\n",
+              tc.integral / (4 * M_PI), tc.error / (4 * M_PI), tc.fold ? "yes" : "none",
+              tc.fold ? tc.fold->area_ratio : NAN);
+  ASSERT_TRUE(tc.fold) << "elk's fit is an immersion now: make this an expect_gauss_bonnet check";
+  EXPECT_GT(tc.fold->turn, M_PI / 2);
+  EXPECT_LT(tc.fold->area_ratio, kFoldAreaRatio);
+  const nlohmann::ordered_json j = gauss_bonnet_json(e);
+  EXPECT_EQ(j["immersion"], false);
+  EXPECT_EQ(j["holds"], false);
+}
+
+// A known gap (fails the day it closes): the genus-3 meshes' fits are not shown immersions.
+// 3torus.off (refined twice) folds: ∫K dA / 4π −1.985 against −2, bound 0.44, the area element
+// 1.7e-3 of the median at the fold. elephant.off (measured by the CLI, too slow for this
+// suite: 29 s of fit) flips its normal where the area element is regular (0.73 of the median):
+// ∫K dA / 4π −4.84, bound 1.8e3, "immersion": null; joint.off (genus 2) likewise (0.72).
+TEST(TotalCurvature, KnownGapGenusThreeFolds) {
+  const ComponentEmbedding e = embed_one(cgal("3torus.off"));
+  ASSERT_TRUE(e.surface) << e.failure;
+  ASSERT_EQ(closed_euler_characteristic(e.map), std::optional<int>(-4));
+  const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e));
+  std::printf(
+      "[ figures  ] 3torus.off: ∫K dA / 4π %.4f, error bound %.2e, fold %s, area ratio %.2e\n",
+      tc.integral / (4 * M_PI), tc.error / (4 * M_PI), tc.fold ? "yes" : "none",
+      tc.fold ? tc.fold->area_ratio : NAN);
+  ASSERT_TRUE(tc.fold)
+      << "3torus's fit is an immersion now: make this an expect_gauss_bonnet check";
+  EXPECT_LT(tc.fold->area_ratio, kFoldAreaRatio);
+  EXPECT_EQ(gauss_bonnet_json(e)["immersion"], false);
+}
+
+// The three tetrahedra of the embed tests, embedded through a refined copy (3 levels). The
+// crude rule of coarse_embedding_test (K at 1024 cell centres per face times the flat cell's
+// area) measured ∫K dA / 4π as −0.22, 1.58 and 2.77 on the CGAL ones; the cause was not the
+// blend (its chart independence holds to 1e-14 on them) but (a) and (b): tet-shuffled's
+// surface is an immersion with wrinkles too tight for fixed cells (∫|K| dA / 4π = 3.3), and
+// the adaptive rule gives 1 to its bound; tetrahedron.off's and reference_tetrahedron.off's
+// fits fold (E_s × E_t passes through 0: the area element at 4e-4 and 2e-2 of the median, K up
+// to 2e10, the normal flipping between neighbouring samples), so Gauss–Bonnet does not apply,
+// and the report says "immersion": false with the point.
+TEST(TotalCurvature, TetrahedraImmersedOrFolded) {
+  PolygonMesh generated;
+  generated.positions = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+  for (const std::vector<int>& f :
+       std::vector<std::vector<int>>{{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}})
+    generated.add_face(f);
+  expect_gauss_bonnet("generated tetrahedron", embed_one(generated), 2);
+  expect_gauss_bonnet("tet-shuffled.off", embed_one(cgal("tet-shuffled.off")), 2);
+  for (const char* name : {"tetrahedron.off", "reference_tetrahedron.off"}) {
+    SCOPED_TRACE(name);
+    const PolygonMesh mesh = cgal(name);
+    const ComponentEmbedding e = embed_one(mesh);
+    ASSERT_TRUE(e.surface) << e.failure;
+    const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e));
+    ASSERT_TRUE(tc.fold) << "an immersion now: make this an expect_gauss_bonnet check";
+    std::printf(
+        "[ figures  ] %s: ∫K dA / 4π %.4f, error bound %.2e, fold at (%.4f, %.4f, %.4f), turn "
+        "%.3f, area ratio %.2e\n",
+        name, tc.integral / (4 * M_PI), tc.error / (4 * M_PI), tc.fold->position.x(),
+        tc.fold->position.y(), tc.fold->position.z(), tc.fold->turn, tc.fold->area_ratio);
+    // The fold is real: the normal flips (more than π/2) between samples 1/2^12 of a refined
+    // triangle's edge apart, where the area element is a few percent of the median or less.
+    EXPECT_GT(tc.fold->turn, M_PI / 2);
+    EXPECT_LT(tc.fold->area_ratio, kFoldAreaRatio);
+    // And it lies on the surface near the mesh (a point of the fitted surface, within the
+    // limit surface's 0.4 of the diagonal of the faces).
+    const double diagonal = bounding_diagonal(mesh);
+    const MeshPointChart p =
+        mesh_point_chart(e.surface->atlas(), fitted_map(e), tc.fold->triangle, tc.fold->bary);
+    EXPECT_LT((e.surface->point(p.chart, p.st).position - tc.fold->position).norm(),
+              1e-12 * diagonal);
+    // The quadrature cannot converge across a fold: its bound says so.
+    EXPECT_GT(tc.error, 1e-2 * 4 * M_PI);
+    const nlohmann::ordered_json j = gauss_bonnet_json(e);
+    EXPECT_EQ(j["immersion"], false);
+    EXPECT_EQ(j["holds"], false);
+    ASSERT_TRUE(j["fold"].is_object());
+    EXPECT_GE(j["fold"]["triangle"].get<int>(), 0);
+    EXPECT_LT(j["fold"]["triangle"].get<int>(), 4);
+  }
+}
+
+// Surfaces with boundary have no Gauss–Bonnet figure of this kind (their boundary's geodesic
+// curvature enters): the report's field is null.
+TEST(TotalCurvature, NullForBoundaries) {
+  const ComponentEmbedding e = embed_one(cylinder_surface(1.0, 1.0, 32, 8).mesh);
+  ASSERT_TRUE(e.surface) << e.failure;
+  EXPECT_EQ(closed_euler_characteristic(e.map), std::nullopt);
+  EXPECT_TRUE(gauss_bonnet_json(e).is_null());
+  ComponentMap capped = e.map;
+  capped.manifold = ManifoldKind::sphere;
+  capped.holes_capped = 2;
+  EXPECT_EQ(closed_euler_characteristic(capped), std::nullopt);
+}
+
+TEST(TotalCurvature, RejectsBadOptions) {
+  const ComponentEmbedding e = embed_one(icosphere(1));
+  ASSERT_TRUE(e.surface) << e.failure;
+  const auto expect_refused = [&](TotalCurvatureOptions o, const char* what) {
+    try {
+      total_curvature(*e.surface, e.map, o);
+      ADD_FAILURE() << "accepted " << what;
+    } catch (const InputError& error) {
+      EXPECT_NE(std::string(error.what()).find(what), std::string::npos) << error.what();
+    }
+  };
+  TotalCurvatureOptions o;
+  o.tolerance = 0;
+  expect_refused(o, "tolerance");
+  o = {};
+  o.tolerance = NAN;
+  expect_refused(o, "tolerance");
+  o = {};
+  o.max_turn = -1;
+  expect_refused(o, "max_turn");
+  o = {};
+  o.max_depth = 13;
+  expect_refused(o, "max_depth");
+  o = {};
+  o.max_depth = -1;
+  expect_refused(o, "max_depth");
+  o = {};
+  o.max_cells_per_triangle = 0;
+  expect_refused(o, "max_cells_per_triangle");
+}
+
+// Finer tolerances move the figure by less than the coarser bound (the bound is honest).
+TEST(TotalCurvature, BoundCoversAFinerQuadrature) {
+  const ComponentEmbedding e = embed_one(cgal("eight.off"));
+  ASSERT_TRUE(e.surface) << e.failure;
+  const TotalCurvature coarse = total_curvature(*e.surface, e.map);
+  TotalCurvatureOptions o;
+  o.tolerance = 1e-3;
+  o.max_depth = 7;
+  const TotalCurvature fine = total_curvature(*e.surface, e.map, o);
+  std::printf("[ figures  ] eight.off: ∫K dA / 4π %.7f (bound %.1e), finer %.7f (bound %.1e)\n",
+              coarse.integral / (4 * M_PI), coarse.error / (4 * M_PI), fine.integral / (4 * M_PI),
+              fine.error / (4 * M_PI));
+  EXPECT_LT(fine.error, coarse.error);
+  EXPECT_LE(std::abs(fine.integral - coarse.integral), coarse.error + fine.error);
+  EXPECT_NEAR(fine.integral, -4 * M_PI, fine.error + 1e-9 * 4 * M_PI);
+}
+
+}  // namespace
+}  // namespace manifold_uv::testing
