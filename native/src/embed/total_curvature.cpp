@@ -97,14 +97,16 @@ class Quadrature {
       const Eigen::Vector2d x = a + (b - a) * (double(i) / kFoldSteps);
       const Sample next = sample(t, x);
       const double jump = std::acos(std::clamp(previous.normal.dot(next.normal), -1.0, 1.0));
-      if (jump > M_PI / 2 && (!out.fold || jump > out.fold->turn)) {
+      // The flip kept is the one with the smallest area element: the likeliest fold.
+      const double da = std::min(previous.da, next.da);
+      if (jump > M_PI / 2 && (!out.fold || da < out.fold->area_ratio)) {
         const Eigen::Vector2d mid = a + (b - a) * ((i - 0.5) / kFoldSteps);
         Fold f;
         f.triangle = t;
         f.bary = {1 - mid.x() - mid.y(), mid.x(), mid.y()};
         f.position = sample(t, mid).position;
         f.turn = jump;
-        f.area_ratio = std::min(previous.da, next.da);
+        f.area_ratio = da;
         f.gap = (next.position - previous.position).norm();
         f.step = (x - (a + (b - a) * (double(i - 1) / kFoldSteps))).norm() *
                  std::sqrt(0.5 * (previous.da + next.da));

@@ -64,6 +64,19 @@ void expect_gauss_bonnet(const char* name, const ComponentEmbedding& e, int eule
   EXPECT_DOUBLE_EQ(j["total_curvature"].get<double>(), tc.integral) << name;
 }
 
+// A recorded fold, through the report (its budget of 8 cells per triangle keeps big meshes
+// affordable): "immersion" false with the point. Fails the day the fit is an immersion.
+void expect_known_fold(const char* name, const ComponentEmbedding& e, int euler) {
+  const nlohmann::ordered_json j = gauss_bonnet_json(e);
+  std::printf("[ figures  ] %s: %s\n", name, j.dump().c_str());
+  ASSERT_FALSE(j.is_null()) << name;
+  EXPECT_EQ(j["euler_characteristic"], euler) << name;
+  ASSERT_TRUE(j["fold"].is_object()) << name << ": an immersion now: make it expect_gauss_bonnet";
+  EXPECT_EQ(j["immersion"], false) << name;
+  EXPECT_LT(j["fold"]["area_ratio"].get<double>(), kFoldAreaRatio) << name;
+  EXPECT_EQ(j["holds"], false) << name;
+}
+
 TEST(TotalCurvature, SphereMapped) {
   const ComponentEmbedding e = embed_one(icosphere(3));
   expect_gauss_bonnet("icosphere 642 v", e, 2);
@@ -82,43 +95,25 @@ TEST(TotalCurvature, CgalEight) {
 }
 
 // A known gap (fails the day it closes): elk's fit (uneven charts, flat points) is not an
-// immersion. Measured: a fold at triangle 1216 where the area element is 1.2e-3 of the median;
-// ∫K dA / 4π −2.0 against 0, with an error bound of 58 (× 4π) from the cells around it
-// (cgal_fit_test's 1.4% of elk's normals against the mesh's are the same pleats).
+// immersion. Measured through the report: a fold at triangle 168 where the area element is
+// 4.7e-4 of the median; ∫K dA / 4π −5.2 against 0, with an error bound of 138 (× 4π) from the
+// cells around its folds (cgal_fit_test's 1.4% of elk's normals against the mesh's).
 TEST(TotalCurvature, KnownGapElkFolds) {
   const ComponentEmbedding e = embed_one(cgal("elk.off"));
   ASSERT_TRUE(e.surface) << e.failure;
-  ASSERT_EQ(closed_euler_characteristic(e.map), std::optional<int>(0));
-  const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e));
-  std::printf("[ figures  ] elk.off: ∫K dA / 4π %.4f, error bound %.2e, fold %s, area ratio %.2e\n",
-              tc.integral / (4 * M_PI), tc.error / (4 * M_PI), tc.fold ? "yes" : "none",
-              tc.fold ? tc.fold->area_ratio : NAN);
-  ASSERT_TRUE(tc.fold) << "elk's fit is an immersion now: make this an expect_gauss_bonnet check";
-  EXPECT_GT(tc.fold->turn, M_PI / 2);
-  EXPECT_LT(tc.fold->area_ratio, kFoldAreaRatio);
-  const nlohmann::ordered_json j = gauss_bonnet_json(e);
-  EXPECT_EQ(j["immersion"], false);
-  EXPECT_EQ(j["holds"], false);
+  expect_known_fold("elk.off", e, 0);
 }
 
 // A known gap (fails the day it closes): the genus-3 meshes' fits are not shown immersions.
 // 3torus.off (refined twice) folds: ∫K dA / 4π −1.985 against −2, bound 0.44, the area element
-// 1.7e-3 of the median at the fold. elephant.off (measured by the CLI, too slow for this
-// suite: 29 s of fit) flips its normal where the area element is regular (0.73 of the median):
-// ∫K dA / 4π −4.84, bound 1.8e3, "immersion": null; joint.off (genus 2) likewise (0.72).
+// 3.9e-3 of the median at the fold (report budget: ∫K dA / 4π −1.50, bound 2.6). elephant.off
+// (measured by the CLI, too slow for this suite: 29 s of fit) flips its normal where the area
+// element is regular (0.73 of the median): ∫K dA / 4π −4.84, bound 1.8e3, "immersion": null;
+// joint.off (genus 2) likewise (0.72).
 TEST(TotalCurvature, KnownGapGenusThreeFolds) {
   const ComponentEmbedding e = embed_one(cgal("3torus.off"));
   ASSERT_TRUE(e.surface) << e.failure;
-  ASSERT_EQ(closed_euler_characteristic(e.map), std::optional<int>(-4));
-  const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e));
-  std::printf(
-      "[ figures  ] 3torus.off: ∫K dA / 4π %.4f, error bound %.2e, fold %s, area ratio %.2e\n",
-      tc.integral / (4 * M_PI), tc.error / (4 * M_PI), tc.fold ? "yes" : "none",
-      tc.fold ? tc.fold->area_ratio : NAN);
-  ASSERT_TRUE(tc.fold)
-      << "3torus's fit is an immersion now: make this an expect_gauss_bonnet check";
-  EXPECT_LT(tc.fold->area_ratio, kFoldAreaRatio);
-  EXPECT_EQ(gauss_bonnet_json(e)["immersion"], false);
+  expect_known_fold("3torus.off", e, -4);
 }
 
 // The three tetrahedra of the embed tests, embedded through a refined copy (3 levels). The
@@ -127,7 +122,7 @@ TEST(TotalCurvature, KnownGapGenusThreeFolds) {
 // blend (its chart independence holds to 1e-14 on them) but (a) and (b): tet-shuffled's
 // surface is an immersion with wrinkles too tight for fixed cells (∫|K| dA / 4π = 3.3), and
 // the adaptive rule gives 1 to its bound; tetrahedron.off's and reference_tetrahedron.off's
-// fits fold (E_s × E_t passes through 0: the area element at 4e-4 and 2e-2 of the median, K up
+// fits fold (E_s × E_t passes through 0: the area element at 4e-4 and 5e-3 of the median, K up
 // to 2e10, the normal flipping between neighbouring samples), so Gauss–Bonnet does not apply,
 // and the report says "immersion": false with the point.
 TEST(TotalCurvature, TetrahedraImmersedOrFolded) {

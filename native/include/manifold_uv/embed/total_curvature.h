@@ -63,7 +63,7 @@ struct TotalCurvature {
   double error = 0;
   /// Cells the quadrature used, and how many of them reached max_depth unresolved.
   long long cells = 0, unresolved = 0;
-  /// Set when the surface is not an immersion (the worst fold, by turn).
+  /// Set where the normal flips: of all flips, the one with the smallest area element.
   std::optional<Fold> fold;
 };
 
