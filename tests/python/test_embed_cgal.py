@@ -96,9 +96,12 @@ def test_every_field_is_a_finite_number(cli, name, manifolds):
         assert math.isfinite(g["total_curvature"]) and g["quadrature_error"] >= 0
         print(f"{name}: ∫K dA / 4π {g['total_curvature'] / (4 * math.pi):.5f}, bound "
               f"{g['quadrature_error'] / (4 * math.pi):.2e}, immersion {g['immersion']}")
-        if g["immersion"] is True:
+        assert g["resolved"] == (g["quadrature_error"] <= 0.05 * 4 * math.pi)
+        if g["immersion"] is True and g["resolved"]:
             assert g["holds"] and g["fold"] is None, g
             assert abs(g["total_curvature"] - g["expected"]) <= g["quadrature_error"] + 1e-8
+        elif g["immersion"] is True:  # the cells ran out first (rotor): no verdict
+            assert not g["holds"] and g["fold"] is None, g
         else:
             assert not g["holds"] and len(g["fold"]["position"]) == 3, g
     if not triangles_only:

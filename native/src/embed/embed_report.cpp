@@ -51,7 +51,11 @@ nlohmann::ordered_json gauss_bonnet_json(const ComponentEmbedding& e) {
     j["immersion"] = false;
   else
     j["immersion"] = nullptr;
-  j["holds"] = !tc.fold && std::abs(tc.integral - expected) <= tc.error + 1e-9 * 4 * M_PI;
+  // A bound above 5% of 4π says nothing about the theorem (rotor's cells ran out at 10.8 · 4π).
+  const bool resolved = tc.error <= 0.05 * 4 * M_PI;
+  j["resolved"] = resolved;
+  j["holds"] =
+      !tc.fold && resolved && std::abs(tc.integral - expected) <= tc.error + 1e-9 * 4 * M_PI;
   if (tc.fold) {
     const Eigen::Vector3d& p = tc.fold->position;
     j["fold"] = {{"triangle", input_triangle(e, tc.fold->triangle)},

@@ -59,6 +59,7 @@ void expect_gauss_bonnet(const char* name, const ComponentEmbedding& e, int eule
   const nlohmann::ordered_json j = gauss_bonnet_json(e);
   EXPECT_EQ(j["euler_characteristic"], euler) << name;
   EXPECT_EQ(j["immersion"], true) << name;
+  EXPECT_EQ(j["resolved"], true) << name;
   EXPECT_EQ(j["holds"], true) << name;
   EXPECT_TRUE(j["fold"].is_null()) << name;
   EXPECT_DOUBLE_EQ(j["total_curvature"].get<double>(), tc.integral) << name;

@@ -12,8 +12,9 @@ nlohmann::ordered_json to_json(const LimitComparison& comparison);
 /// {"euler_characteristic" χ, "total_curvature" ∫K dA (total_curvature.h), "expected" 2πχ,
 /// "quadrature_error" (the adaptive rule's bound), "immersion" (true: no flip of the normal
 /// found; false: a fold, a flip where the area element is below kFoldAreaRatio of the median;
-/// null: a flip where it is regular, curvature finer than the quadrature resolves), "holds"
-/// (an immersion and |∫K dA − 2πχ| within quadrature_error), "fold" null or {"triangle" (an
+/// null: a flip where it is regular, curvature finer than the quadrature resolves), "resolved"
+/// (quadrature_error at most 0.05 · 4π), "holds" (an immersion, resolved, and |∫K dA − 2πχ|
+/// within quadrature_error), "fold" null or {"triangle" (an
 /// index into the component's triangles), "position", "area_ratio"}}. Computed here, not at
 /// embedding, with a budget of 8 quadrature cells per fitted triangle (16384 in all on small
 /// meshes): about 35 to 300 surface evaluations per triangle.
