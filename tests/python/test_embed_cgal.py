@@ -8,6 +8,7 @@ in all, measured 2026-12-15). The meshes still refused are listed with their mea
 """
 import json
 import math
+import os
 import subprocess
 
 import numpy as np
@@ -19,7 +20,7 @@ from manifold_uv import _native, core
 # (mesh, manifold of its components): plane, cylinder, sphere, torus, n_torus of genus 2, 3
 # (through a refinement) and 4 (anchor: 104 faces without a chart, refined twice), the three
 # tetrahedra (refined; judged against their limit surface), three components (a disk and two
-# cylinders), quads.
+# cylinders), quads, and a polygon mesh (mpi.off).
 MESHES = [
     ("nefertiti.off", {"plane"}),
     ("triangular_hole.off", {"cylinder"}),
@@ -33,15 +34,20 @@ MESHES = [
     ("reference_tetrahedron.off", {"sphere"}),
     ("blobby_3cc.off", {"plane", "cylinder"}),
     ("cross_quad.off", {"sphere"}),
+    # 52 polygons of up to 10 sides, ear-clipped into needles: a distorted torus map (area_max
+    # 1.4e4) with 10 faces in no chart, embedded through one refinement level by the
+    # uneven-grid fit (vertex error 0.020; 0.27 with the refined copy's plain fits). ~30 s CPU.
+    ("mpi.off", {"torus"}),
 ]
 
-# Still refused, with the measured reason (exit 3, a component without a surface). mpi.off's
-# torus map is distorted (area_max 1.4e4, conformal_max 4e5) and 10 faces have no chart; its
-# refined fits leave the mesh by 0.27 of the diagonal at best, against 0.18 for its limit
-# surface. A strict list: a mesh that starts to embed fails here.
-REFUSED = {
-    "mpi.off": "leaves the mesh by 0.2",
-}
+# Still refused, with the measured reason (exit 3, a component without a surface): b9_mesh's
+# component 0 (4,793 triangles, 16 holes capped, a torus) maps with area_max 3.8e8 and 2 needle
+# faces in no chart; every fit of its refined copy misses, the uneven-grid one leaving the mesh
+# by 1.5 of the diagonal. About 70 s of CPU: SLOW tier. A strict list: a mesh that starts to
+# embed fails here.
+REFUSED = {"b9_mesh.off": "of the bounding diagonal"}
+SLOW = pytest.mark.skipif(not os.environ.get("MANIFOLD_UV_SLOW"),
+                          reason="about 70 s of CPU: set MANIFOLD_UV_SLOW=1")
 
 FIELDS = ("vertex_error_max", "vertex_error_rms", "area")
 LIMIT_FIELDS = ("distance_rms", "distance_max", "gaussian_rms_difference", "mesh_distance_max")
@@ -120,7 +126,7 @@ def test_every_field_is_a_finite_number(cli, name, manifolds):
         assert o["distance_max"] <= gap + o["mesh_distance_max"] + 1e-9
 
 
-@pytest.mark.parametrize("name", sorted(REFUSED))
+@pytest.mark.parametrize("name", [pytest.param(n, marks=SLOW) for n in sorted(REFUSED)])
 def test_refused_meshes_say_why(cli, name):
     rc, out, err = embed_json(cli, name)
     assert rc == 3, err
