@@ -1,8 +1,10 @@
 #include "manifold_uv/embed/embed_report.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include "manifold_uv/embed/mesh_refinement.h"
+#include "manifold_uv/embed/total_curvature.h"
 
 namespace manifold_uv {
 namespace {
@@ -11,7 +13,59 @@ nlohmann::ordered_json number(double x) {
   return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
 }
 
+constexpr std::size_t kReportCellsPerTriangle = 8;
+
+// The input triangle (index into e.map.triangles) holding triangle t of the quadrature's map.
+int input_triangle(const ComponentEmbedding& e, int t) {
+  if (!e.refinement) return t;
+  const std::vector<int>& rows = e.refinement->map_triangle;
+  for (std::size_t i = 0; i < rows.size(); ++i)
+    if (rows[i] == t) return static_cast<int>(i >> (2 * e.refinement->levels));
+  return -1;
+}
+
 }  // namespace
+
+nlohmann::ordered_json gauss_bonnet_json(const ComponentEmbedding& e) {
+  const std::optional<int> chi = closed_euler_characteristic(e.map);
+  if (!e.surface || !chi) return nullptr;
+  // Over the triangles the surface was fitted to: the refined copy's for a coarse component.
+  const ComponentMap& map = e.refinement ? e.refinement->map : e.map;
+  // The report's budget: 8 cells per triangle, or 16384 in all on small meshes (the refined
+  // tetrahedra's 256 triangles need up to 64 each).
+  TotalCurvatureOptions options;
+  const std::size_t triangles = std::max<std::size_t>(map.triangles.size(), 1);
+  options.max_cells_per_triangle =
+      static_cast<int>(std::max<std::size_t>(kReportCellsPerTriangle, 16384 / triangles));
+  const TotalCurvature tc = total_curvature(*e.surface, map, options);
+  const double expected = 2 * M_PI * *chi;
+  nlohmann::ordered_json j;
+  j["euler_characteristic"] = *chi;
+  j["total_curvature"] = number(tc.integral);
+  j["expected"] = expected;
+  j["quadrature_error"] = number(tc.error);
+  // A flip where the area element is regular is curvature finer than the cells: undecided.
+  if (!tc.fold)
+    j["immersion"] = true;
+  else if (tc.fold->area_ratio < kFoldAreaRatio)
+    j["immersion"] = false;
+  else
+    j["immersion"] = nullptr;
+  // A bound above 5% of 4π says nothing about the theorem (rotor's cells ran out at 10.8 · 4π).
+  const bool resolved = tc.error <= 0.05 * 4 * M_PI;
+  j["resolved"] = resolved;
+  j["holds"] =
+      !tc.fold && resolved && std::abs(tc.integral - expected) <= tc.error + 1e-9 * 4 * M_PI;
+  if (tc.fold) {
+    const Eigen::Vector3d& p = tc.fold->position;
+    j["fold"] = {{"triangle", input_triangle(e, tc.fold->triangle)},
+                 {"position", {p.x(), p.y(), p.z()}},
+                 {"area_ratio", number(tc.fold->area_ratio)}};
+  } else {
+    j["fold"] = nullptr;
+  }
+  return j;
+}
 
 nlohmann::ordered_json to_json(const LimitComparison& c) {
   nlohmann::ordered_json j;
@@ -34,6 +88,7 @@ nlohmann::ordered_json to_json(const ComponentEmbedding& e) {
   j["vertex_error_rms"] = fitted ? number(e.vertex_error_rms) : nullptr;
   j["area"] = fitted ? number(e.area) : nullptr;
   j["opensubdiv"] = e.opensubdiv ? to_json(*e.opensubdiv) : nlohmann::ordered_json(nullptr);
+  j["gauss_bonnet"] = gauss_bonnet_json(e);
   if (!fitted) j["failure"] = e.failure;
   // Coarse components are embedded through a refined copy (coarse_embedding.h).
   j["refinement_levels"] = e.refinement ? e.refinement->levels : 0;
