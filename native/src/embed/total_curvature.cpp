@@ -8,24 +8,10 @@
 
 #include "manifold_uv/embed/mesh_point.h"
 #include "manifold_uv/error.h"
+#include "triangle_rule.h"
 
 namespace manifold_uv {
 namespace {
-
-// Dunavant's 7-point rule, exact to degree 5 (as surface_area.cpp): (a, b) along the cell's
-// edges from its first corner, weights summing to 1.
-struct Node {
-  double a, b, w;
-};
-constexpr double a1 = 0.059715871789770, b1 = 0.470142064105115, w1 = 0.132394152788506;
-constexpr double a2 = 0.797426985353087, b2 = 0.101286507323456, w2 = 0.125939180544827;
-constexpr Node kRule[7] = {{1.0 / 3, 1.0 / 3, 0.225},
-                           {b1, b1, w1},
-                           {a1, b1, w1},
-                           {b1, a1, w1},
-                           {b2, b2, w2},
-                           {a2, b2, w2},
-                           {b2, a2, w2}};
 
 struct Sample {
   double k_da;  // K · |E_s × E_t| · |det ∂(s, t)/∂(u, v)|
@@ -70,8 +56,8 @@ class Quadrature {
                                        (c[1] - c[0]).y() * (c[2] - c[0]).x());
     Rule r;
     r.least_da = INFINITY;
-    for (const Node& n : kRule) {
-      const Sample s = sample(t, c[0] + n.a * (c[1] - c[0]) + n.b * (c[2] - c[0]));
+    for (const TriangleRuleNode& n : kTriangleRule7) {  // (u, v) from the cell's first corner
+      const Sample s = sample(t, c[0] + n.u * (c[1] - c[0]) + n.v * (c[2] - c[0]));
       r.integral += n.w * area * s.k_da;
       r.absolute += n.w * area * std::abs(s.k_da);
       r.least_da = std::min(r.least_da, s.da);
@@ -135,7 +121,7 @@ class Quadrature {
 
   Candidate candidate(int t, int depth, const Cell& c,
                       const std::array<Eigen::Vector3d, 3>& normals, const Rule& whole) const {
-    Candidate x{t, depth, c, normals, whole};
+    Candidate x{t, depth, c, normals, whole, {}};
     const std::array<Cell, 4> cells = children(c);
     for (int k = 0; k < 4; ++k) {
       x.parts[k] = rule(t, cells[k]);
