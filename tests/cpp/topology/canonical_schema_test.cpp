@@ -3,14 +3,14 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
-#include <limits>
+#include <cmath>
 #include <map>
-#include <queue>
 #include <set>
 
 #include "canonical_checks.h"
 #include "generated_meshes.h"
 #include "manifold_uv/error.h"
+#include "manifold_uv/map/shortest_path.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
 #include "manifold_uv/topology/topology.h"
 
@@ -106,41 +106,25 @@ CanonicalSchema detoured(CanonicalSchema s, int i) {
   const auto& before = s.sides[(i + L - 1) % L];
   const std::vector<int> start = corner(before[before.size() - 2]);
   const std::vector<int> end = corner(s.sides[i][s.sides[i].size() - 2]);
-  // Shortest paths over unblocked vertices from any of `sources`: parents (-2: unreached).
-  auto reach = [&](const std::vector<int>& sources, const std::vector<char>& blocked) {
-    std::vector<double> dist(nv, std::numeric_limits<double>::infinity());
-    std::vector<int> parent(nv, -2);
-    using Item = std::pair<double, int>;
-    std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-    for (int v : sources)
-      if (!blocked[v]) dist[v] = 0, parent[v] = -1, queue.push({0, v});
-    while (!queue.empty()) {
-      const auto [d, x] = queue.top();
-      queue.pop();
-      if (d > dist[x]) continue;
-      const int h0 = m.vertex_halfedge(x);
-      int h = h0;
-      do {
-        const int y = m.head(h);
-        const double dy = d + (s.positions[y] - s.positions[x]).norm();
-        if (!blocked[y] && dy < dist[y]) dist[y] = dy, parent[y] = x, queue.push({dy, y});
-        h = m.rotate(h);
-      } while (h != h0);
-    }
-    return parent;
+  // Shortest paths over unblocked vertices from the unblocked ones of `sources`.
+  auto reach = [&](std::vector<int> sources, const std::vector<char>& blocked) {
+    sources.erase(std::remove_if(sources.begin(), sources.end(), [&](int v) { return blocked[v]; }),
+                  sources.end());
+    return vertex_distances(m, s.positions, sources, blocked);
   };
-  auto path_to = [](const std::vector<int>& parent, int v) {
+  auto reached = [](const VertexDistances& d, int v) { return std::isfinite(d.distance[v]); };
+  auto path_to = [](const VertexDistances& d, int v) {
     std::vector<int> path;
-    for (; v >= 0; v = parent[v]) path.push_back(v);
+    for (; v >= 0; v = d.previous[v]) path.push_back(v);
     std::reverse(path.begin(), path.end());
     return path;
   };
   // The far end: interior vertices reachable from both corners, farthest from the base first;
   // the first from which a second way back to the end corner avoids the way out.
-  const std::vector<int> from_start = reach(start, blocked), from_end = reach(end, blocked);
+  const VertexDistances from_start = reach(start, blocked), from_end = reach(end, blocked);
   std::vector<int> candidates;
   for (int v = 0; v < nv; ++v)
-    if (from_start[v] > -2 && from_end[v] > -2) candidates.push_back(v);
+    if (reached(from_start, v) && reached(from_end, v)) candidates.push_back(v);
   auto away = [&](int v) { return (s.positions[v] - s.positions[s.base_vertex]).norm(); };
   std::sort(candidates.begin(), candidates.end(), [&](int x, int y) { return away(x) > away(y); });
   std::vector<int> out, back;
@@ -154,10 +138,10 @@ CanonicalSchema detoured(CanonicalSchema s, int i) {
     int h = h0;
     do first_step.push_back(m.head(h)), h = m.rotate(h);
     while (h != h0);
-    const std::vector<int> parent = reach(first_step, slit);
+    const VertexDistances parent = reach(first_step, slit);
     int best = -1;
     for (int v : end)
-      if (parent[v] > -2 && (best < 0 || away(v) < away(best))) best = v;
+      if (reached(parent, v) && (best < 0 || away(v) < away(best))) best = v;
     if (best >= 0) back = path_to(parent, best);
   }
   if (back.empty()) {
