@@ -184,6 +184,18 @@ SurfacePoint ComponentEmbedding::evaluate(int triangle, const Eigen::Vector3d& b
   return surface->point(p.chart, p.st);
 }
 
+// The report's budget: 8 cells per triangle, or 16384 in all on small meshes (the refined
+// tetrahedra's 256 triangles need up to 64 each).
+std::optional<GaussBonnet> gauss_bonnet(const ComponentEmbedding& e) {
+  const std::optional<int> chi = closed_euler_characteristic(e.map);
+  if (!e.surface || !chi) return std::nullopt;
+  const ComponentMap& map = e.refinement ? e.refinement->map : e.map;
+  TotalCurvatureOptions options;
+  const std::size_t triangles = std::max<std::size_t>(map.triangles.size(), 1);
+  options.max_cells_per_triangle = static_cast<int>(std::max<std::size_t>(8, 16384 / triangles));
+  return GaussBonnet{*chi, total_curvature(*e.surface, map, options)};
+}
+
 void measure_vertex_error(const PolygonMesh& mesh, double diagonal, ComponentEmbedding& e) {
   std::vector<char> seen(mesh.vertex_count(), 0);
   double sum = 0;
@@ -279,6 +291,7 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
         if (refined.surface) e = std::move(refined);
       }
     }
+    e.gauss_bonnet = gauss_bonnet(e);
     // A refined copy's own map counts as part of its fit.
     e.fit_seconds = seconds_since(fit_start);
     result.components.push_back(std::move(e));

@@ -1,6 +1,5 @@
 #include "manifold_uv/embed/embed_report.h"
 
-#include <algorithm>
 #include <cmath>
 
 #include "manifold_uv/embed/mesh_refinement.h"
@@ -12,8 +11,6 @@ namespace {
 nlohmann::ordered_json number(double x) {
   return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
 }
-
-constexpr std::size_t kReportCellsPerTriangle = 8;
 
 // The input triangle (index into e.map.triangles) holding triangle t of the quadrature's map.
 int input_triangle(const ComponentEmbedding& e, int t) {
@@ -27,20 +24,12 @@ int input_triangle(const ComponentEmbedding& e, int t) {
 }  // namespace
 
 nlohmann::ordered_json gauss_bonnet_json(const ComponentEmbedding& e) {
-  const std::optional<int> chi = closed_euler_characteristic(e.map);
-  if (!e.surface || !chi) return nullptr;
-  // Over the triangles the surface was fitted to: the refined copy's for a coarse component.
-  const ComponentMap& map = e.refinement ? e.refinement->map : e.map;
-  // The report's budget: 8 cells per triangle, or 16384 in all on small meshes (the refined
-  // tetrahedra's 256 triangles need up to 64 each).
-  TotalCurvatureOptions options;
-  const std::size_t triangles = std::max<std::size_t>(map.triangles.size(), 1);
-  options.max_cells_per_triangle =
-      static_cast<int>(std::max<std::size_t>(kReportCellsPerTriangle, 16384 / triangles));
-  const TotalCurvature tc = total_curvature(*e.surface, map, options);
-  const double expected = 2 * M_PI * *chi;
+  if (!e.gauss_bonnet) return nullptr;
+  const int chi = e.gauss_bonnet->euler_characteristic;
+  const TotalCurvature& tc = e.gauss_bonnet->total;
+  const double expected = 2 * M_PI * chi;
   nlohmann::ordered_json j;
-  j["euler_characteristic"] = *chi;
+  j["euler_characteristic"] = chi;
   j["total_curvature"] = number(tc.integral);
   j["expected"] = expected;
   j["quadrature_error"] = number(tc.error);

@@ -11,6 +11,7 @@
 #include "manifold_uv/embed/limit_surface.h"
 #include "manifold_uv/embed/rbf_embedding.h"
 #include "manifold_uv/embed/spline_embedding.h"
+#include "manifold_uv/embed/total_curvature.h"
 #include "manifold_uv/map/parameterization.h"
 
 namespace manifold_uv {
@@ -49,6 +50,11 @@ struct ComponentEmbedding {
   /// Total area of the smooth surface (quadrature over the triangles' manifold images).
   double area = 0;
   std::optional<LimitComparison> opensubdiv;
+  /// Set by embed() for a closed component with a surface: ∫K dA over the triangles the
+  /// surface was fitted to (the refined copy's for a coarse component), with a budget of 8
+  /// quadrature cells per triangle (16384 in all on small meshes), about 35 to 300 surface
+  /// evaluations per triangle.
+  std::optional<GaussBonnet> gauss_bonnet;
   /// Wall seconds of the map (map.seconds), fit and measures together, and of the fit and
   /// measures alone (set by embed(): for a component embedded through a refined copy, every
   /// attempt and the refined copies' maps; the OpenSubdiv comparison is not part of it).

@@ -15,9 +15,8 @@ nlohmann::ordered_json to_json(const LimitComparison& comparison);
 /// null: a flip where it is regular, curvature finer than the quadrature resolves), "resolved"
 /// (quadrature_error at most 0.05 · 4π), "holds" (an immersion, resolved, and |∫K dA − 2πχ|
 /// within quadrature_error), "fold" null or {"triangle" (an
-/// index into the component's triangles), "position", "area_ratio"}}. Computed here, not at
-/// embedding, with a budget of 8 quadrature cells per fitted triangle (16384 in all on small
-/// meshes): about 35 to 300 surface evaluations per triangle.
+/// index into the component's triangles), "position", "area_ratio"}}, from
+/// component.gauss_bonnet (computed by embed()).
 nlohmann::ordered_json gauss_bonnet_json(const ComponentEmbedding& component);
 nlohmann::ordered_json to_json(const ComponentEmbedding& component);
 nlohmann::ordered_json to_json(const MeshEmbedding& embedding);

@@ -67,6 +67,12 @@ struct TotalCurvature {
   std::optional<Fold> fold;
 };
 
+/// Gauss–Bonnet on a closed component: χ = 2 − 2·genus and ∫K dA over its fitted triangles.
+struct GaussBonnet {
+  int euler_characteristic = 0;
+  TotalCurvature total;
+};
+
 /// ∫K dA over map's triangles. Every triangle is integrated in its chart (mesh_point_chart)
 /// by Dunavant's 7-point rule on cells split adaptively (options), level by level. Cost: 7 + 28
 /// surface evaluations per triangle where one level suffices, 115 more per split cell, at most
