@@ -6,12 +6,20 @@
 // and CPU seconds (the figure on a shared machine); wall seconds; then each final loop's
 // length in diagonals.
 //   build/bin/bench_canonical_schema tests/data/cgal/data/meshes/anchor.off ...
+// With --fingerprint first, canonical_schema alone with its default options, one line per
+// mesh: refined vertex and triangle counts, moves, loops_length to 17 digits, an FNV-1a hash
+// of the sides, triangles and positions (bit-identical loops give the same line), CPU
+// seconds and the process's peak resident memory. "slab:G:L" names the generated genus-G
+// slab subdivided L times (the tests' generated surfaces).
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <ctime>
 #include <set>
+#include <cstring>
 #include <string>
+
+#include <sys/resource.h>
 
 #include "manifold_uv/io/mesh_io.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
@@ -20,12 +28,64 @@
 #include "manifold_uv/topology/hole_capping.h"
 #include "manifold_uv/topology/homology_basis.h"
 #include "manifold_uv/topology/topology.h"
+#include "../tests/cpp/generated_meshes.h"
 
 using namespace manifold_uv;
 
+namespace {
+
+PolygonMesh load(const std::string& name) {
+  int genus = 0, levels = 0;
+  if (std::sscanf(name.c_str(), "slab:%d:%d", &genus, &levels) == 2)
+    return testing::subdivided_slab(genus, levels);
+  return read_mesh(name);
+}
+
+struct Fnv {
+  unsigned long long h = 1469598103934665603ull;
+  void bytes(const void* p, std::size_t n) {
+    for (std::size_t k = 0; k < n; ++k)
+      h = (h ^ static_cast<const unsigned char*>(p)[k]) * 1099511628211ull;
+  }
+  void integer(long long v) { bytes(&v, sizeof v); }
+};
+
+int fingerprint(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    const PolygonMesh mesh = load(argv[i]);
+    const Topology topo = analyze(mesh);
+    const CappedComponent cap = cap_holes(mesh, topo, 0, triangulate(mesh));
+    const std::vector<Eigen::Vector3d> positions = capped_positions(mesh, cap);
+    const std::clock_t c0 = std::clock();
+    const CanonicalSchema s = canonical_schema(positions, cap.triangles);
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    Fnv f;
+    f.integer(s.base_vertex);
+    for (const auto& side : s.sides) {
+      f.integer(static_cast<long long>(side.size()));
+      for (int v : side) f.integer(v);
+    }
+    for (const auto& t : s.triangles) f.bytes(t.data(), sizeof t);
+    for (const auto& p : s.positions) f.bytes(p.data(), 3 * sizeof(double));
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf(
+        "%s\tgenus %d\ttriangles %zu\trefined %zu vertices %zu triangles\tmoves %d+%d+%d+%d\t"
+        "loops %.17g\thash %016llx\tcpu %.2f\tpeak %.0f MB\n",
+        argv[i], s.genus, cap.triangles.size(), s.positions.size(), s.triangles.size(),
+        s.vertex_moves, s.word_moves, s.slide_moves, s.tighten_moves, s.loops_length, f.h, cpu,
+        usage.ru_maxrss / 1024.0);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
+  if (argc > 1 && std::strcmp(argv[1], "--fingerprint") == 0) return fingerprint(argc, argv);
   for (int i = 1; i < argc; ++i) {
-    const PolygonMesh mesh = read_mesh(argv[i]);
+    const PolygonMesh mesh = load(argv[i]);
     const Topology topo = analyze(mesh);
     const Triangulation tri = triangulate(mesh);
     const CappedComponent cap = cap_holes(mesh, topo, 0, tri);
@@ -83,7 +143,7 @@ int main(int argc, char** argv) {
       for (const auto& t : s.triangles) pm.add_face({t[0], t[1], t[2]});
       const HalfedgeMesh he(pm, std::vector<char>(pm.face_count(), 0));
       std::printf("  greedy system through the base %.2f\n",
-                  homology_basis(he, s.positions, s.base_vertex).total_length / diagonal);
+                  homology_loops(he, s.positions, s.base_vertex).total_length / diagonal);
     }
     std::string loops = "  loops";
     for (int k = 0; k < 4 * s.genus; ++k)

@@ -12,10 +12,9 @@ namespace {
 
 int edge_of(const HalfedgeMesh& m, int h) { return std::min(h, m.twin(h)); }
 
-}  // namespace
-
-HomologyBasis homology_basis(const HalfedgeMesh& m, const std::vector<Eigen::Vector3d>& positions,
-                             int base_vertex) {
+// The loops, and the cotree (marked on halfedges) when `in_cotree` is given.
+HomologyBasis greedy_loops(const HalfedgeMesh& m, const std::vector<Eigen::Vector3d>& positions,
+                           int base_vertex, std::vector<char>* in_cotree_out) {
   const int nh = m.halfedge_count(), nv = m.vertex_count(), nf = m.face_count();
   for (int h = 0; h < nh; ++h)
     if (m.is_boundary(h))
@@ -108,6 +107,22 @@ HomologyBasis homology_basis(const HalfedgeMesh& m, const std::vector<Eigen::Vec
     for (int h : loop) basis.total_length += length(h);
     basis.loops.push_back(std::move(loop));
   }
+  if (in_cotree_out) *in_cotree_out = std::move(in_cotree);
+  return basis;
+}
+
+}  // namespace
+
+HomologyBasis homology_loops(const HalfedgeMesh& m, const std::vector<Eigen::Vector3d>& positions,
+                             int base_vertex) {
+  return greedy_loops(m, positions, base_vertex, nullptr);
+}
+
+HomologyBasis homology_basis(const HalfedgeMesh& m, const std::vector<Eigen::Vector3d>& positions,
+                             int base_vertex) {
+  std::vector<char> in_cotree;
+  HomologyBasis basis = greedy_loops(m, positions, base_vertex, &in_cotree);
+  const int nh = m.halfedge_count(), nf = m.face_count();
 
   // Cocycles: zero on the tree, delta on the generators, cotree edges fixed by peeling the
   // cotree from its leaves so that every face sums to zero. The peeling order is the same for

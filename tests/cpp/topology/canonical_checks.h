@@ -34,6 +34,49 @@ inline long long integer_determinant(std::vector<std::vector<long long>> a) {
   return n == 0 ? 1 : sign * a[n - 1][n - 1];
 }
 
+/// Determinant of a square integer matrix modulo the prime p (< 2^31), in [0, p).
+inline long long determinant_modulo(std::vector<std::vector<long long>> a, long long p) {
+  const int n = static_cast<int>(a.size());
+  auto power = [p](long long b, long long e) {
+    long long r = 1;
+    for (b %= p; e > 0; e >>= 1, b = b * b % p)
+      if (e & 1) r = r * b % p;
+    return r;
+  };
+  for (auto& row : a)
+    for (auto& x : row) x = ((x % p) + p) % p;
+  long long det = 1;
+  for (int k = 0; k < n; ++k) {
+    int r = k;
+    while (r < n && a[r][k] == 0) ++r;
+    if (r == n) return 0;
+    if (r != k) std::swap(a[k], a[r]), det = (p - det) % p;
+    det = det * a[k][k] % p;
+    const long long inverse = power(a[k][k], p - 2);
+    for (int i = k + 1; i < n; ++i) {
+      const long long f = a[i][k] * inverse % p;
+      if (f == 0) continue;
+      for (int j = k; j < n; ++j) a[i][j] = ((a[i][j] - f * a[k][j]) % p + p) % p;
+    }
+  }
+  return det;
+}
+
+/// Whether an integer matrix has determinant ±1: exactly (Bareiss) while its minors fit in 64
+/// bits (up to 24 rows here), beyond that modulo two primes (a 266-row period matrix,
+/// cheese's, overflows Bareiss' minors).
+inline bool unimodular(const std::vector<std::vector<long long>>& a) {
+  if (a.size() <= 24) {
+    const long long det = integer_determinant(a);
+    return det == 1 || det == -1;
+  }
+  for (long long p : {2147483647LL, 998244353LL}) {
+    const long long det = determinant_modulo(a, p);
+    if (det != 1 && det != p - 1) return false;
+  }
+  return true;
+}
+
 inline HalfedgeMesh refined_halfedges(const CanonicalSchema& s) {
   PolygonMesh pm;
   pm.positions = s.positions;
@@ -171,8 +214,7 @@ inline void expect_canonical(const CanonicalSchema& s, int genus, int input_tria
   for (int i = 0; i < n; ++i)
     EXPECT_TRUE(std::any_of(periods[i].begin(), periods[i].end(), [](long long p) { return p; }))
         << "loop " << i << " is null-homologous";
-  const long long det = integer_determinant(periods);
-  EXPECT_TRUE(det == 1 || det == -1) << "period determinant " << det;
+  EXPECT_TRUE(unimodular(periods)) << "the period matrix's determinant is not ±1";
 }
 
 }  // namespace manifold_uv::testing

@@ -74,6 +74,28 @@ TEST(HomologyBasis, RejectsSurfacesWithBoundary) {
   const Topology topo = analyze(mesh);
   const HalfedgeMesh he(mesh, topo.flipped);
   EXPECT_THROW(homology_basis(he, mesh.positions), InputError);
+  EXPECT_THROW(homology_loops(he, mesh.positions), InputError);
+}
+
+// homology_loops is homology_basis without the cocycles: the same loops, generators, base and
+// length, for every base (canonical_schema's base search relies on that).
+TEST(HomologyBasis, LoopsWithoutCocyclesAreTheSameLoops) {
+  for (int n = 1; n <= 4; ++n) {
+    const PolygonMesh mesh = n == 1 ? testing::quad_grid(12, 7, true, true) : testing::holed_slab(n);
+    const Topology topo = analyze(mesh);
+    const HalfedgeMesh he(mesh, topo.flipped);
+    for (int base : {-1, 0, mesh.vertex_count() / 2}) {
+      const HomologyBasis full = homology_basis(he, mesh.positions, base);
+      const HomologyBasis loops = homology_loops(he, mesh.positions, base);
+      EXPECT_EQ(loops.base_vertex, full.base_vertex);
+      EXPECT_EQ(loops.loops, full.loops);
+      EXPECT_EQ(loops.generators, full.generators);
+      EXPECT_EQ(loops.total_length, full.total_length);
+      EXPECT_EQ(loops.loops.size(), static_cast<std::size_t>(2 * n));
+      EXPECT_TRUE(loops.cocycles.empty());
+      EXPECT_EQ(full.cocycles.size(), full.loops.size());
+    }
+  }
 }
 
 }  // namespace

@@ -26,8 +26,14 @@ struct HomologyBasis {
 
 /// Loops and cocycles of a closed, consistently oriented surface. positions: #V by 3 (every
 /// vertex of the mesh, virtual cap vertices included). base_vertex < 0 chooses the vertex
-/// nearest the centroid. Cost O(E log E).
+/// nearest the centroid. Cost O(E log E + g·E) time, O(g·E) memory for the 2g cocycles.
 HomologyBasis homology_basis(const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>& positions,
+                             int base_vertex = -1);
+
+/// The same loops, generators and total_length as homology_basis, with `cocycles` left
+/// empty: for callers that only draw the loops (canonical_schema's base search on a genus-133
+/// surface would hold 266 cocycles of 870k halfedges, 0.9 GB). Cost O(E log E), O(E) memory.
+HomologyBasis homology_loops(const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>& positions,
                              int base_vertex = -1);
 
 }  // namespace manifold_uv
