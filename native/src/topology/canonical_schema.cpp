@@ -19,6 +19,11 @@ namespace {
 using Edge = std::pair<int, int>;
 Edge key(int a, int b) { return std::minmax(a, b); }
 
+HalfedgeMesh surface_halfedges(const CanonicalSchema& s);
+
+// split_edges without its checks, for edges read off the surface and off the loops.
+void split_checked_edges(CanonicalSchema& s, const std::vector<std::array<int, 2>>& edges);
+
 // The refined surface with its cut graph K (a set of edges whose complement is one disk),
 // and the disk's boundary read off K.
 // Refinements around the cut before a path may cross triangles.
@@ -32,9 +37,21 @@ constexpr double kLaneGain = 0.9;
 // helmet 2.0, every other CGAL mesh of genus 2–4 at most 1.6).
 constexpr int kBaseTrials = 3;
 constexpr double kRetryRatio = 3.0;
+// Above this genus a twisted marking is kept as it is: a handle slide weighs every (corner,
+// corner, side) triple, (4n)^3 candidate words of 4n letters per move, 8n moves (cheese,
+// genus 133: 1.5e8 words per move).
+constexpr int kTwistedMaxGenus = 16;
 // Handle slides per handle and tightening passes there.
 constexpr int kTwistedSlides = 8;
 constexpr int kTwistedPasses = 16;
+// Above this genus the surface is not subdivided before the moves: their lanes refine it
+// where the paths need room anyway, and a subdivision first makes every move's searches and
+// rebuilds larger. Measured on cheese (genus 133, 17,786 triangles), at the 640th of its
+// vertex moves: subdivided to 71k triangles first, 330k triangles and 62.7 s of CPU; not
+// subdivided, 222k triangles and 24 s at the 620th (and the 2000·n target would have been
+// 284k triangles before any move). The CGAL meshes of genus 2-11 and the generated ones of
+// genus 2-8 stay below it, so their loops are unchanged.
+constexpr int kSubdividedMaxGenus = 16;
 // Vertex moves without a corner vertex merged away before the moves keep to one vertex.
 constexpr int kStalledMoves = 8;
 
@@ -260,7 +277,7 @@ class CutSurface {
       if (!in_cut_[h] && (marked[m.tail(h)] || marked[m.head(h)]) && h < m.twin(h))
         edges.push_back({m.tail(h), m.head(h)});
     if (edges.empty()) return;
-    split_edges(s_, edges);
+    split_checked_edges(s_, edges);
     rebuild();
   }
 
@@ -276,10 +293,7 @@ class CutSurface {
   }
 
   void rebuild() {
-    PolygonMesh pm;
-    pm.positions = s_.positions;
-    for (const auto& t : s_.triangles) pm.add_face({t[0], t[1], t[2]});
-    he_ = std::make_unique<HalfedgeMesh>(pm, std::vector<char>(pm.face_count(), 0));
+    he_ = std::make_unique<HalfedgeMesh>(surface_halfedges(s_));
     rebuild_cut();
   }
 
@@ -453,14 +467,14 @@ Word read_word(const CutSurface& cs) {
   while (start < L && !cs.corner_vertex(m.tail(walk[start]))) ++start;
   if (start == L) throw std::logic_error("canonical_schema: the cut has no corner vertex");
   Word w;
-  std::map<int, int> side_of;  // halfedge -> side
+  std::vector<int> side_of(m.halfedge_count(), -1);  // halfedge -> side
   for (int i = 0; i < L; ++i) {
     const int h = walk[(start + i) % L];
     if (cs.corner_vertex(m.tail(h))) w.sides.emplace_back();
     w.sides.back().push_back(h);
     side_of[h] = static_cast<int>(w.sides.size()) - 1;
   }
-  for (const auto& side : w.sides) w.pair.push_back(side_of.at(m.twin(side.front())));
+  for (const auto& side : w.sides) w.pair.push_back(side_of[m.twin(side.front())]);
   return w;
 }
 
@@ -727,10 +741,17 @@ int tighten_loops(CanonicalSchema& s, int passes, double margin) {
 namespace {
 
 HalfedgeMesh surface_halfedges(const CanonicalSchema& s) {
+  // The corner arrays filled directly: this runs after every lane round and refining move.
   PolygonMesh pm;
   pm.positions = s.positions;
-  for (const auto& t : s.triangles) pm.add_face({t[0], t[1], t[2]});
-  return HalfedgeMesh(pm, std::vector<char>(pm.face_count(), 0));
+  const int nt = static_cast<int>(s.triangles.size());
+  pm.corner_vertex.resize(3 * static_cast<std::size_t>(nt));
+  pm.face_start.resize(nt + 1);
+  for (int t = 0; t < nt; ++t) {
+    pm.face_start[t + 1] = 3 * (t + 1);
+    for (int k = 0; k < 3; ++k) pm.corner_vertex[3 * t + k] = s.triangles[t][k];
+  }
+  return HalfedgeMesh(pm, std::vector<char>(nt, 0));
 }
 
 // The loops from s.base_vertex on the subdivided surface s: the base's star refined, the
@@ -747,10 +768,10 @@ bool loops_from_base(CanonicalSchema& s, const CanonicalSchemaOptions& options,
     do star.push_back({he.head(h), he.head(he.next(h))}), h = he.rotate(h);
     while (h != h0);
     if (static_cast<int>(star.size()) >= 12 * s.genus + 8) break;
-    split_edges(s, star);
+    split_checked_edges(s, star);
   }
   const HalfedgeMesh he = surface_halfedges(s);
-  const HomologyBasis basis = homology_basis(he, s.positions, s.base_vertex);
+  const HomologyBasis basis = homology_loops(he, s.positions, s.base_vertex);
   std::set<Edge> cut;
   for (const auto& loop : basis.loops)
     for (int h : loop) cut.insert(key(he.tail(h), he.head(h)));
@@ -876,7 +897,7 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     // every one of its 4n corners in the final disk can hold an interior vertex, so loops can
     // leave the base along edges instead of through triangles.
     const HalfedgeMesh he = surface_halfedges(s);
-    const HomologyBasis probe = homology_basis(he, s.positions);
+    const HomologyBasis probe = homology_loops(he, s.positions);
     s.genus = static_cast<int>(probe.loops.size()) / 2;
     if (s.genus < 1)
       throw InputError("canonical_schema needs a surface of genus >= 1, this one has genus 0");
@@ -888,7 +909,7 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
     std::vector<double> far(nv, std::numeric_limits<double>::infinity());
     for (int k = 0, v = probe.base_vertex; k < kBaseCandidates; ++k) {
       bases.push_back(
-          {k == 0 ? probe.total_length : homology_basis(he, s.positions, v).total_length, v});
+          {k == 0 ? probe.total_length : homology_loops(he, s.positions, v).total_length, v});
       int next = -1;
       for (int u = 0; u < nv; ++u) {
         if (he.vertex_halfedge(u) < 0) continue;
@@ -900,13 +921,16 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
   }
   // A coarse surface leaves the moves' paths no interior vertices to run through, so they
   // would cut through triangles again and again: subdivide it first (1 -> 4, midpoints).
-  while (static_cast<int>(s.triangles.size()) < 2000 * s.genus) {
-    std::set<Edge> all;
+  // Not past kSubdividedMaxGenus, where the lanes refine more than the subdivision would.
+  while (s.genus <= kSubdividedMaxGenus && static_cast<int>(s.triangles.size()) < 2000 * s.genus) {
+    std::vector<Edge> all;
     for (const auto& t : s.triangles)
-      for (int k = 0; k < 3; ++k) all.insert(key(t[k], t[(k + 1) % 3]));
+      for (int k = 0; k < 3; ++k) all.push_back(key(t[k], t[(k + 1) % 3]));
+    std::sort(all.begin(), all.end());
+    all.erase(std::unique(all.begin(), all.end()), all.end());
     std::vector<std::array<int, 2>> edges;
     for (const auto& [a, b] : all) edges.push_back({a, b});
-    split_edges(s, edges);
+    split_checked_edges(s, edges);
   }
   // The shortest greedy system first (ties in sampling order); where the moves from it end
   // far longer than it (couplingdown: 4.9x, loops of 58.6 diagonals; 29.4 from its third
@@ -918,7 +942,7 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
   const CanonicalSchema subdivided = s;
   s.base_vertex = bases[0].second;
   loops_from_base(s, options, 0);
-  if (s.loops_length > kRetryRatio * bases[0].first) {
+  if (s.genus <= kTwistedMaxGenus && s.loops_length > kRetryRatio * bases[0].first) {
     // A twisted marking: the next bases, and handle slides on each.
     CanonicalSchemaOptions twisted = options;
     twisted.slide_moves = std::max(options.slide_moves, kTwistedSlides);
@@ -939,22 +963,35 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
 }
 
 void split_edges(CanonicalSchema& s, const std::vector<std::array<int, 2>>& edges) {
-  std::set<Edge> loop_edges;
+  // Sorted vectors, not sets: the subdivision and every lane round split this way, and on
+  // cheese (genus 133, 290k triangles) set inserts were most of the loops stage.
+  std::vector<Edge> loop_edges, existing;
   for (const auto& side : s.sides)
-    for (std::size_t i = 0; i + 1 < side.size(); ++i) loop_edges.insert(key(side[i], side[i + 1]));
-  std::set<Edge> existing;
+    for (std::size_t i = 0; i + 1 < side.size(); ++i) loop_edges.push_back(key(side[i], side[i + 1]));
   for (const auto& t : s.triangles)
-    for (int k = 0; k < 3; ++k) existing.insert(key(t[k], t[(k + 1) % 3]));
-  std::map<Edge, int> mid;
+    for (int k = 0; k < 3; ++k) existing.push_back(key(t[k], t[(k + 1) % 3]));
+  std::sort(loop_edges.begin(), loop_edges.end());
+  std::sort(existing.begin(), existing.end());
   for (const auto& e : edges) {
     const Edge k = key(e[0], e[1]);
-    if (!existing.count(k))
+    if (!std::binary_search(existing.begin(), existing.end(), k))
       throw InputError("split_edges: vertices " + std::to_string(e[0]) + " and " +
                        std::to_string(e[1]) + " are not joined by an edge");
-    if (loop_edges.count(k))
+    if (std::binary_search(loop_edges.begin(), loop_edges.end(), k))
       throw InputError("split_edges: edge " + std::to_string(e[0]) + "-" + std::to_string(e[1]) +
                        " lies on a loop");
-    mid.emplace(k, -1);
+  }
+  split_checked_edges(s, edges);
+}
+
+namespace {
+
+void split_checked_edges(CanonicalSchema& s, const std::vector<std::array<int, 2>>& edges) {
+  std::map<Edge, int> mid;
+  std::vector<char> touched(s.positions.size(), 0);
+  for (const auto& e : edges) {
+    mid.emplace(key(e[0], e[1]), -1);
+    touched[e[0]] = touched[e[1]] = 1;
   }
   for (auto& [e, v] : mid) {
     v = static_cast<int>(s.positions.size());
@@ -967,6 +1004,11 @@ void split_edges(CanonicalSchema& s, const std::vector<std::array<int, 2>>& edge
     const auto& v = s.triangles[t];
     std::array<int, 3> m;
     int count = 0;
+    if (!touched[v[0]] && !touched[v[1]] && !touched[v[2]]) {
+      tris.push_back(v);
+      origin.push_back(s.triangle_origin[t]);
+      continue;
+    }
     for (int k = 0; k < 3; ++k) {
       const auto it = mid.find(key(v[k], v[(k + 1) % 3]));
       m[k] = it == mid.end() ? -1 : it->second;
@@ -994,6 +1036,8 @@ void split_edges(CanonicalSchema& s, const std::vector<std::array<int, 2>>& edge
   s.triangles = std::move(tris);
   s.triangle_origin = std::move(origin);
 }
+
+}  // namespace
 
 std::vector<int> edge_chain(const CanonicalSchema& s, int a, int b) {
   std::vector<int> out{a};
