@@ -58,6 +58,14 @@ Distortion periodic_distortion(const HalfedgeMesh& mesh,
                                const PeriodicMap& map, double zero_area,
                                const CoverToCanonical& canonical = {});
 
+/// The same over the faces flagged in measured (#F), for instance the input faces without
+/// the virtual caps. Throws InputError when measured has not #F entries. Cost O(#F).
+Distortion periodic_distortion(const HalfedgeMesh& mesh,
+                               const std::vector<Eigen::Vector3d>& positions,
+                               const PeriodicMap& map, double zero_area,
+                               const std::vector<char>& measured,
+                               const CoverToCanonical& canonical = {});
+
 /// Every cover triangle positive (strictly) and the total cover area 1 to 1e-9: the torus's
 /// and the cylinder's bijectivity check. Cost O(#F).
 bool periodic_map_valid(const HalfedgeMesh& mesh, const PeriodicMap& map);
@@ -73,5 +81,36 @@ PeriodicRelaxStats relax_periodic_map(
     const std::function<PeriodicMap(const std::vector<double>&)>& solve,
     const PeriodicRelaxOptions& options, std::vector<double>& weights, PeriodicMap& map,
     const CoverToCanonical& canonical = {});
+
+/// Torus maps still this crowded after relax_periodic_map (its area_max, caps included) get
+/// relax_crowded_periodic_map too. b9_mesh's component 0 (a torus whose handle is one edge
+/// between two stretches of the same capped loop) ends the plain relax at 3.8e8 and then
+/// has 2 faces in no chart; every other torus of CGAL's meshes stays under 3e4.
+constexpr double kCrowdedAreaMax = 1e5;
+
+struct CrowdedRelaxOptions {
+  /// Re-weighting rounds tried at most (each one factorisation and solve).
+  int rounds = 300;
+  /// γ of relax_periodic_map's update, and the largest it grows back to.
+  double exponent = 0.35;
+  /// Bound on |log| of one round's factor per edge.
+  double max_log_step = 4;
+  /// γ grows by 1.5 after a kept round (up to exponent) and halves after a rejected one; the
+  /// relax ends when it falls below this.
+  double min_exponent = 0.01;
+};
+
+/// The patient variant of relax_periodic_map for crowded maps: the same update (area ratios
+/// over every face, virtual caps included, measured through canonical), but a round is kept
+/// when the map stays valid and the area RMS over the measured faces (#F flags: the input
+/// faces, not the caps, whose shape nobody sees) drops, whatever the stretch does, and a
+/// rejection shrinks the step instead of ending the relax. stats.before/after are the
+/// distortion over the measured faces. Throws InputError for sizes that do not match or bad
+/// options. Cost per round O(#H) plus one solve.
+PeriodicRelaxStats relax_crowded_periodic_map(
+    const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>& positions, double zero_area,
+    const std::function<PeriodicMap(const std::vector<double>&)>& solve,
+    const CrowdedRelaxOptions& options, const std::vector<char>& measured,
+    std::vector<double>& weights, PeriodicMap& map, const CoverToCanonical& canonical = {});
 
 }  // namespace manifold_uv
