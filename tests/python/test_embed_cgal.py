@@ -4,7 +4,7 @@ distance from OpenSubdiv's limit surface stays within what the triangle inequali
 
 One mesh per topology class, the former failures (the tetrahedra, anchor's 27.7 s), a mesh of
 several components and a quad mesh, all under a few thousand triangles (about a minute of CPU
-in all, measured 2026-12-15). The meshes still refused are listed with their measured reasons.
+in all, measured 2026-12-15), and in the SLOW tier b9_mesh (47 components, once refused).
 """
 import json
 import math
@@ -40,14 +40,15 @@ MESHES = [
     ("mpi.off", {"torus"}),
 ]
 
-# Still refused, with the measured reason (exit 3, a component without a surface): b9_mesh's
-# component 0 (4,793 triangles, 16 holes capped, a torus) maps with area_max 3.8e8 and 2 needle
-# faces in no chart; every fit of its refined copy misses, the uneven-grid one leaving the mesh
-# by 1.5 of the diagonal. About 70 s of CPU: SLOW tier. A strict list: a mesh that starts to
-# embed fails here.
-REFUSED = {"b9_mesh.off": "of the bounding diagonal"}
 SLOW = pytest.mark.skipif(not os.environ.get("MANIFOLD_UV_SLOW"),
-                          reason="about 70 s of CPU: set MANIFOLD_UV_SLOW=1")
+                          reason="about 40 s of CPU, twice (CLI and core.embed): set MANIFOLD_UV_SLOW=1")
+
+# 47 components (10,174 triangles). Its component 0 (4,793 triangles, 16 holes capped, a torus
+# whose handle is one edge between two stretches of the same capped loop) was refused until its
+# torus map went through the crowded relax (area_max 3.8e8 -> 5.6e4, 2 faces in no chart -> 0):
+# it now fits without refinement (vertex error 0.14 of the diagonal). About 40 s of CPU.
+MESHES.append(pytest.param("b9_mesh.off", {"plane", "cylinder", "sphere", "torus", "n_torus"},
+                           marks=SLOW))
 
 FIELDS = ("vertex_error_max", "vertex_error_rms", "area")
 LIMIT_FIELDS = ("distance_rms", "distance_max", "gaussian_rms_difference", "mesh_distance_max")
@@ -124,16 +125,3 @@ def test_every_field_is_a_finite_number(cli, name, manifolds):
         print(f"{name}: {c['manifold']}, distance_max {o['distance_max']:.3e} <= surface's "
               f"centroid gap {gap:.3e} + limit's mesh distance {o['mesh_distance_max']:.3e}")
         assert o["distance_max"] <= gap + o["mesh_distance_max"] + 1e-9
-
-
-@pytest.mark.parametrize("name", [pytest.param(n, marks=SLOW) for n in sorted(REFUSED)])
-def test_refused_meshes_say_why(cli, name):
-    rc, out, err = embed_json(cli, name)
-    assert rc == 3, err
-    failures = [c["failure"] for c in out["components"] if "failure" in c]
-    assert failures, out
-    for f in failures:
-        assert REFUSED[name] in f and "triangle " in f and "subdivide or remesh" in f, f
-    for c in out["components"]:
-        if "failure" in c:
-            assert c["area"] is None and c["opensubdiv"] is None

@@ -133,6 +133,118 @@ TEST(PeriodicRelax, RelaxedElkKeepsItsLoopsHomologyClasses) {
   }
 }
 
+// b9_mesh's component 0: a torus of 4,793 triangles with 16 holes capped, whose handle is one
+// edge between two stretches of the same capped loop. The plain relax left it at area_max
+// 3.8e8, stretch_l2 2.9e4 and 2 faces in no chart (the handle's edge ran 0.9 of the way round
+// the torus); the crowded relax and the chart fit measured 5.6e4, 277 and 0.
+TEST(PeriodicRelax, CrowdedB9TorusGetsEveryFaceInAChart) {
+  const PolygonMesh mesh = cgal_mesh("b9_mesh.off");
+  const Parameterization p = parameterize(mesh, MapOptions());
+  ASSERT_EQ(p.components.size(), 47u);
+  const ComponentMap& c = p.components[0];
+  ASSERT_EQ(c.manifold, ManifoldKind::torus);
+  EXPECT_EQ(c.holes_capped, 16);
+  EXPECT_EQ(c.triangles.size(), 4793u);
+  EXPECT_TRUE(c.bijective) << c.failure;
+  EXPECT_EQ(c.flipped_faces, 0);
+  EXPECT_EQ(c.faces_without_chart, 0);
+  expect_seams_agree(c);
+  std::printf("b9_mesh component 0: area_rms %.3f area_max %.4g stretch_l2 %.4g conformal_max %.4g\n",
+              c.distortion.area_rms, c.distortion.area_max, c.distortion.stretch_l2,
+              c.distortion.conformal_max);
+  EXPECT_LT(c.distortion.area_max, 1e6);
+  EXPECT_LT(c.distortion.stretch_l2, 1e3);
+  EXPECT_LT(c.distortion.area_rms, 1.71);
+}
+
+// The crowded relax on elk (harmonic area_max 6.3e5, every face measured): it keeps rounds
+// that lower the area RMS, never the unmeasured faces' share, and GGT keeps the loops'
+// classes under its positive symmetric weights.
+TEST(PeriodicRelax, CrowdedRelaxLowersTheMeasuredAreaAndKeepsTheClasses) {
+  const PolygonMesh mesh = testing::triangulated(cgal_mesh("elk.off"));
+  const Topology topo = analyze(mesh);
+  const HalfedgeMesh he(mesh, topo.flipped);
+  const HomologyBasis basis = homology_basis(he, mesh.positions);
+  const auto system = periodic_harmonic_system(he, basis);
+  const auto solve = [&](const std::vector<double>& w) {
+    return periodic_harmonic_map(he, basis, w, system.get());
+  };
+  for (bool every_face : {true, false}) {
+    std::vector<double> weights = symmetric_mean_value_weights(he, mesh.positions);
+    PeriodicMap map = solve(weights);
+    // Measured: every face, or the faces of one half of the vertices only.
+    std::vector<char> measured(he.face_count(), 1);
+    if (!every_face)
+      for (int f = 0; f < he.face_count(); ++f)
+        measured[f] = he.tail(he.face_halfedge(f)) < he.vertex_count() / 2;
+    const Distortion start = periodic_distortion(he, mesh.positions, map, 0, measured);
+    const PeriodicRelaxStats stats = relax_crowded_periodic_map(
+        he, mesh.positions, 0, solve, CrowdedRelaxOptions(), measured, weights, map);
+    std::printf("elk crowded relax (%s): area_rms %.3f -> %.3f, area_max %.4g -> %.4g, %d of %d "
+                "rounds kept\n",
+                every_face ? "every face" : "half", stats.before.area_rms, stats.after.area_rms,
+                stats.before.area_max, stats.after.area_max, stats.rounds_kept, stats.rounds_tried);
+    EXPECT_EQ(stats.before.area_rms, start.area_rms);
+    EXPECT_EQ(stats.before.faces, start.faces);
+    EXPECT_GE(stats.rounds_kept, 1);
+    EXPECT_LT(stats.after.area_rms, 0.5 * stats.before.area_rms);
+    EXPECT_EQ(periodic_distortion(he, mesh.positions, map, 0, measured).area_rms,
+              stats.after.area_rms);
+    EXPECT_TRUE(periodic_map_valid(he, map));
+    for (int h = 0; h < he.halfedge_count(); ++h) {
+      ASSERT_GT(weights[h], 0);
+      ASSERT_EQ(weights[h], weights[he.twin(h)]);
+    }
+    for (int k = 0; k < 2; ++k) {
+      Eigen::Vector2d period = Eigen::Vector2d::Zero();
+      for (int h : basis.loops[k])
+        period += map.position[he.head(h)] + map.shift[h].cast<double>() - map.position[he.tail(h)];
+      const int axis = map.swapped ? 1 - k : k;
+      EXPECT_NEAR(period[axis], 1, 1e-12);
+      EXPECT_NEAR(period[1 - axis], 0, 1e-12);
+    }
+  }
+}
+
+TEST(PeriodicRelax, CrowdedRelaxRefusesBadInput) {
+  const PolygonMesh mesh = testing::triangulated(testing::quad_grid(8, 5, true, true));
+  const HalfedgeMesh he(mesh, analyze(mesh).flipped);
+  const HomologyBasis basis = homology_basis(he, mesh.positions);
+  std::vector<double> weights(he.halfedge_count(), 1.0);
+  PeriodicMap map = periodic_harmonic_map(he, basis, weights);
+  auto solve = [&](const std::vector<double>& w) { return periodic_harmonic_map(he, basis, w); };
+  const std::vector<char> all(he.face_count(), 1), short_flags(3, 1);
+  const CrowdedRelaxOptions good;
+  std::vector<double> short_weights(3, 1.0);
+  EXPECT_THROW(relax_crowded_periodic_map(he, mesh.positions, 0, solve, good, all, short_weights, map),
+               InputError);
+  EXPECT_THROW(relax_crowded_periodic_map(he, mesh.positions, 0, solve, good, short_flags, weights, map),
+               InputError);
+  std::vector<Eigen::Vector3d> few(2);
+  EXPECT_THROW(relax_crowded_periodic_map(he, few, 0, solve, good, all, weights, map), InputError);
+  CrowdedRelaxOptions bad = good;
+  bad.rounds = -1;
+  EXPECT_THROW(relax_crowded_periodic_map(he, mesh.positions, 0, solve, bad, all, weights, map),
+               InputError);
+  bad = good;
+  bad.exponent = 0;
+  EXPECT_THROW(relax_crowded_periodic_map(he, mesh.positions, 0, solve, bad, all, weights, map),
+               InputError);
+  bad = good;
+  bad.max_log_step = -1;
+  EXPECT_THROW(relax_crowded_periodic_map(he, mesh.positions, 0, solve, bad, all, weights, map),
+               InputError);
+  bad = good;
+  bad.min_exponent = 0;
+  EXPECT_THROW(relax_crowded_periodic_map(he, mesh.positions, 0, solve, bad, all, weights, map),
+               InputError);
+  bad = good;
+  bad.min_exponent = 2 * good.exponent;
+  EXPECT_THROW(relax_crowded_periodic_map(he, mesh.positions, 0, solve, bad, all, weights, map),
+               InputError);
+  EXPECT_THROW(periodic_distortion(he, mesh.positions, map, 0, short_flags), InputError);
+}
+
 // One system, solved again with new weights, equals a fresh solve (the kept symbolic
 // factorisation is only an ordering); the LU path for asymmetric weights too.
 TEST(CentroidSystem, RepeatedSolvesEqualFreshOnes) {
