@@ -167,7 +167,8 @@ PeriodicRelaxStats relax_crowded_periodic_map(
         std::to_string(options.rounds) + ", " + std::to_string(options.exponent) + ", " +
         std::to_string(options.max_log_step) + " and " + std::to_string(options.min_exponent));
   PeriodicRelaxStats stats;
-  stats.before = stats.after = periodic_distortion(m, positions, map, zero_area, measured, canonical);
+  stats.before = stats.after =
+      periodic_distortion(m, positions, map, zero_area, measured, canonical);
   Distortion all = periodic_distortion(m, positions, map, zero_area, canonical);
   std::vector<double> trial_weights;
   double exponent = options.exponent;

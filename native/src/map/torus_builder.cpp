@@ -130,13 +130,16 @@ ComponentImage build_torus(const LocalSurface& s, const Atlas& atlas, double dia
   if (options.periodic_relax_rounds > 0 && periodic_map_valid(he, map)) {
     PeriodicRelaxOptions relax;
     const bool large = he.face_count() > kPeriodicRelaxMaxTriangles;
-    relax.rounds = large ? std::min(1, options.periodic_relax_rounds) : options.periodic_relax_rounds;
-    const PeriodicRelaxStats stats =
-        relax_periodic_map(he, s.mesh.positions, zero_area, solve, relax, weights, map, canonical_point);
-    if (!large && stats.after.area_max > kCrowdedAreaMax) relax_crowded(s, he, atlas, zero_area, solve, map);
+    relax.rounds =
+        large ? std::min(1, options.periodic_relax_rounds) : options.periodic_relax_rounds;
+    const PeriodicRelaxStats stats = relax_periodic_map(he, s.mesh.positions, zero_area, solve,
+                                                        relax, weights, map, canonical_point);
+    if (!large && stats.after.area_max > kCrowdedAreaMax)
+      relax_crowded(s, he, atlas, zero_area, solve, map);
   }
   // Valid by Gortler-Gotsman-Thurston; should doubles fold a face, repair it before checking.
-  for (int f = 0; f < he.face_count(); ++f) b.repaired += !(signed_area(cover_triangle(he, map, f)) > 0);
+  for (int f = 0; f < he.face_count(); ++f)
+    b.repaired += !(signed_area(cover_triangle(he, map, f)) > 0);
   if (b.repaired > 0) repair_periodic_map(he, s.mesh.positions, map, true);
   b.loops_length = basis.total_length / diagonal;
   fill_image(s, he, map, atlas, b);
@@ -148,7 +151,8 @@ ComponentImage build_torus(const LocalSurface& s, const Atlas& atlas, double dia
   }
   b.valid = b.flipped == 0 && std::abs(area - 1) < 1e-9;
   if (!b.valid)
-    b.failure = std::to_string(b.flipped) + " faces not positive in the torus's cover, area " + std::to_string(area);
+    b.failure = std::to_string(b.flipped) + " faces not positive in the torus's cover, area " +
+                std::to_string(area);
   return b;
 }
 

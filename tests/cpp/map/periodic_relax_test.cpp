@@ -149,17 +149,19 @@ TEST(PeriodicRelax, CrowdedB9TorusGetsEveryFaceInAChart) {
   EXPECT_EQ(c.flipped_faces, 0);
   EXPECT_EQ(c.faces_without_chart, 0);
   expect_seams_agree(c);
-  std::printf("b9_mesh component 0: area_rms %.3f area_max %.4g stretch_l2 %.4g conformal_max %.4g\n",
-              c.distortion.area_rms, c.distortion.area_max, c.distortion.stretch_l2,
-              c.distortion.conformal_max);
+  std::printf(
+      "b9_mesh component 0: area_rms %.3f area_max %.4g stretch_l2 %.4g conformal_max %.4g\n",
+      c.distortion.area_rms, c.distortion.area_max, c.distortion.stretch_l2,
+      c.distortion.conformal_max);
   EXPECT_LT(c.distortion.area_max, 1e6);
   EXPECT_LT(c.distortion.stretch_l2, 1e3);
   EXPECT_LT(c.distortion.area_rms, 1.71);
 }
 
-// The crowded relax on elk (harmonic area_max 6.3e5, every face measured): it keeps rounds
-// that lower the area RMS, never the unmeasured faces' share, and GGT keeps the loops'
-// classes under its positive symmetric weights.
+// The crowded relax on elk's harmonic map (area_rms 4.6 on the flat torus), measured on every
+// face and on half of them: it keeps only rounds that lower the measured area RMS (4.6 -> 0.89
+// and 5.0 -> 0.96 measured), and GGT keeps the loops' classes under its positive symmetric
+// weights.
 TEST(PeriodicRelax, CrowdedRelaxLowersTheMeasuredAreaAndKeepsTheClasses) {
   const PolygonMesh mesh = testing::triangulated(cgal_mesh("elk.off"));
   const Topology topo = analyze(mesh);
@@ -180,10 +182,11 @@ TEST(PeriodicRelax, CrowdedRelaxLowersTheMeasuredAreaAndKeepsTheClasses) {
     const Distortion start = periodic_distortion(he, mesh.positions, map, 0, measured);
     const PeriodicRelaxStats stats = relax_crowded_periodic_map(
         he, mesh.positions, 0, solve, CrowdedRelaxOptions(), measured, weights, map);
-    std::printf("elk crowded relax (%s): area_rms %.3f -> %.3f, area_max %.4g -> %.4g, %d of %d "
-                "rounds kept\n",
-                every_face ? "every face" : "half", stats.before.area_rms, stats.after.area_rms,
-                stats.before.area_max, stats.after.area_max, stats.rounds_kept, stats.rounds_tried);
+    std::printf(
+        "elk crowded relax (%s): area_rms %.3f -> %.3f, area_max %.4g -> %.4g, %d of %d "
+        "rounds kept\n",
+        every_face ? "every face" : "half", stats.before.area_rms, stats.after.area_rms,
+        stats.before.area_max, stats.after.area_max, stats.rounds_kept, stats.rounds_tried);
     EXPECT_EQ(stats.before.area_rms, start.area_rms);
     EXPECT_EQ(stats.before.faces, start.faces);
     EXPECT_GE(stats.rounds_kept, 1);
@@ -216,10 +219,12 @@ TEST(PeriodicRelax, CrowdedRelaxRefusesBadInput) {
   const std::vector<char> all(he.face_count(), 1), short_flags(3, 1);
   const CrowdedRelaxOptions good;
   std::vector<double> short_weights(3, 1.0);
-  EXPECT_THROW(relax_crowded_periodic_map(he, mesh.positions, 0, solve, good, all, short_weights, map),
-               InputError);
-  EXPECT_THROW(relax_crowded_periodic_map(he, mesh.positions, 0, solve, good, short_flags, weights, map),
-               InputError);
+  EXPECT_THROW(
+      relax_crowded_periodic_map(he, mesh.positions, 0, solve, good, all, short_weights, map),
+      InputError);
+  EXPECT_THROW(
+      relax_crowded_periodic_map(he, mesh.positions, 0, solve, good, short_flags, weights, map),
+      InputError);
   std::vector<Eigen::Vector3d> few(2);
   EXPECT_THROW(relax_crowded_periodic_map(he, few, 0, solve, good, all, weights, map), InputError);
   CrowdedRelaxOptions bad = good;

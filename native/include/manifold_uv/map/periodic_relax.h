@@ -85,7 +85,8 @@ PeriodicRelaxStats relax_periodic_map(
 /// Torus maps still this crowded after relax_periodic_map (its area_max, caps included) get
 /// relax_crowded_periodic_map too. b9_mesh's component 0 (a torus whose handle is one edge
 /// between two stretches of the same capped loop) ends the plain relax at 3.8e8 and then
-/// has 2 faces in no chart; every other torus of CGAL's meshes stays under 3e4.
+/// has 2 faces in no chart; every other torus component of CGAL's meshes reports at most
+/// 2.7e4 and keeps its map bit for bit (`map --json` compared).
 constexpr double kCrowdedAreaMax = 1e5;
 
 struct CrowdedRelaxOptions {
@@ -104,8 +105,10 @@ struct CrowdedRelaxOptions {
 /// over every face, virtual caps included, measured through canonical), but a round is kept
 /// when the map stays valid and the area RMS over the measured faces (#F flags: the input
 /// faces, not the caps, whose shape nobody sees) drops, whatever the stretch does, and a
-/// rejection shrinks the step instead of ending the relax. stats.before/after are the
-/// distortion over the measured faces. Throws InputError for sizes that do not match or bad
+/// rejection shrinks the step instead of ending the relax. The worst face may get worse (on
+/// elk, every face measured: area_rms 4.6 -> 0.89 but area_max 2.4e5 -> 1.6e9), so callers
+/// compare before keeping the result. stats.before/after are the distortion over the
+/// measured faces. Throws InputError for sizes that do not match or bad
 /// options. Cost per round O(#H) plus one solve.
 PeriodicRelaxStats relax_crowded_periodic_map(
     const HalfedgeMesh& mesh, const std::vector<Eigen::Vector3d>& positions, double zero_area,
