@@ -21,8 +21,8 @@ Eigen::Vector3d torus_point(double u, double v) {
 Eigen::Vector3d canonical_point(const Eigen::Vector2d& p) { return torus_point(p.x(), p.y()); }
 
 // Crowded maps start again from the mean-value weights with the caps' spokes (edges between
-// two virtual faces) this much softer: stiff spokes pull each cap's rim towards its centre,
-// which on b9_mesh's component 0 left the relax stuck at area_max 3e9 (7e5 with 0.1).
+// two virtual faces) this much softer. On b9_mesh's component 0 the patient relax ends at
+// area_max 3e9 from the plain weights and at 4e4 from these; stiffer spokes fold in doubles.
 constexpr double kCapSpokeScale = 0.1;
 // Faces in no chart: their cover edges longer than this get kStiffening times the weight,
 // up to kChartFitRounds times (b9_mesh: 2 faces, 0 after 3 rounds).
