@@ -28,11 +28,11 @@ SLOW = {"couplingdown.off", "turbine.off", "refined_elephant.off"}
 # 1e6), so its relaxation runs on the refined surface first, every vertex kept in the central
 # polygon; it maps with 0 folds since. couplingdown (genus 9) maps since its loops are drawn
 # from the best of three bases (29.4 diagonals instead of 58.6): bijective, 0 flips, the areas
-# summing to 4π·8, 922 faces in no chart (2,366 before, when its map folded 106 to 115 input
-# triangles), but crowded (area_max 1.7e11, docs/n_torus_map.md), and there `locate` misses
-# the last check: a vertex's own barycentric coordinate 1 − 1.2e-6 against 1 − 1e-7.
-MAP_FAILS = {"couplingdown.off": "locate returns barycentric 1 - 1.2e-6 at a vertex of the "
-                                 "crowded map (bijective, 0 flips, area 4π·8 all pass)"}
+# summing to 4π·8, 922 faces in no chart, but crowded (area_max 1.7e11, docs/n_torus_map.md).
+# Its needles (hyperbolic area 1e-12, corners at |z| = 1 − 4e-5 in their connected copies) made
+# `locate` give a vertex its own coordinate as 1 − 1.2e-6 (63 of 1841 vertices below 1 − 1e-7);
+# the inverse map now puts each moved copy's corners on their vertices' canonical points and
+# evaluates in a frame centred on the nearest corner, and every sampled vertex comes back as 1.
 RUN_SLOW = os.environ.get("MANIFOLD_UV_SLOW") == "1"
 def load(name):
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path(name))
@@ -67,8 +67,6 @@ def test_the_set_is_what_the_issue_names():
 def cases():
     for n in HIGHER_GENUS:
         marks = [pytest.mark.skipif(not RUN_SLOW, reason="minutes; MANIFOLD_UV_SLOW=1 runs it")] if n in SLOW else []
-        if n in MAP_FAILS:
-            marks.append(pytest.mark.xfail(strict=True, reason="issue 5: " + MAP_FAILS[n]))
         yield pytest.param(n, marks=marks)
 
 

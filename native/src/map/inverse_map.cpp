@@ -2,9 +2,14 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <functional>
+#include <string>
 
 #include "manifold_uv/atlas/fundamental_polygon.h"
+#include "manifold_uv/error.h"
+#include "manifold_uv/map/hyperbolic_harmonic_map.h"
 
 namespace manifold_uv {
 namespace {
@@ -42,8 +47,17 @@ class TriangleGrid {
   // Best (largest smallest coordinate) triangle holding p, to a tolerance.
   std::pair<int, Eigen::Vector3d> find(const Eigen::Vector2d& p) const {
     std::pair<int, Eigen::Vector3d> best{-1, Eigen::Vector3d::Constant(std::nan(""))};
-    if (box_.isEmpty() || box_.exteriorDistance(p) > 1e-12) return best;
     double best_min = -1e-9;
+    visit(p, 1e-9, [&](int id, const Eigen::Vector3d& bary) {
+      if (bary.minCoeff() > best_min) best_min = bary.minCoeff(), best = {id, bary};
+    });
+    return best;
+  }
+  // Calls visit(id, barycentric coordinates) for every triangle of p's cell whose smallest
+  // coordinate is above -tolerance, in the order they were given.
+  template <class Visit>
+  void visit(const Eigen::Vector2d& p, double tolerance, Visit f) const {
+    if (box_.isEmpty() || box_.exteriorDistance(p) > 1e-12) return;
     const std::size_t c = static_cast<std::size_t>(cell(p).y()) * n_ + cell(p).x();
     for (int k = cell_start_[c]; k < cell_start_[c + 1]; ++k) {
       const int i = cell_items_[k];
@@ -53,9 +67,8 @@ class TriangleGrid {
       if (d == 0) continue;
       const double l1 = (q.x() * b.y() - q.y() * b.x()) / d, l2 = (a.x() * q.y() - a.y() * q.x()) / d;
       const Eigen::Vector3d bary(1 - l1 - l2, l1, l2);
-      if (bary.minCoeff() > best_min) best_min = bary.minCoeff(), best = {ids_[i], bary};
+      if (bary.minCoeff() > -tolerance) f(ids_[i], bary);
     }
-    return best;
   }
 
  private:
@@ -168,31 +181,94 @@ class SphereInverse : public InverseMap {
   TriangleGrid grids_[6];
 };
 
+// Klein barycentric coordinates of q in the geodesic triangle w (Poincaré points), evaluated
+// in the frame that moves the corner nearest q to the origin. There the Klein model is nearly
+// linear and the differences are taken from an exact point: a crowded triangle of sides 1e-9
+// near the polygon's corners keeps its relative precision, which differences of Klein points
+// near the rim (absolute round-off 1e-16 against sides of 1e-12) do not. The coordinates are
+// then those of the triangle's own copy (own: its corners there): the Klein model's isometries
+// are projective, and λ_i ∝ λ'_i · x0_i / x0'_i with x0 = cosh of the distance from the
+// origin, the hyperboloid's first coordinate.
+Eigen::Vector3d frame_barycentric(const std::array<Complex, 3>& w, Complex q,
+                                  const std::array<Complex, 3>& own) {
+  int n = 0;
+  for (int i = 1; i < 3; ++i)
+    if (std::norm(w[i] - q) < std::norm(w[n] - q)) n = i;
+  // z -> (z − a) / (1 − ā z) with 1 − ā z = (1 − |a|²) − ā (z − a): the first term is the same
+  // for every point, so the shape of nearby points is kept to relative round-off.
+  const Complex a = w[n];
+  const double s = 1 - std::norm(a);
+  auto centred = [&](Complex z) {
+    const Complex d = z - a;
+    return d / (s - std::conj(a) * d);
+  };
+  const int i1 = (n + 1) % 3, i2 = (n + 2) % 3;
+  const Complex p1 = centred(w[i1]), p2 = centred(w[i2]), pq = centred(q);
+  const Eigen::Vector2d k1 = to_vector(poincare_to_klein(p1)), k2 = to_vector(poincare_to_klein(p2)),
+                        kq = to_vector(poincare_to_klein(pq));
+  const double det = k1.x() * k2.y() - k1.y() * k2.x();
+  Eigen::Vector3d frame;
+  frame[i1] = (kq.x() * k2.y() - kq.y() * k2.x()) / det;
+  frame[i2] = (k1.x() * kq.y() - k1.y() * kq.x()) / det;
+  frame[n] = 1 - frame[i1] - frame[i2];
+  const auto x0 = [](Complex z) { return (1 + std::norm(z)) / (1 - std::norm(z)); };
+  Complex framed[3];
+  framed[n] = 0, framed[i1] = p1, framed[i2] = p2;
+  Eigen::Vector3d b;
+  for (int i = 0; i < 3; ++i) b[i] = frame[i] * x0(own[i]) / x0(framed[i]);
+  return b / b.sum();
+}
+
 class HyperbolicInverse : public InverseMap {
  public:
-  HyperbolicInverse(int genus, const std::vector<std::array<Eigen::Vector3d, 3>>& corners)
+  HyperbolicInverse(int genus, const std::vector<std::array<Eigen::Vector3d, 3>>& corners,
+                    const std::vector<std::array<Eigen::Vector3d, 3>>& anchors)
       : polygon_(genus) {
+    const std::function<Lft(Complex)> reduce = [this](Complex w) { return polygon_.reduction(w); };
     std::vector<std::array<Eigen::Vector2d, 3>> tris;
     std::vector<int> ids;
+    own_.reserve(corners.size());
     for (std::size_t t = 0; t < corners.size(); ++t) {
-      Complex z[3], k[3];
+      std::array<Complex, 3> z;
+      Complex k[3];
       for (int i = 0; i < 3; ++i) z[i] = Complex(corners[t][i].x(), corners[t][i].y()), k[i] = poincare_to_klein(z[i]);
+      own_.push_back(z);
       const Complex centre = klein_to_poincare((k[0] + k[1] + k[2]) / 3.0);
       std::vector<Complex> placed;  // moved centroids, to bin each copy once
-      klein_.push_back({to_vector(k[0]), to_vector(k[1]), to_vector(k[2])});
-      for (int i = -1; i < 3; ++i) {
-        const Complex p = i < 0 ? centre : z[i];
-        const Lft g = polygon_.reduction(p);
+      Lft into[3];                  // each corner's deck transformation into the polygon
+      bool anchored[3] = {false, false, false};
+      for (int j = 0; j < 3; ++j) {
+        into[j] = polygon_.reduction(z[j]);
+        anchored[j] = !anchors.empty() &&
+                      std::abs(into[j](z[j]) - Complex(anchors[t][j].x(), anchors[t][j].y())) < 1e-9;
+      }
+      for (int i = 0; i < 4; ++i) {
+        const Lft g = i < 3 ? into[i] : polygon_.reduction(centre);
         const Complex c = g(centre);
         bool seen = false;
-        for (const Complex& q : placed) seen = seen || std::abs(q - c) < 1e-12;
+        // Copies under different deck transformations lie a tile apart.
+        for (const Complex& q : placed) seen = seen || std::abs(q - c) < 1e-9;
         if (seen) continue;
         placed.push_back(c);
+        std::array<Complex, 3> w;
+        for (int j = 0; j < 3; ++j) {
+          if (!anchored[j]) {
+            w[j] = g(z[j]);
+            continue;
+          }
+          // From the corner's vertex point by the short deck transformation between the two
+          // copies (the identity where g is the corner's own): a vertex's canonical point,
+          // queried, lies on the corner exactly, and corners far out (|z| = 1 − 1e-5 on
+          // couplingdown) are not moved by long transformations, whose round-off of 1e-12
+          // is 1e-5 of a crowded triangle's coordinates.
+          const Lft h = snap_lift((g * into[j].inverse()).normalized(), reduce);
+          w[j] = h(Complex(anchors[t][j].x(), anchors[t][j].y()));
+        }
         std::array<Eigen::Vector2d, 3> tri;
-        for (int j = 0; j < 3; ++j) tri[j] = to_vector(poincare_to_klein(g(z[j])));
+        for (int j = 0; j < 3; ++j) tri[j] = to_vector(poincare_to_klein(w[j]));
         tris.push_back(tri);
         ids.push_back(static_cast<int>(copies_.size()));
-        copies_.push_back({static_cast<int>(t), g.inverse()});
+        copies_.push_back({static_cast<int>(t), w});
       }
     }
     grid_.build(std::move(tris), std::move(ids));
@@ -202,35 +278,41 @@ class HyperbolicInverse : public InverseMap {
     if (!std::isfinite(P.x()) || !std::isfinite(P.y()) || !(std::abs(z) < 1))
       return {-1, Eigen::Vector3d::Constant(std::nan(""))};
     const Complex r = polygon_.reduction(z)(z);
-    const auto hit = grid_.find(to_vector(poincare_to_klein(r)));
-    if (hit.first < 0) return hit;
-    // Barycentric coordinates in the triangle's own connected copy, not the moved one (the
-    // Klein model's isometries are projective, not affine).
-    const Copy& c = copies_[hit.first];
-    const auto& t = klein_[c.triangle];
-    const Eigen::Vector2d q = to_vector(poincare_to_klein(c.back(r)));
-    const Eigen::Vector2d a = t[1] - t[0], b = t[2] - t[0], e = q - t[0];
-    const double det = a.x() * b.y() - a.y() * b.x();
-    const double l1 = (e.x() * b.y() - e.y() * b.x()) / det, l2 = (a.x() * e.y() - a.y() * e.x()) / det;
-    return {c.triangle, Eigen::Vector3d(1 - l1 - l2, l1, l2)};
+    // The grid's Klein coordinates only shortlist (near the rim they are off by 1e-16 over a
+    // side's length); the choice is made on the coordinates in each triangle's own frame.
+    std::pair<int, Eigen::Vector3d> best{-1, Eigen::Vector3d::Constant(std::nan(""))};
+    double best_min = -1e-9;
+    grid_.visit(to_vector(poincare_to_klein(r)), kShortlist, [&](int id, const Eigen::Vector3d&) {
+      const Copy& c = copies_[id];
+      const Eigen::Vector3d bary = frame_barycentric(c.corners, r, own_[c.triangle]);
+      if (bary.minCoeff() > best_min) best_min = bary.minCoeff(), best = {c.triangle, bary};
+    });
+    return best;
   }
 
  private:
+  // Klein coordinates down to −0.05 are looked at again in the triangle's frame.
+  static constexpr double kShortlist = 0.05;
   struct Copy {
     int triangle;
-    Lft back;  // from the binned copy to the triangle's own
+    std::array<Complex, 3> corners;  // moved into (or across) the central polygon
   };
   FundamentalPolygon polygon_;
   TriangleGrid grid_;
   std::vector<Copy> copies_;
-  std::vector<std::array<Eigen::Vector2d, 3>> klein_;
+  std::vector<std::array<Complex, 3>> own_;  // each triangle's own connected copy
 };
 
 }  // namespace
 
 std::shared_ptr<const InverseMap> make_hyperbolic_inverse_map(
-    int genus, const std::vector<std::array<Eigen::Vector3d, 3>>& corners) {
-  return std::make_shared<HyperbolicInverse>(genus, corners);
+    int genus, const std::vector<std::array<Eigen::Vector3d, 3>>& corners,
+    const std::vector<std::array<Eigen::Vector3d, 3>>& anchors) {
+  if (!anchors.empty() && anchors.size() != corners.size())
+    throw InputError("hyperbolic inverse map: " + std::to_string(anchors.size()) +
+                     " triangles of corner anchors for " + std::to_string(corners.size()) +
+                     " triangles; expected one per triangle, or none");
+  return std::make_shared<HyperbolicInverse>(genus, corners, anchors);
 }
 
 std::shared_ptr<const InverseMap> make_inverse_map(ManifoldKind kind,

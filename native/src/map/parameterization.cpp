@@ -69,6 +69,7 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
     // Outputs for the input triangles (virtual caps left out).
     const int C = cm.charts;
     std::vector<std::array<Eigen::Vector3d, 3>> connected;  // per output triangle
+    std::vector<std::array<Eigen::Vector3d, 3>> anchors;    // n-holed torus: corners' vertices
     // Reserved once: grown by doubling, these arrays (about 250 bytes a triangle) touched
     // twice their size in fresh pages on large meshes (README "Speed notes").
     const std::size_t nt = s.capped.triangles.size();
@@ -88,7 +89,7 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       std::array<Eigen::Vector3d, 3> canonical;
       for (int k = 0; k < 3; ++k) canonical[k] = b.vertex[s.mesh.corner_vertex[3 * t + k]];
       // The n-holed torus gives one connected copy, which may reach past the polygon.
-      if (cm.manifold == ManifoldKind::n_torus) canonical = b.corners[t];
+      if (cm.manifold == ManifoldKind::n_torus) anchors.push_back(canonical), canonical = b.corners[t];
       cm.corner_canonical.push_back(canonical);
       // Torus and cylinder: a transition (trigonometry per corner) only into the charts whose
       // window can hold the triangle; the others cannot hold all three corners.
@@ -161,7 +162,7 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       } else {
         cm.distortion = distortion(mesh.positions, cm.triangles, cm.corner_canonical, zero_area);
       }
-      cm.inverse = hyperbolic ? make_hyperbolic_inverse_map(cm.genus, connected)
+      cm.inverse = hyperbolic ? make_hyperbolic_inverse_map(cm.genus, connected, anchors)
                               : make_inverse_map(cm.manifold, std::move(connected));
 
       // The partition chart of each polygon: that of its first triangle's centroid; the
