@@ -183,9 +183,9 @@ class SphereInverse : public InverseMap {
 
 // Klein barycentric coordinates of q in the geodesic triangle w (Poincaré points), evaluated
 // in the frame that moves the corner nearest q to the origin. There the Klein model is nearly
-// linear and the differences are taken from an exact point: a crowded triangle of sides 1e-9
-// near the polygon's corners keeps its relative precision, which differences of Klein points
-// near the rim (absolute round-off 1e-16 against sides of 1e-12) do not. The coordinates are
+// linear and the differences are taken from an exact point: a crowded triangle (couplingdown's
+// needles are 1e-14 wide) keeps its relative precision, which differences of Klein points near
+// the rim (absolute round-off 1e-16 against the Klein image's width) do not. The coordinates are
 // then those of the triangle's own copy (own: its corners there): the Klein model's isometries
 // are projective, and λ_i ∝ λ'_i · x0_i / x0'_i with x0 = cosh of the distance from the
 // origin, the hyperboloid's first coordinate.
@@ -204,7 +204,8 @@ Eigen::Vector3d frame_barycentric(const std::array<Complex, 3>& w, Complex q,
   };
   const int i1 = (n + 1) % 3, i2 = (n + 2) % 3;
   const Complex p1 = centred(w[i1]), p2 = centred(w[i2]), pq = centred(q);
-  const Eigen::Vector2d k1 = to_vector(poincare_to_klein(p1)), k2 = to_vector(poincare_to_klein(p2)),
+  const Eigen::Vector2d k1 = to_vector(poincare_to_klein(p1)),
+                        k2 = to_vector(poincare_to_klein(p2)),
                         kq = to_vector(poincare_to_klein(pq));
   const double det = k1.x() * k2.y() - k1.y() * k2.x();
   Eigen::Vector3d frame;
@@ -239,8 +240,9 @@ class HyperbolicInverse : public InverseMap {
       bool anchored[3] = {false, false, false};
       for (int j = 0; j < 3; ++j) {
         into[j] = polygon_.reduction(z[j]);
-        anchored[j] = !anchors.empty() &&
-                      std::abs(into[j](z[j]) - Complex(anchors[t][j].x(), anchors[t][j].y())) < 1e-9;
+        anchored[j] =
+            !anchors.empty() &&
+            std::abs(into[j](z[j]) - Complex(anchors[t][j].x(), anchors[t][j].y())) < 1e-9;
       }
       for (int i = 0; i < 4; ++i) {
         const Lft g = i < 3 ? into[i] : polygon_.reduction(centre);
@@ -258,7 +260,7 @@ class HyperbolicInverse : public InverseMap {
           }
           // From the corner's vertex point by the short deck transformation between the two
           // copies (the identity where g is the corner's own): a vertex's canonical point,
-          // queried, lies on the corner exactly, and corners far out (|z| = 1 − 1e-5 on
+          // queried, lies on the corner exactly, and corners far out (|z| = 1 − 4e-5 on
           // couplingdown) are not moved by long transformations, whose round-off of 1e-12
           // is 1e-5 of a crowded triangle's coordinates.
           const Lft h = snap_lift((g * into[j].inverse()).normalized(), reduce);
@@ -291,8 +293,9 @@ class HyperbolicInverse : public InverseMap {
   }
 
  private:
-  // Klein coordinates down to −0.05 are looked at again in the triangle's frame.
-  static constexpr double kShortlist = 0.05;
+  // Klein coordinates down to −1 are looked at again in the triangle's frame: across a needle
+  // 1e-14 wide near |z| = 0.9 the grid's coordinates are off by more than the needle's width.
+  static constexpr double kShortlist = 1;
   struct Copy {
     int triangle;
     std::array<Complex, 3> corners;  // moved into (or across) the central polygon

@@ -89,7 +89,8 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       std::array<Eigen::Vector3d, 3> canonical;
       for (int k = 0; k < 3; ++k) canonical[k] = b.vertex[s.mesh.corner_vertex[3 * t + k]];
       // The n-holed torus gives one connected copy, which may reach past the polygon.
-      if (cm.manifold == ManifoldKind::n_torus) anchors.push_back(canonical), canonical = b.corners[t];
+      if (cm.manifold == ManifoldKind::n_torus)
+        anchors.push_back(canonical), canonical = b.corners[t];
       cm.corner_canonical.push_back(canonical);
       // Torus and cylinder: a transition (trigonometry per corner) only into the charts whose
       // window can hold the triangle; the others cannot hold all three corners.

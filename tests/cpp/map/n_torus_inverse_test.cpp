@@ -1,7 +1,7 @@
 // The n-holed torus inverse map on crowded triangles (issue 5): couplingdown's map has needles
 // of hyperbolic area 1e-12 whose connected copies reach |z| = 1 − 4e-5, where a vertex's own
-// canonical point came back with its barycentric coordinate 1 − 1e-3 (63 of its 1841 vertices
-// below 1 − 1e-7, the worst 1 − 0.17).
+// canonical point came back with its own barycentric coordinate below 1 − 1e-7 at 63 of its
+// 1841 vertices (as low as 0.83).
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -32,7 +32,7 @@ struct FarNeedle {
 TEST(NTorusInverse, AVertexOfAFarCrowdedTriangleIsItsCorner) {
   const FarNeedle n;
   ASSERT_GT(std::abs(n.far[0]), 1 - 1e-4);  // the copy lies near the rim, as couplingdown's
-  for (int k = 0; k < 3; ++k)  // the copy's corners reduce to the needle's points
+  for (int k = 0; k < 3; ++k)               // the copy's corners reduce to the needle's points
     ASSERT_LT(std::abs(n.polygon.reduction(n.far[k])(n.far[k]) - n.inside[k]), 1e-9);
   // A neighbour triangle, so that the query has more than one candidate.
   const Complex b = n.inside[0] + Complex(0, 1e-9);
@@ -50,11 +50,11 @@ TEST(NTorusInverse, AVertexOfAFarCrowdedTriangleIsItsCorner) {
     if (t == 1) ASSERT_NE(k, 1);
     EXPECT_EQ(bary[corner], 1.0) << "corner " << k << " found in triangle " << t;
   }
-  // A point inside the needle, a tenth of the way from its long side: located there, with
+  // A point inside the needle, at coordinates (0.1, 0.45, 0.45): located there, with
   // coordinates that match the construction to the round-off of its points (1e-16 over the
-  // needle's 1e-13 height, so 1e-3 of the small coordinate).
-  const Complex q = n.inside[0] + 0.45 * (n.inside[1] - n.inside[0]) +
-                    0.45 * (n.inside[2] - n.inside[0]);
+  // needle's height of 4e-13).
+  const Complex q =
+      n.inside[0] + 0.45 * (n.inside[1] - n.inside[0]) + 0.45 * (n.inside[2] - n.inside[0]);
   const auto [t, bary] = inverse->locate(point(q));
   EXPECT_EQ(t, 0);
   EXPECT_NEAR(bary[1], 0.45, 1e-3);
