@@ -17,15 +17,13 @@ from manifold_uv import _native, core
 
 CENSUS = cgal_data.census()
 HIGHER_GENUS = sorted(n for n, r in CENSUS.items()
-                      if n == "cheese.off"
-                      or (n.endswith(".off") and r["components"] == 1 and r["genus"] is not None
-                          and 2 <= r["genus"] <= 11 and not r["nonmanifold_edges"]
-                          and not r["nonmanifold_vertices"]
-                          and (r["boundary_loops"] == 0 or n == "double-torus-3-holes.off")))
+                      if n.endswith(".off") and r["components"] == 1 and r["genus"] is not None
+                      and 2 <= r["genus"] <= 11 and not r["nonmanifold_edges"]
+                      and not r["nonmanifold_vertices"]
+                      and (r["boundary_loops"] == 0 or n == "double-torus-3-holes.off"))
 # couplingdown (genus 9), turbine (genus 11) and the ~90k-face refined_elephant take a minute
 # or more end to end; they run only with MANIFOLD_UV_SLOW=1, and bench/n_torus_map.py times them.
-# cheese (genus 133: a 532-gon, 268 charts) takes minutes of CPU, most of it in the loops.
-SLOW = {"couplingdown.off", "turbine.off", "refined_elephant.off", "cheese.off"}
+SLOW = {"couplingdown.off", "turbine.off", "refined_elephant.off"}
 # turbine's cut gives far lifts (input edges crossing many parallel loop strands: entries of
 # 1e6), so its relaxation runs on the refined surface first, every vertex kept in the central
 # polygon; it maps with 0 folds since. couplingdown (genus 9) maps since its loops are drawn

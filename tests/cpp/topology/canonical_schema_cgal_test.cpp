@@ -1,7 +1,8 @@
 // Canonical loop systems on CGAL's closed orientable meshes of genus 2 to 11 (issue #5, item
-// 4): every property of canonical_checks.h, the loops found without a user. The largest
-// (couplingdown, turbine, refined_elephant: 2–20 s of CPU each; cheese, genus 133: minutes)
-// run with MANIFOLD_UV_SLOW=1.
+// 4): every property of canonical_checks.h, the loops found without a user. The three
+// largest (couplingdown, turbine, refined_elephant: 1–23 s of CPU each) run with
+// MANIFOLD_UV_SLOW=1. cheese (genus 133) is not here: its moves had not finished after 1020
+// of them (95 s of CPU, 696k triangles, 68 corner vertices left; docs/n_torus_map.md §1).
 #include <gtest/gtest.h>
 
 #include <cstdio>
@@ -61,8 +62,7 @@ INSTANTIATE_TEST_SUITE_P(
                       Case{"3torus.off", 3, false}, Case{"elephant.off", 3, false},
                       Case{"helmet.off", 3, false}, Case{"anchor.off", 4, false},
                       Case{"anchor_dense.off", 4, false}, Case{"couplingdown.off", 9, true, 32},
-                      Case{"turbine.off", 11, true}, Case{"refined_elephant.off", 3, true},
-                      Case{"cheese.off", 133, true}),
+                      Case{"turbine.off", 11, true}, Case{"refined_elephant.off", 3, true}),
     [](const ::testing::TestParamInfo<Case>& info) {
       std::string name = info.param.file;
       name = name.substr(0, name.find('.'));

@@ -63,12 +63,12 @@ struct CanonicalSchemaOptions {
 
 /// The canonical system of a closed, consistently oriented manifold triangle surface (positions
 /// #V by 3, triangles #T, every vertex used; manifoldness is the caller's, as topology analysis
-/// checks it). A surface of fewer than 2000·n triangles is first subdivided 1 -> 4, and the
-/// base's star is refined until the base has 12n + 8 neighbours, so the moves' paths can run
-/// along edges. Throws InputError for no triangles, an index out of range, a boundary, genus 0.
-/// Where the loops end over 3 times the greedy system's length (a twisted marking:
-/// couplingdown), handle slides and tightening are made and two more bases tried, the shortest
-/// loops kept. Cost O(moves · #T' log #T'); moves grow with the genus and the branching of the
+/// checks it). Up to genus 16 a surface of fewer than 2000·n triangles is first subdivided
+/// 1 -> 4 (past it the moves' lanes refine where needed); the base's star is refined until the
+/// base has 12n + 8 neighbours, so the moves' paths can run along edges. Throws InputError for
+/// no triangles, an index out of range, a boundary, genus 0. Up to genus 16, where the loops
+/// end over 3 times the greedy system's length (a twisted marking: couplingdown), handle
+/// slides and tightening are made and two more bases tried, the shortest loops kept. Cost O(moves · #T' log #T'); moves grow with the genus and the branching of the
 /// tree–cotree cut graph (2 to 100 on the tested meshes), #T' with the refinement the moves
 /// need; three times that for a twisted marking.
 CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
