@@ -331,9 +331,9 @@ TEST(CanonicalSchema, SplitEdgesKeepsLoops) {
   EXPECT_THROW(split_edges(s, {{-1, 0}}), InputError);  // outside the vertices
   EXPECT_THROW(split_edges(s, {{0, nv}}), InputError);
   // A bad pair anywhere in the list leaves the surface as it was.
-  const std::size_t before = s.triangles.size();
+  const std::size_t unsplit = s.triangles.size();
   EXPECT_THROW(split_edges(s, {{s.triangles[0][0], s.triangles[0][1]}, {0, nv}}), InputError);
-  EXPECT_EQ(s.triangles.size(), before);
+  EXPECT_EQ(s.triangles.size(), unsplit);
   // Split an edge off the loops: the chain of that edge runs through the midpoint.
   std::set<std::pair<int, int>> loop;
   for (const auto& side : s.sides)
