@@ -11,16 +11,17 @@
 // of the sides, triangles and positions (bit-identical loops give the same line), CPU
 // seconds and the process's peak resident memory. "slab:G:L" names the generated genus-G
 // slab subdivided L times (the tests' generated surfaces).
+#include <sys/resource.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cstdio>
+#include <cstring>
 #include <ctime>
 #include <set>
-#include <cstring>
 #include <string>
 
-#include <sys/resource.h>
-
+#include "../tests/cpp/generated_meshes.h"
 #include "manifold_uv/io/mesh_io.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
 #include "manifold_uv/mesh/triangulation.h"
@@ -28,7 +29,6 @@
 #include "manifold_uv/topology/hole_capping.h"
 #include "manifold_uv/topology/homology_basis.h"
 #include "manifold_uv/topology/topology.h"
-#include "../tests/cpp/generated_meshes.h"
 
 using namespace manifold_uv;
 

@@ -967,7 +967,8 @@ void split_edges(CanonicalSchema& s, const std::vector<std::array<int, 2>>& edge
   // cheese (genus 133, 290k triangles) set inserts were most of the loops stage.
   std::vector<Edge> loop_edges, existing;
   for (const auto& side : s.sides)
-    for (std::size_t i = 0; i + 1 < side.size(); ++i) loop_edges.push_back(key(side[i], side[i + 1]));
+    for (std::size_t i = 0; i + 1 < side.size(); ++i)
+      loop_edges.push_back(key(side[i], side[i + 1]));
   for (const auto& t : s.triangles)
     for (int k = 0; k < 3; ++k) existing.push_back(key(t[k], t[(k + 1) % 3]));
   std::sort(loop_edges.begin(), loop_edges.end());

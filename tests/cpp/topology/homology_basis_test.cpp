@@ -22,7 +22,8 @@ void expect_basis(const PolygonMesh& mesh, int genus) {
     // A closed walk from the base vertex.
     EXPECT_EQ(he.tail(loop.front()), basis.base_vertex);
     EXPECT_EQ(he.head(loop.back()), basis.base_vertex);
-    for (std::size_t i = 0; i + 1 < loop.size(); ++i) EXPECT_EQ(he.head(loop[i]), he.tail(loop[i + 1]));
+    for (std::size_t i = 0; i + 1 < loop.size(); ++i)
+      EXPECT_EQ(he.head(loop[i]), he.tail(loop[i + 1]));
     // The cocycles are dual to the loops.
     for (std::size_t j = 0; j < basis.cocycles.size(); ++j) {
       int period = 0;
@@ -81,7 +82,8 @@ TEST(HomologyBasis, RejectsSurfacesWithBoundary) {
 // length, for every base (canonical_schema's base search relies on that).
 TEST(HomologyBasis, LoopsWithoutCocyclesAreTheSameLoops) {
   for (int n = 1; n <= 4; ++n) {
-    const PolygonMesh mesh = n == 1 ? testing::quad_grid(12, 7, true, true) : testing::holed_slab(n);
+    const PolygonMesh mesh =
+        n == 1 ? testing::quad_grid(12, 7, true, true) : testing::holed_slab(n);
     const Topology topo = analyze(mesh);
     const HalfedgeMesh he(mesh, topo.flipped);
     for (int base : {-1, 0, mesh.vertex_count() / 2}) {
