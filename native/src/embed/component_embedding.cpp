@@ -266,6 +266,57 @@ LimitComparison compare_component(const ComponentEmbedding& e, const LimitSurfac
   return compare_with_limit(limit, diagonal, samples, gaussian);
 }
 
+namespace {
+
+// One mapped component through the fit, the refined fallback and the Gauss–Bonnet check.
+ComponentEmbedding embed_checked(const PolygonMesh& mesh, ComponentMap map,
+                                 const EmbedOptions& options) {
+  ComponentEmbedding e = embed_component(mesh, std::move(map), options);
+  if (!e.surface && options.refine_max_levels > 0) e = embed_refined(mesh, std::move(e), options);
+  // Some points of a coarse component's triangles may leave its charts between the points
+  // checked: a refinement then replaces the surface where one succeeds.
+  if (e.surface && !e.refinement && options.refine_max_levels > 0) {
+    std::string gap = chart_coverage_gap(e.surface->atlas(), e.map, 16);
+    if (!gap.empty()) {
+      ComponentEmbedding attempt = e;
+      attempt.surface = nullptr;
+      attempt.failure = std::move(gap);
+      ComponentEmbedding refined = embed_refined(mesh, std::move(attempt), options);
+      if (refined.surface) e = std::move(refined);
+    }
+  }
+  e.gauss_bonnet = gauss_bonnet(e);
+  return e;
+}
+
+}  // namespace
+
+bool folds(const ComponentEmbedding& e) {
+  return e.gauss_bonnet && e.gauss_bonnet->total.fold &&
+         e.gauss_bonnet->total.fold->area_ratio < kFoldAreaRatio;
+}
+
+ComponentEmbedding embed_unfolded(const PolygonMesh& mesh, const ComponentMap& map,
+                                  ComponentEmbedding folded, const EmbedOptions& options) {
+  if (options.method != EmbedMethod::spline || !folds(folded) ||
+      map.triangles.size() > static_cast<std::size_t>(kUnfoldMaxTriangles))
+    return folded;
+  const double tolerated =
+      std::max(kUnfoldVertexErrorGrowth * folded.vertex_error_max, kRefinedVertexErrorMax);
+  for (const double smoothness : kUnfoldSmoothness) {
+    if (!(smoothness > options.spline.smoothness)) continue;
+    EmbedOptions stiffer = options;
+    stiffer.spline.smoothness = smoothness;
+    ComponentEmbedding e = embed_checked(mesh, map, stiffer);
+    if (e.surface && e.gauss_bonnet && !e.gauss_bonnet->total.fold &&
+        e.vertex_error_max <= tolerated) {
+      e.smoothness = smoothness;
+      return e;
+    }
+  }
+  return folded;
+}
+
 MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   Parameterization p = parameterize(mesh, options.map);
@@ -277,21 +328,8 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
       if (std::optional<ComponentMap> smooth = smooth_sphere_map(mesh, map))
         map = std::move(*smooth);
     const auto fit_start = std::chrono::steady_clock::now();
-    ComponentEmbedding e = embed_component(mesh, std::move(map), options);
-    if (!e.surface && options.refine_max_levels > 0) e = embed_refined(mesh, std::move(e), options);
-    // Some points of a coarse component's triangles may leave its charts between the points
-    // checked: a refinement then replaces the surface where one succeeds.
-    if (e.surface && !e.refinement && options.refine_max_levels > 0) {
-      std::string gap = chart_coverage_gap(e.surface->atlas(), e.map, 16);
-      if (!gap.empty()) {
-        ComponentEmbedding attempt = e;
-        attempt.surface = nullptr;
-        attempt.failure = std::move(gap);
-        ComponentEmbedding refined = embed_refined(mesh, std::move(attempt), options);
-        if (refined.surface) e = std::move(refined);
-      }
-    }
-    e.gauss_bonnet = gauss_bonnet(e);
+    ComponentEmbedding e = embed_checked(mesh, map, options);
+    if (folds(e)) e = embed_unfolded(mesh, map, std::move(e), options);
     // A refined copy's own map counts as part of its fit.
     e.fit_seconds = seconds_since(fit_start);
     result.components.push_back(std::move(e));

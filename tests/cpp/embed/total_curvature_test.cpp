@@ -13,6 +13,7 @@
 #include <nlohmann/json.hpp>
 
 #include "embed_test_support.h"
+#include "manifold_uv/embed/coarse_embedding.h"
 #include "manifold_uv/embed/embed_report.h"
 #include "manifold_uv/embed/mesh_point.h"
 #include "manifold_uv/embed/mesh_refinement.h"
@@ -40,10 +41,11 @@ ComponentEmbedding embed_one(const PolygonMesh& mesh) {
 }
 
 // The theorem on an immersed closed surface, and the report's "gauss_bonnet" saying so.
-void expect_gauss_bonnet(const char* name, const ComponentEmbedding& e, int euler) {
+void expect_gauss_bonnet(const char* name, const ComponentEmbedding& e, int euler,
+                         const TotalCurvatureOptions& options = {}) {
   ASSERT_TRUE(e.surface) << name << ": " << e.failure;
   ASSERT_EQ(closed_euler_characteristic(e.map), std::optional<int>(euler)) << name;
-  const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e));
+  const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e), options);
   const double expected = 2 * M_PI * euler;
   std::printf(
       "[ figures  ] %s: ∫K dA / 4π %.7f (expected %.1f), error bound %.2e, ∫|K| dA / 4π %.3f, "
@@ -62,7 +64,10 @@ void expect_gauss_bonnet(const char* name, const ComponentEmbedding& e, int eule
   EXPECT_EQ(j["resolved"], true) << name;
   EXPECT_EQ(j["holds"], true) << name;
   EXPECT_TRUE(j["fold"].is_null()) << name;
-  EXPECT_DOUBLE_EQ(j["total_curvature"].get<double>(), tc.integral) << name;
+  // The report's figure is embed()'s own quadrature (its budget), the one stored.
+  ASSERT_TRUE(e.gauss_bonnet) << name;
+  EXPECT_FALSE(e.gauss_bonnet->total.fold) << name;
+  EXPECT_DOUBLE_EQ(j["total_curvature"].get<double>(), e.gauss_bonnet->total.integral) << name;
 }
 
 // A recorded fold, through the report (its budget of 8 cells per triangle keeps big meshes
@@ -123,9 +128,14 @@ TEST(TotalCurvature, KnownGapGenusThreeFolds) {
 // blend (its chart independence holds to 1e-14 on them) but (a) and (b): tet-shuffled's
 // surface is an immersion with wrinkles too tight for fixed cells (∫|K| dA / 4π = 3.3), and
 // the adaptive rule gives 1 to its bound; tetrahedron.off's and reference_tetrahedron.off's
-// fits fold (E_s × E_t passes through 0: the area element at 4e-4 and 5e-3 of the median, K up
-// to 2e10, the normal flipping between neighbouring samples), so Gauss–Bonnet does not apply,
-// and the report says "immersion": false with the point.
+// fits folded (E_s × E_t passes through 0: the area element at 4e-4 and 5e-3 of the median,
+// K up to 2e10, the normal flipping between neighbouring samples): the 1e-5 thin-plate term
+// (and the refined fallback's up to 1e-1) let the spline ring across the tetrahedron's edges,
+// E_c's normal turning past π/2 from the mesh's in every chart. tetrahedron.off is now refitted
+// with a thin-plate weight of 1e-2 (embed_unfolded): an immersion, ∫K dA / 4π 1.0025 within
+// its bound 3.7e-2, vertex error 0.114 → 0.087. reference_tetrahedron.off folds at every
+// weight of the ladder (area ratios 8e-4 to 2e-3, measured) and stays a recorded gap, which
+// fails the day it is an immersion.
 TEST(TotalCurvature, TetrahedraImmersedOrFolded) {
   PolygonMesh generated;
   generated.positions = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
@@ -134,11 +144,23 @@ TEST(TotalCurvature, TetrahedraImmersedOrFolded) {
     generated.add_face(f);
   expect_gauss_bonnet("generated tetrahedron", embed_one(generated), 2);
   expect_gauss_bonnet("tet-shuffled.off", embed_one(cgal("tet-shuffled.off")), 2);
-  for (const char* name : {"tetrahedron.off", "reference_tetrahedron.off"}) {
+  {
+    const ComponentEmbedding e = embed_one(cgal("tetrahedron.off"));
+    // Its rounded corners bend tightly: 64 cells per triangle leave a bound of 3.7e-2 · 4π,
+    // so the check is made with a deeper budget.
+    TotalCurvatureOptions deep;
+    deep.max_cells_per_triangle = 256;
+    deep.max_depth = 8;
+    expect_gauss_bonnet("tetrahedron.off", e, 2, deep);
+    EXPECT_EQ(e.smoothness, 1e-2);
+    EXPECT_LE(e.vertex_error_max, kRefinedVertexErrorMax);
+  }
+  for (const char* name : {"reference_tetrahedron.off"}) {
     SCOPED_TRACE(name);
     const PolygonMesh mesh = cgal(name);
     const ComponentEmbedding e = embed_one(mesh);
     ASSERT_TRUE(e.surface) << e.failure;
+    EXPECT_EQ(e.smoothness, 0) << "no stiffer fit unfolded it: the caller's is kept";
     const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e));
     ASSERT_TRUE(tc.fold) << "an immersion now: make this an expect_gauss_bonnet check";
     std::printf(
@@ -166,6 +188,53 @@ TEST(TotalCurvature, TetrahedraImmersedOrFolded) {
     EXPECT_GE(j["fold"]["triangle"].get<int>(), 0);
     EXPECT_LT(j["fold"]["triangle"].get<int>(), 4);
   }
+}
+
+// Coarse meshes with creases whose default fits folded (the report's "immersion": false) and
+// that a stiffer thin-plate term makes immersions (embed_unfolded), with the trade in vertex
+// error measured: cross_quad.off (38 quads) folded with area ratio 1.0e-2, ∫K dA / 4π 1.030
+// (bound 1.66); at 1e-1 it is an immersion, vertex error 0.029 → 0.096. hedra.off folded
+// (3.4e-4); at 1e-4 vertex error 7.2e-4 → 4.5e-3. beam.off folded (3.8e-3); at 1e-1 vertex
+// error 5.3e-3 → 4.4e-2. Each within the accepted max(2 × the folded fit's, 0.1).
+TEST(TotalCurvature, CoarseCreasesUnfoldedByAStifferFit) {
+  for (const auto& [name, smoothness] : std::vector<std::pair<std::string, double>>{
+           {"cross_quad.off", 1e-1}, {"hedra.off", 1e-4}, {"beam.off", 1e-1}}) {
+    SCOPED_TRACE(name);
+    const ComponentEmbedding e = embed_one(cgal(name));
+    expect_gauss_bonnet(name.c_str(), e, 2);
+    EXPECT_EQ(e.smoothness, smoothness);
+    EXPECT_LE(e.vertex_error_max, kRefinedVertexErrorMax);
+    EXPECT_FALSE(folds(e));
+  }
+}
+
+// The refit only replaces a fold: a surface that is an immersion, or another method's, comes
+// back unchanged (same surface object), and so does a folded one that is too large for it.
+TEST(TotalCurvature, UnfoldLeavesOtherEmbeddingsAlone) {
+  const PolygonMesh sphere = icosphere(2);
+  MeshEmbedding m = embed(sphere);
+  ASSERT_EQ(m.components.size(), 1u);
+  ComponentEmbedding e = m.components[0];
+  ASSERT_TRUE(e.surface && e.gauss_bonnet) << e.failure;
+  EXPECT_FALSE(folds(e));
+  const Embedding* before = e.surface.get();
+  const ComponentMap map = e.map;
+  ComponentEmbedding same = embed_unfolded(sphere, map, e, {});
+  EXPECT_EQ(same.surface.get(), before);
+  EXPECT_EQ(same.smoothness, 0);
+  // A fold recorded by hand: the rbf method is never refitted, nor a map above the size limit.
+  Fold fold;
+  fold.area_ratio = kFoldAreaRatio / 2;
+  e.gauss_bonnet->total.fold = fold;
+  ASSERT_TRUE(folds(e));
+  EmbedOptions rbf;
+  rbf.method = EmbedMethod::rbf;
+  EXPECT_EQ(embed_unfolded(sphere, map, e, rbf).surface.get(), before);
+  ASSERT_GT(map.triangles.size(), static_cast<std::size_t>(kUnfoldMaxTriangles));
+  EXPECT_EQ(embed_unfolded(sphere, map, e, {}).surface.get(), before);
+  // A regular flip (area element above kFoldAreaRatio) is no fold of this kind.
+  e.gauss_bonnet->total.fold->area_ratio = 2 * kFoldAreaRatio;
+  EXPECT_FALSE(folds(e));
 }
 
 // Surfaces with boundary have no Gauss–Bonnet figure of this kind (their boundary's geodesic

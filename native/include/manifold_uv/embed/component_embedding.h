@@ -55,6 +55,9 @@ struct ComponentEmbedding {
   /// quadrature cells per triangle (16384 in all on small meshes), about 35 to 300 surface
   /// evaluations per triangle.
   std::optional<GaussBonnet> gauss_bonnet;
+  /// The spline's thin-plate weight where embed_unfolded replaced a folded fit with a stiffer
+  /// one, 0 for the caller's own (EmbedOptions::spline.smoothness).
+  double smoothness = 0;
   /// Wall seconds of the map (map.seconds), fit and measures together, and of the fit and
   /// measures alone (set by embed(): for a component embedded through a refined copy, every
   /// attempt and the refined copies' maps; the OpenSubdiv comparison is not part of it).
@@ -97,6 +100,34 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
 /// against the limit surface of the whole input mesh.
 LimitComparison compare_component(const ComponentEmbedding& e, const LimitSurface& limit,
                                   double diagonal);
+
+/// Whether e's Gauss–Bonnet check found a fold: a normal flip where the area element is below
+/// kFoldAreaRatio of the median (total_curvature.h; the report's "immersion": false).
+bool folds(const ComponentEmbedding& e);
+
+/// A spline fit that folds is not a smooth surface (issue #6). Measured causes: on coarse
+/// meshes with creases (CGAL's tetrahedra, cross_quad.off: 10 to 25 samples per chart) the
+/// weakly smoothed least squares rings across the creases, its normal turning past π/2 from
+/// the mesh's in every chart; on distorted maps of real meshes (elk, 3torus, anchor) the
+/// packed and stretched regions of a chart do the same between their data. A stronger
+/// thin-plate term rounds the creases instead: the component is embedded again (fit, refined
+/// fallback, Gauss–Bonnet) with each of these smoothness weights above the caller's in turn,
+/// and the first that is an immersion (no fold at all) and misses the vertices by at most
+/// kUnfoldVertexErrorGrowth times the folded fit's vertex_error_max, or by the refined
+/// fallback's kRefinedVertexErrorMax, is kept. The weight is not monotone in its effect
+/// (tetrahedron.off is an immersion at 1e-2 and folds again at 1e-1; cross_quad.off only at
+/// 1e-1), hence the ladder. Only components of at most kUnfoldMaxTriangles triangles: on the
+/// large distorted maps no weight up to 1e-1 unfolds them (3torus.off, anchor.off, elk.off
+/// measured), and each step costs a whole embedding (15 s on anchor.off).
+constexpr double kUnfoldSmoothness[] = {1e-4, 1e-3, 1e-2, 1e-1};
+constexpr double kUnfoldVertexErrorGrowth = 2;
+constexpr int kUnfoldMaxTriangles = 128;
+
+/// folded  embed's result for `map` (the map it was fitted on, before any refinement) when
+/// folds(folded); returned unchanged when it does not fold, the method is not the spline or no
+/// stiffer fit passes. Cost: up to one embedding and Gauss–Bonnet check per weight.
+ComponentEmbedding embed_unfolded(const PolygonMesh& mesh, const ComponentMap& map,
+                                  ComponentEmbedding folded, const EmbedOptions& options);
 
 /// Maps and embeds every component. Components whose map is not bijective carry no surface
 /// and their `failure` (the CLI exits 3 for them).
