@@ -116,9 +116,10 @@ bool folds(const ComponentEmbedding& e);
 /// kUnfoldVertexErrorGrowth times the folded fit's vertex_error_max, or by the refined
 /// fallback's kRefinedVertexErrorMax, is kept. The weight is not monotone in its effect
 /// (tetrahedron.off is an immersion at 1e-2 and folds again at 1e-1; cross_quad.off only at
-/// 1e-1), hence the ladder. Only components of at most kUnfoldMaxTriangles triangles: on the
-/// large distorted maps no weight up to 1e-1 unfolds them (3torus.off, anchor.off, elk.off
-/// measured), and each step costs a whole embedding (15 s on anchor.off).
+/// 1e-1), hence the ladder. Only components of at most kUnfoldMaxTriangles triangles: no
+/// weight up to 1e-1 unfolds the distorted maps (anchor.off measured, elk.off at 1e-4; 3torus.off
+/// is small enough to try, and folds at every weight), and on a large one each step costs a
+/// whole embedding (15 s on anchor.off).
 constexpr double kUnfoldSmoothness[] = {1e-4, 1e-3, 1e-2, 1e-1};
 constexpr double kUnfoldVertexErrorGrowth = 2;
 constexpr int kUnfoldMaxTriangles = 128;
