@@ -50,14 +50,14 @@ SLOW = pytest.mark.skipif(not os.environ.get("MANIFOLD_UV_SLOW"),
                           reason="about 70 s of CPU: set MANIFOLD_UV_SLOW=1")
 
 # Gauss-Bonnet's verdict per closed mesh. Immersions on which the theorem holds within the
-# quadrature's bound: tetrahedron.off and cross_quad.off folded until their fits were refitted
-# stiffer (embed_unfolded: thin-plate weights 1e-2 and 1e-1). Still folding (the report's
-# "immersion": false, measured area ratios at the fold): reference_tetrahedron.off (4.8e-3; every
-# weight of the ladder folds), 3torus.off (4.1e-4), anchor.off (1.2e-4) and mpi.off, whose
-# distorted maps no weight up to 1e-1 unfolds. A strict list: a mesh that changes verdict fails.
+# quadrature's bound: the tetrahedra and cross_quad.off folded until their fits were refitted
+# stiffer (embed_unfolded: thin-plate weights 1e-2, 3e-2 and 1e-1). Still folding (the report's
+# "immersion": false, measured area ratios at the fold): 3torus.off (4.1e-4), anchor.off
+# (1.2e-4) and mpi.off, whose distorted maps no weight up to 1e-1 unfolds. A strict list: a
+# mesh that changes verdict fails.
 IMMERSED = {"blob-closed.off", "eight.off", "tetrahedron.off", "tet-shuffled.off",
-            "cross_quad.off"}
-FOLDED = {"reference_tetrahedron.off", "3torus.off", "anchor.off", "mpi.off"}
+            "reference_tetrahedron.off", "cross_quad.off"}
+FOLDED = {"3torus.off", "anchor.off", "mpi.off"}
 
 FIELDS = ("vertex_error_max", "vertex_error_rms", "area")
 LIMIT_FIELDS = ("distance_rms", "distance_max", "gaussian_rms_difference", "mesh_distance_max")

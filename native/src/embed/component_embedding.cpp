@@ -308,7 +308,7 @@ ComponentEmbedding embed_unfolded(const PolygonMesh& mesh, const ComponentMap& m
     EmbedOptions stiffer = options;
     stiffer.spline.smoothness = smoothness;
     ComponentEmbedding e = embed_checked(mesh, map, stiffer);
-    if (e.surface && e.gauss_bonnet && !e.gauss_bonnet->total.fold &&
+    if (e.surface && e.gauss_bonnet && gauss_bonnet_holds(*e.gauss_bonnet) &&
         e.vertex_error_max <= tolerated) {
       e.smoothness = smoothness;
       return e;

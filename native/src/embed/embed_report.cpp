@@ -40,11 +40,8 @@ nlohmann::ordered_json gauss_bonnet_json(const ComponentEmbedding& e) {
     j["immersion"] = false;
   else
     j["immersion"] = nullptr;
-  // A bound above 5% of 4π says nothing about the theorem (rotor's cells ran out at 10.8 · 4π).
-  const bool resolved = tc.error <= 0.05 * 4 * M_PI;
-  j["resolved"] = resolved;
-  j["holds"] =
-      !tc.fold && resolved && std::abs(tc.integral - expected) <= tc.error + 1e-9 * 4 * M_PI;
+  j["resolved"] = tc.error <= kResolvedBound * 4 * M_PI;
+  j["holds"] = gauss_bonnet_holds(*e.gauss_bonnet);
   if (tc.fold) {
     const Eigen::Vector3d& p = tc.fold->position;
     j["fold"] = {{"triangle", input_triangle(e, tc.fold->triangle)},

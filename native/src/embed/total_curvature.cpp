@@ -261,4 +261,10 @@ std::optional<int> closed_euler_characteristic(const ComponentMap& map) {
   }
 }
 
+bool gauss_bonnet_holds(const GaussBonnet& g) {
+  const TotalCurvature& tc = g.total;
+  return !tc.fold && tc.error <= kResolvedBound * 4 * M_PI &&
+         std::abs(tc.integral - 2 * M_PI * g.euler_characteristic) <= tc.error + 1e-9 * 4 * M_PI;
+}
+
 }  // namespace manifold_uv

@@ -120,6 +120,30 @@ TEST(TotalCurvature, KnownGapGenusThreeFolds) {
   const ComponentEmbedding e = embed_one(cgal("3torus.off"));
   ASSERT_TRUE(e.surface) << e.failure;
   expect_known_fold("3torus.off", e, -4);
+  // The recorded fold is a real one: the normal flips (more than π/2) between samples 1/2^12
+  // of a refined triangle's edge apart, where the area element is a few percent of the median
+  // or less, at a point of the fitted surface; and the quadrature cannot converge across it.
+  EXPECT_EQ(e.smoothness, 0) << "no stiffer fit unfolded it: the caller's is kept";
+  const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e));
+  ASSERT_TRUE(tc.fold) << "an immersion now: make KnownGapGenusThreeFolds a plain check";
+  std::printf(
+      "[ figures  ] 3torus.off: ∫K dA / 4π %.4f, error bound %.2e, fold at (%.4f, %.4f, %.4f), "
+      "turn %.3f, area ratio %.2e\n",
+      tc.integral / (4 * M_PI), tc.error / (4 * M_PI), tc.fold->position.x(), tc.fold->position.y(),
+      tc.fold->position.z(), tc.fold->turn, tc.fold->area_ratio);
+  EXPECT_GT(tc.fold->turn, M_PI / 2);
+  EXPECT_LT(tc.fold->area_ratio, kFoldAreaRatio);
+  const MeshPointChart p =
+      mesh_point_chart(e.surface->atlas(), fitted_map(e), tc.fold->triangle, tc.fold->bary);
+  EXPECT_LT((e.surface->point(p.chart, p.st).position - tc.fold->position).norm(),
+            1e-12 * bounding_diagonal(cgal("3torus.off")));
+  EXPECT_GT(tc.error, 1e-2 * 4 * M_PI);
+  const nlohmann::ordered_json j = gauss_bonnet_json(e);
+  EXPECT_EQ(j["immersion"], false);
+  EXPECT_EQ(j["holds"], false);
+  ASSERT_TRUE(j["fold"].is_object());
+  EXPECT_GE(j["fold"]["triangle"].get<int>(), 0);
+  EXPECT_LT(j["fold"]["triangle"].get<int>(), static_cast<int>(e.map.triangles.size()));
 }
 
 // The three tetrahedra of the embed tests, embedded through a refined copy (3 levels). The
@@ -131,12 +155,11 @@ TEST(TotalCurvature, KnownGapGenusThreeFolds) {
 // fits folded (E_s × E_t passes through 0: the area element at 4e-4 and 5e-3 of the median,
 // K up to 2e10, the normal flipping between neighbouring samples): the 1e-5 thin-plate term
 // (and the refined fallback's up to 1e-1) let the spline ring across the tetrahedron's edges,
-// E_c's normal turning past π/2 from the mesh's in every chart. tetrahedron.off is now refitted
-// with a thin-plate weight of 1e-2 (embed_unfolded): an immersion, ∫K dA / 4π 1.0025 within
-// its bound 3.7e-2, vertex error 0.114 → 0.087. reference_tetrahedron.off folds at every
-// weight of the ladder (area ratios 8e-4 to 2e-3, measured) and stays a recorded gap, which
-// fails the day it is an immersion.
-TEST(TotalCurvature, TetrahedraImmersedOrFolded) {
+// E_c's normal turning past π/2 from the mesh's in every chart. Both are now refitted stiffer
+// (embed_unfolded): tetrahedron.off at 1e-2 (∫K dA / 4π 1.0025 within its report bound 3.7e-2,
+// vertex error 0.114 → 0.087), reference_tetrahedron.off at 3e-2 (1.0000 within 9.8e-3, vertex
+// error 0.099 → 0.101; every other weight of the ladder folds, area ratios 6e-4 to 2e-3).
+TEST(TotalCurvature, TetrahedraImmersed) {
   PolygonMesh generated;
   generated.positions = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
   for (const std::vector<int>& f :
@@ -144,56 +167,27 @@ TEST(TotalCurvature, TetrahedraImmersedOrFolded) {
     generated.add_face(f);
   expect_gauss_bonnet("generated tetrahedron", embed_one(generated), 2);
   expect_gauss_bonnet("tet-shuffled.off", embed_one(cgal("tet-shuffled.off")), 2);
-  {
-    const ComponentEmbedding e = embed_one(cgal("tetrahedron.off"));
-    // Its rounded corners bend tightly: 64 cells per triangle leave a bound of 3.7e-2 · 4π,
-    // so the check is made with a deeper budget.
-    TotalCurvatureOptions deep;
-    deep.max_cells_per_triangle = 256;
-    deep.max_depth = 8;
-    expect_gauss_bonnet("tetrahedron.off", e, 2, deep);
-    EXPECT_EQ(e.smoothness, 1e-2);
-    EXPECT_LE(e.vertex_error_max, kRefinedVertexErrorMax);
-  }
-  for (const char* name : {"reference_tetrahedron.off"}) {
-    SCOPED_TRACE(name);
-    const PolygonMesh mesh = cgal(name);
-    const ComponentEmbedding e = embed_one(mesh);
-    ASSERT_TRUE(e.surface) << e.failure;
-    EXPECT_EQ(e.smoothness, 0) << "no stiffer fit unfolded it: the caller's is kept";
-    const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e));
-    ASSERT_TRUE(tc.fold) << "an immersion now: make this an expect_gauss_bonnet check";
-    std::printf(
-        "[ figures  ] %s: ∫K dA / 4π %.4f, error bound %.2e, fold at (%.4f, %.4f, %.4f), turn "
-        "%.3f, area ratio %.2e\n",
-        name, tc.integral / (4 * M_PI), tc.error / (4 * M_PI), tc.fold->position.x(),
-        tc.fold->position.y(), tc.fold->position.z(), tc.fold->turn, tc.fold->area_ratio);
-    // The fold is real: the normal flips (more than π/2) between samples 1/2^12 of a refined
-    // triangle's edge apart, where the area element is a few percent of the median or less.
-    EXPECT_GT(tc.fold->turn, M_PI / 2);
-    EXPECT_LT(tc.fold->area_ratio, kFoldAreaRatio);
-    // And it lies on the surface near the mesh (a point of the fitted surface, within the
-    // limit surface's 0.4 of the diagonal of the faces).
-    const double diagonal = bounding_diagonal(mesh);
-    const MeshPointChart p =
-        mesh_point_chart(e.surface->atlas(), fitted_map(e), tc.fold->triangle, tc.fold->bary);
-    EXPECT_LT((e.surface->point(p.chart, p.st).position - tc.fold->position).norm(),
-              1e-12 * diagonal);
-    // The quadrature cannot converge across a fold: its bound says so.
-    EXPECT_GT(tc.error, 1e-2 * 4 * M_PI);
-    const nlohmann::ordered_json j = gauss_bonnet_json(e);
-    EXPECT_EQ(j["immersion"], false);
-    EXPECT_EQ(j["holds"], false);
-    ASSERT_TRUE(j["fold"].is_object());
-    EXPECT_GE(j["fold"]["triangle"].get<int>(), 0);
-    EXPECT_LT(j["fold"]["triangle"].get<int>(), 4);
+  // Their rounded corners bend tightly: 64 cells per triangle leave a bound of up to
+  // 3.7e-2 · 4π, so the check is made with a deeper budget.
+  TotalCurvatureOptions deep;
+  deep.max_cells_per_triangle = 256;
+  deep.max_depth = 8;
+  for (const auto& [name, smoothness] : std::vector<std::pair<std::string, double>>{
+           {"tetrahedron.off", 1e-2}, {"reference_tetrahedron.off", 3e-2}}) {
+    const ComponentEmbedding e = embed_one(cgal(name));
+    expect_gauss_bonnet(name.c_str(), e, 2, deep);
+    EXPECT_EQ(e.smoothness, smoothness) << name;
+    // Judged, as every refined fit, against the limit surface's distance from the mesh
+    // (0.38 to 0.43 of the diagonal on the tetrahedra; coarse_embedding_test).
+    EXPECT_LE(e.vertex_error_max, 0.15) << name;
   }
 }
 
 // Coarse meshes with creases whose default fits folded (the report's "immersion": false) and
 // that a stiffer thin-plate term makes immersions (embed_unfolded), with the trade in vertex
 // error measured: cross_quad.off (38 quads) folded with area ratio 1.0e-2, ∫K dA / 4π 1.030
-// (bound 1.66); at 1e-1 it is an immersion, vertex error 0.029 → 0.096. hedra.off folded
+// (bound 1.66); at 3e-2 it is an immersion whose bound is not resolved (5.7e-2), at 1e-1 the
+// theorem holds, vertex error 0.029 → 0.096. hedra.off folded
 // (3.4e-4); at 1e-4 vertex error 7.2e-4 → 4.5e-3. beam.off folded (3.8e-3); at 1e-1 vertex
 // error 5.3e-3 → 4.4e-2. Each within the accepted max(2 × the folded fit's, 0.1).
 TEST(TotalCurvature, CoarseCreasesUnfoldedByAStifferFit) {

@@ -112,15 +112,17 @@ bool folds(const ComponentEmbedding& e);
 /// packed and stretched regions of a chart do the same between their data. A stronger
 /// thin-plate term rounds the creases instead: the component is embedded again (fit, refined
 /// fallback, Gauss–Bonnet) with each of these smoothness weights above the caller's in turn,
-/// and the first that is an immersion (no fold at all) and misses the vertices by at most
+/// and the first on which the theorem holds (gauss_bonnet_holds: no fold at all, the bound
+/// resolved, ∫K dA within it of 2πχ) and that misses the vertices by at most
 /// kUnfoldVertexErrorGrowth times the folded fit's vertex_error_max, or by the refined
 /// fallback's kRefinedVertexErrorMax, is kept. The weight is not monotone in its effect
-/// (tetrahedron.off is an immersion at 1e-2 and folds again at 1e-1; cross_quad.off only at
+/// (tetrahedron.off holds at 1e-2 and folds again at 1e-1; reference_tetrahedron.off holds
+/// at 3e-2 only; cross_quad.off is an immersion at 3e-2 with an unresolved bound and holds at
 /// 1e-1), hence the ladder. Only components of at most kUnfoldMaxTriangles triangles: no
 /// weight up to 1e-1 unfolds the distorted maps (anchor.off measured, elk.off at 1e-4; 3torus.off
 /// is small enough to try, and folds at every weight), and on a large one each step costs a
 /// whole embedding (15 s on anchor.off).
-constexpr double kUnfoldSmoothness[] = {1e-4, 1e-3, 1e-2, 1e-1};
+constexpr double kUnfoldSmoothness[] = {1e-4, 1e-3, 1e-2, 3e-2, 1e-1};
 constexpr double kUnfoldVertexErrorGrowth = 2;
 constexpr int kUnfoldMaxTriangles = 128;
 

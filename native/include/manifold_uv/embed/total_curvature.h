@@ -73,6 +73,14 @@ struct GaussBonnet {
   TotalCurvature total;
 };
 
+/// An error bound above this fraction of 4π says nothing about the theorem (rotor.off's cells
+/// ran out at 10.8 · 4π): the figure is not resolved.
+constexpr double kResolvedBound = 0.05;
+
+/// Whether Gauss–Bonnet holds as checked: no flip at all, the bound resolved, and ∫K dA within
+/// the bound (plus 1e-9 · 4π for rounding) of 2πχ. The report's "holds".
+bool gauss_bonnet_holds(const GaussBonnet& g);
+
 /// ∫K dA over map's triangles. Every triangle is integrated in its chart (mesh_point_chart)
 /// by Dunavant's 7-point rule on cells split adaptively (options), level by level. Cost: 7 + 28
 /// surface evaluations per triangle where one level suffices, 115 more per split cell, at most
