@@ -45,6 +45,28 @@ void expect_seams_agree(const ComponentMap& c) {
   EXPECT_LT(worst, 1e-9);
 }
 
+// GGT's premise and conclusion: positive symmetric weights, and the loops' images running once
+// round the flat torus along their own axes.
+void expect_ggt_weights_keep_the_classes(const HalfedgeMesh& he, const HomologyBasis& basis,
+                                         const std::vector<double>& weights,
+                                         const PeriodicMap& map) {
+  for (int h = 0; h < he.halfedge_count(); ++h) {
+    if (!(weights[h] > 0) || weights[h] != weights[he.twin(h)]) {
+      ADD_FAILURE() << "halfedge " << h << ": weight " << weights[h] << ", twin's "
+                    << weights[he.twin(h)];
+      break;
+    }
+  }
+  for (int k = 0; k < 2; ++k) {
+    Eigen::Vector2d period = Eigen::Vector2d::Zero();
+    for (int h : basis.loops[k])
+      period += map.position[he.head(h)] + map.shift[h].cast<double>() - map.position[he.tail(h)];
+    const int axis = map.swapped ? 1 - k : k;
+    EXPECT_NEAR(period[axis], 1, 1e-12);
+    EXPECT_NEAR(period[1 - axis], 0, 1e-12);
+  }
+}
+
 struct Measured {
   Distortion harmonic, relaxed;
   double harmonic_seconds = 0, relaxed_seconds = 0;
@@ -119,18 +141,7 @@ TEST(PeriodicRelax, RelaxedElkKeepsItsLoopsHomologyClasses) {
   EXPECT_GE(stats.rounds_kept, 1);
   EXPECT_NE(weights, initial);
   EXPECT_TRUE(periodic_map_valid(he, map));
-  for (int h = 0; h < he.halfedge_count(); ++h) {
-    ASSERT_GT(weights[h], 0);
-    ASSERT_EQ(weights[h], weights[he.twin(h)]);
-  }
-  for (int k = 0; k < 2; ++k) {
-    Eigen::Vector2d period = Eigen::Vector2d::Zero();
-    for (int h : basis.loops[k])
-      period += map.position[he.head(h)] + map.shift[h].cast<double>() - map.position[he.tail(h)];
-    const int axis = map.swapped ? 1 - k : k;
-    EXPECT_NEAR(period[axis], 1, 1e-12);
-    EXPECT_NEAR(period[1 - axis], 0, 1e-12);
-  }
+  expect_ggt_weights_keep_the_classes(he, basis, weights, map);
 }
 
 // b9_mesh's component 0: a torus of 4,793 triangles with 16 holes capped, whose handle is one
@@ -194,18 +205,7 @@ TEST(PeriodicRelax, CrowdedRelaxLowersTheMeasuredAreaAndKeepsTheClasses) {
     EXPECT_EQ(periodic_distortion(he, mesh.positions, map, 0, measured).area_rms,
               stats.after.area_rms);
     EXPECT_TRUE(periodic_map_valid(he, map));
-    for (int h = 0; h < he.halfedge_count(); ++h) {
-      ASSERT_GT(weights[h], 0);
-      ASSERT_EQ(weights[h], weights[he.twin(h)]);
-    }
-    for (int k = 0; k < 2; ++k) {
-      Eigen::Vector2d period = Eigen::Vector2d::Zero();
-      for (int h : basis.loops[k])
-        period += map.position[he.head(h)] + map.shift[h].cast<double>() - map.position[he.tail(h)];
-      const int axis = map.swapped ? 1 - k : k;
-      EXPECT_NEAR(period[axis], 1, 1e-12);
-      EXPECT_NEAR(period[1 - axis], 0, 1e-12);
-    }
+    expect_ggt_weights_keep_the_classes(he, basis, weights, map);
   }
 }
 
