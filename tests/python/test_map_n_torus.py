@@ -169,3 +169,35 @@ def test_every_face_lies_in_one_chart(name):
 def test_faces_without_a_chart_do_not_grow(name):
     # The measured gap above is a ceiling: a change that loses coverage fails here.
     assert parameterized(name).components[0].faces_without_chart <= WITHOUT_CHART[name]
+
+
+
+@pytest.mark.parametrize("name", sorted(WITHOUT_CHART))
+def test_faces_without_a_chart_still_get_texels_in_the_packed_atlas(name):
+    # A face no chart holds gets an island of its own, laid flat: every packed polygon has
+    # positive area inside the padded square, and no two packed polygons overlap (sampled on
+    # a 512² grid of texel centres, each inside at most one polygon's fan).
+    V, (loops, sizes) = load(name)
+    r = parameterized(name)
+    assert r.components[0].faces_without_chart > 0
+    uv = r.corner_atlas_uv
+    assert uv.min() > 0 and uv.max() < 1
+    n = 512
+    g = (np.arange(n) + 0.5) / n
+    P = np.stack(np.meshgrid(g, g), -1).reshape(-1, 2)
+    inside = np.zeros(len(P), dtype=np.int32)
+    start = 0
+    for f, m in enumerate(sizes):
+        poly = uv[start:start + m]
+        start += m
+        x, y = poly[:, 0], poly[:, 1]
+        area = 0.5 * abs(np.dot(x, np.roll(y, -1)) - np.dot(y, np.roll(x, -1)))
+        assert area > 0, f"face {f} has no texture space in the packed atlas"
+        mine = np.zeros(len(P), dtype=bool)
+        for k in range(1, m - 1):
+            t = poly[[0, k, k + 1]]
+            s = [(t[(j + 1) % 3, 0] - t[j, 0]) * (P[:, 1] - t[j, 1])
+                 - (t[(j + 1) % 3, 1] - t[j, 1]) * (P[:, 0] - t[j, 0]) for j in range(3)]
+            mine |= ((s[0] > 0) & (s[1] > 0) & (s[2] > 0)) | ((s[0] < 0) & (s[1] < 0) & (s[2] < 0))
+        inside += mine
+    assert inside.max() <= 1, f"{int((inside > 1).sum())} texel centres in two packed faces"

@@ -52,6 +52,27 @@ double shelf_pack(std::vector<Island>& islands, const std::vector<int>& order, d
 
 }  // namespace
 
+std::vector<Eigen::Vector2d> lay_flat(const PolygonMesh& mesh, int f) {
+  if (f < 0 || f >= mesh.face_count())
+    throw InputError("lay_flat: face " + std::to_string(f) + " out of range; the mesh has " +
+                     std::to_string(mesh.face_count()) + " faces");
+  const int b = mesh.face_start[f], e = mesh.face_start[f + 1];
+  std::vector<Eigen::Vector2d> uv(e - b, Eigen::Vector2d::Zero());
+  const auto p = [&](int k) -> const Eigen::Vector3d& { return mesh.positions[mesh.corner_vertex[k]]; };
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (int k = b; k < e; ++k) normal += p(k).cross(p(k + 1 < e ? k + 1 : b));
+  if (!(normal.norm() > 0)) return uv;
+  normal.normalize();
+  // The first edge with a length across the normal gives the u axis.
+  Eigen::Vector3d u = Eigen::Vector3d::Zero();
+  for (int k = b + 1; k < e && !(u.norm() > 0); ++k) u = p(k) - p(b) - (p(k) - p(b)).dot(normal) * normal;
+  if (!(u.norm() > 0)) return uv;
+  u.normalize();
+  const Eigen::Vector3d v = normal.cross(u);
+  for (int k = b; k < e; ++k) uv[k - b] = {(p(k) - p(b)).dot(u), (p(k) - p(b)).dot(v)};
+  return uv;
+}
+
 PackedAtlas pack_atlas(const PolygonMesh& mesh, const std::vector<Eigen::Vector2d>& corner_uv,
                        const std::vector<int>& face_chart, const PackOptions& options) {
   if (options.texture_size < 1 || options.padding < 0 || 2 * options.padding >= options.texture_size)

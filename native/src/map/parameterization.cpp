@@ -1,12 +1,14 @@
 #include "manifold_uv/map/parameterization.h"
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
 
 #include "component_builders.h"
 #include "manifold_uv/error.h"
+#include "manifold_uv/map/atlas_packing.h"
 #include "manifold_uv/map/inverse_map.h"
 #include "manifold_uv/mesh/triangulation.h"
 
@@ -40,6 +42,7 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
   result.face_partition.assign(mesh.face_count(), -1);
   std::vector<Eigen::Vector2d> corner_chart_uv(mesh.corner_count(), Eigen::Vector2d::Zero());
   std::vector<int> face_group(mesh.face_count(), -1);
+  std::vector<char> face_mapped(mesh.face_count(), 0);  // a face of a component with a map
   int group_base = 0;
 
   for (std::size_t ci = 0; ci < topo.components.size(); ++ci) {
@@ -170,6 +173,7 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       // polygon's corners go into the atlas in that chart's coordinates.
       for (std::size_t t = 0; t < cm.triangles.size(); ++t) {
         const int f = cm.triangle_face[t];
+        face_mapped[f] = 1;
         if (result.face_partition[f] >= 0) continue;
         Eigen::Vector3d centroid = (cm.corner_canonical[t][0] + cm.corner_canonical[t][1] + cm.corner_canonical[t][2]) / 3;
         if (cm.manifold == ManifoldKind::sphere) centroid.normalize();
@@ -192,10 +196,19 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
     cm.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
     result.components.push_back(std::move(cm));
   }
-  // Polygons whose corners did not all get a chart position stay out of the atlas.
+  // Polygons whose corners did not all get a chart position stay out of the atlas...
   for (int f = 0; f < mesh.face_count(); ++f)
     for (int k = mesh.face_start[f]; k < mesh.face_start[f + 1]; ++k)
       if (!corner_chart_uv[k].allFinite()) face_group[f] = -1;
+  // ...unless their component is mapped: a polygon no chart holds whole (larger than the
+  // charts' overlap, as on 3torus, couplingdown, turbine) gets an island of its own, laid flat,
+  // so a game engine still has texels for it.
+  for (int f = 0; f < mesh.face_count(); ++f) {
+    if (face_group[f] >= 0 || !face_mapped[f]) continue;
+    const std::vector<Eigen::Vector2d> flat = lay_flat(mesh, f);
+    std::copy(flat.begin(), flat.end(), corner_chart_uv.begin() + mesh.face_start[f]);
+    face_group[f] = group_base++;
+  }
   const PackedAtlas packed = pack_atlas(mesh, corner_chart_uv, face_group, options.pack);
   result.corner_atlas_uv = packed.corner_uv;
   result.islands = packed.islands;

@@ -86,5 +86,38 @@ TEST(AtlasPacking, RejectsPaddingThatCannotFit) {
   EXPECT_THROW(pack_atlas(fx.mesh, fx.uv, fx.chart, {0, 0}), InputError);
 }
 
+// A skew planar quad in 3D laid flat: its edge lengths and diagonals kept (an isometry), its
+// winding counter-clockwise, its first corner at the origin and first edge along +u.
+TEST(AtlasPacking, LayFlatIsAnIsometryWindingCounterClockwise) {
+  PolygonMesh mesh;
+  const Eigen::Matrix3d turn = (Eigen::AngleAxisd(0.7, Eigen::Vector3d(1, 2, 3).normalized())).toRotationMatrix();
+  for (const Eigen::Vector3d& p : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(2, 0, 0), Eigen::Vector3d(2.5, 1, 0),
+                                   Eigen::Vector3d(-0.5, 1.5, 0)})
+    mesh.positions.push_back(turn * p + Eigen::Vector3d(1, -2, 0.5));
+  mesh.corner_vertex = {0, 1, 2, 3};
+  mesh.face_start = {0, 4};
+  const std::vector<Eigen::Vector2d> uv = lay_flat(mesh, 0);
+  ASSERT_EQ(uv.size(), 4u);
+  for (int i = 0; i < 4; ++i)
+    for (int j = i + 1; j < 4; ++j)
+      EXPECT_NEAR((uv[i] - uv[j]).norm(), (mesh.positions[i] - mesh.positions[j]).norm(), 1e-12);
+  double twice_area = 0;
+  for (int i = 0; i < 4; ++i) twice_area += uv[i].x() * uv[(i + 1) % 4].y() - uv[i].y() * uv[(i + 1) % 4].x();
+  EXPECT_GT(twice_area, 0);
+  EXPECT_EQ(uv[0], Eigen::Vector2d::Zero());
+  EXPECT_NEAR(uv[1].y(), 0, 1e-12);
+  EXPECT_GT(uv[1].x(), 0);
+}
+
+TEST(AtlasPacking, LayFlatRefusesAFaceOutOfRangeAndFlattensADegenerateOneToAPoint) {
+  PolygonMesh mesh;
+  mesh.positions = {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(1, 1, 1), Eigen::Vector3d(2, 2, 2)};
+  mesh.corner_vertex = {0, 1, 2};
+  mesh.face_start = {0, 3};
+  EXPECT_THROW(lay_flat(mesh, 1), InputError);
+  EXPECT_THROW(lay_flat(mesh, -1), InputError);
+  for (const Eigen::Vector2d& p : lay_flat(mesh, 0)) EXPECT_EQ(p, Eigen::Vector2d::Zero());
+}
+
 }  // namespace
 }  // namespace manifold_uv

@@ -26,6 +26,12 @@ struct PackedAtlas {
   double utilisation = 0;
 };
 
+/// The corners of polygon f laid flat, isometrically where the polygon is planar: projected
+/// onto the plane of its Newell normal, first corner at the origin, first edge along +u, so the
+/// result winds counter-clockwise. An island of its own for a polygon no chart holds whole.
+/// Returns #corners of f points; all (0,0) for a polygon of zero area. Cost O(#corners).
+std::vector<Eigen::Vector2d> lay_flat(const PolygonMesh& mesh, int f);
+
 /// mesh: the input polygons (3D positions give each island's texel density). corner_uv: #L
 /// coordinates of each corner in its face's chart. face_chart: #F which chart that is (faces
 /// of different charts never share an island); -1 leaves a face out (its corners get (0,0)).
