@@ -59,8 +59,7 @@ std::vector<Eigen::Vector2d> lay_flat(const PolygonMesh& mesh, int f) {
   const int b = mesh.face_start[f], e = mesh.face_start[f + 1];
   std::vector<Eigen::Vector2d> uv(e - b, Eigen::Vector2d::Zero());
   const auto p = [&](int k) -> const Eigen::Vector3d& { return mesh.positions[mesh.corner_vertex[k]]; };
-  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
-  for (int k = b; k < e; ++k) normal += p(k).cross(p(k + 1 < e ? k + 1 : b));
+  Eigen::Vector3d normal = newell_normal(mesh, f);
   if (!(normal.norm() > 0)) return uv;
   normal.normalize();
   // The first edge with a length across the normal gives the u axis.

@@ -6,17 +6,6 @@
 namespace manifold_uv {
 namespace {
 
-Eigen::Vector3d newell_normal(const PolygonMesh& mesh, int f) {
-  Eigen::Vector3d n = Eigen::Vector3d::Zero();
-  const int b = mesh.face_start[f], e = mesh.face_start[f + 1];
-  for (int k = b; k < e; ++k) {
-    const Eigen::Vector3d& p = mesh.positions[mesh.corner_vertex[k]];
-    const Eigen::Vector3d& q = mesh.positions[mesh.corner_vertex[k + 1 < e ? k + 1 : b]];
-    n += p.cross(q);
-  }
-  return n;
-}
-
 double cross2(const Eigen::Vector2d& a, const Eigen::Vector2d& b) { return a.x() * b.y() - a.y() * b.x(); }
 
 bool inside_triangle(const Eigen::Vector2d& p, const Eigen::Vector2d& a, const Eigen::Vector2d& b,
@@ -115,6 +104,17 @@ Triangulation triangulate(const PolygonMesh& mesh) {
     ear_clip(mesh, f, normal, out);
   }
   return out;
+}
+
+Eigen::Vector3d newell_normal(const PolygonMesh& mesh, int f) {
+  Eigen::Vector3d n = Eigen::Vector3d::Zero();
+  const int b = mesh.face_start[f], e = mesh.face_start[f + 1];
+  for (int k = b; k < e; ++k) {
+    const Eigen::Vector3d& p = mesh.positions[mesh.corner_vertex[k]];
+    const Eigen::Vector3d& q = mesh.positions[mesh.corner_vertex[k + 1 < e ? k + 1 : b]];
+    n += p.cross(q);
+  }
+  return n;
 }
 
 double polygon_area(const PolygonMesh& mesh, int f) { return 0.5 * newell_normal(mesh, f).norm(); }

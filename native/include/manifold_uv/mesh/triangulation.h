@@ -21,6 +21,10 @@ struct Triangulation {
 /// gives n - 2 triangles. Cost O(sum n^2) in the worst case, O(n) for triangles and quads.
 Triangulation triangulate(const PolygonMesh& mesh);
 
+/// Newell's vector of polygon f: twice its vector area, normal to its best-fit plane, pointing
+/// the way its corners wind. Cost O(#corners of f).
+Eigen::Vector3d newell_normal(const PolygonMesh& mesh, int f);
+
 /// Area of polygon f (the norm of its vector area).
 double polygon_area(const PolygonMesh& mesh, int f);
 
