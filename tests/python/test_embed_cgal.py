@@ -54,8 +54,9 @@ MESHES.append(pytest.param("b9_mesh.off", {"plane", "cylinder", "sphere", "torus
 # quadrature's bound: the tetrahedra and cross_quad.off folded until their fits were refitted
 # stiffer (embed_unfolded: thin-plate weights 1e-2, 3e-2 and 1e-1). Still folding (the report's
 # "immersion": false, measured area ratios at the fold): 3torus.off (4.1e-4), anchor.off
-# (1.2e-4) and mpi.off, whose distorted maps no weight up to 1e-1 unfolds. A strict list: a
-# mesh that changes verdict fails.
+# (1.2e-4) and mpi.off, whose charts' own fits turn over (bench_embed_folds: 94-100% of the
+# flipped points lie where a chart with weight flips) and no weight up to 1e-1 unfolds (the
+# ladder now runs on spheres only). A strict list: a mesh that changes verdict fails.
 IMMERSED = {"blob-closed.off", "eight.off", "tetrahedron.off", "tet-shuffled.off",
             "reference_tetrahedron.off", "cross_quad.off"}
 FOLDED = {"3torus.off", "anchor.off", "mpi.off"}

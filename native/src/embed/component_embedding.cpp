@@ -299,6 +299,7 @@ bool folds(const ComponentEmbedding& e) {
 ComponentEmbedding embed_unfolded(const PolygonMesh& mesh, const ComponentMap& map,
                                   ComponentEmbedding folded, const EmbedOptions& options) {
   if (options.method != EmbedMethod::spline || !folds(folded) ||
+      map.manifold != ManifoldKind::sphere ||
       map.triangles.size() > static_cast<std::size_t>(kUnfoldMaxTriangles))
     return folded;
   const double tolerated =
@@ -329,7 +330,7 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
         map = std::move(*smooth);
     const auto fit_start = std::chrono::steady_clock::now();
     ComponentEmbedding e = embed_checked(mesh, map, options);
-    if (folds(e)) e = embed_unfolded(mesh, map, std::move(e), options);
+    if (options.unfold && folds(e)) e = embed_unfolded(mesh, map, std::move(e), options);
     // A refined copy's own map counts as part of its fit.
     e.fit_seconds = seconds_since(fit_start);
     result.components.push_back(std::move(e));

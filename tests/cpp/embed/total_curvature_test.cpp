@@ -123,7 +123,9 @@ TEST(TotalCurvature, KnownGapGenusThreeFolds) {
   // The recorded fold is a real one: the normal flips (more than π/2) between samples 1/2^12
   // of a refined triangle's edge apart, where the area element is a few percent of the median
   // or less, at a point of the fitted surface; and the quadrature cannot converge across it.
-  EXPECT_EQ(e.smoothness, 0) << "no stiffer fit unfolded it: the caller's is kept";
+  // The ladder is not tried on it (not a sphere): every weight of it folds (area ratios 3.7e-4
+  // to 1.3e-3), which cost 13 s of refits.
+  EXPECT_EQ(e.smoothness, 0) << "the stiffer refits are for spheres only: the caller's is kept";
   const TotalCurvature tc = total_curvature(*e.surface, fitted_map(e));
   ASSERT_TRUE(tc.fold) << "an immersion now: make KnownGapGenusThreeFolds a plain check";
   std::printf(
@@ -229,6 +231,36 @@ TEST(TotalCurvature, UnfoldLeavesOtherEmbeddingsAlone) {
   // A regular flip (area element above kFoldAreaRatio) is no fold of this kind.
   e.gauss_bonnet->total.fold->area_ratio = 2 * kFoldAreaRatio;
   EXPECT_FALSE(folds(e));
+  // Nor is a map other than a sphere's refitted, however small: a 64-triangle torus with a
+  // fold recorded by hand comes back as it is, while its stiffer fit (1e-4, tried directly)
+  // would hold, so the ladder would have replaced it.
+  const PolygonMesh torus = torus_surface(3.0, 1.0, 8, 4).mesh;
+  MeshEmbedding t = embed(torus);
+  ASSERT_EQ(t.components.size(), 1u);
+  ComponentEmbedding folded_torus = t.components[0];
+  ASSERT_TRUE(folded_torus.surface && folded_torus.gauss_bonnet) << folded_torus.failure;
+  ASSERT_LE(folded_torus.map.triangles.size(), static_cast<std::size_t>(kUnfoldMaxTriangles));
+  EmbedOptions stiffer;
+  stiffer.spline.smoothness = kUnfoldSmoothness[0];
+  const ComponentEmbedding refit = embed(torus, stiffer).components.at(0);
+  ASSERT_TRUE(refit.gauss_bonnet);
+  EXPECT_TRUE(gauss_bonnet_holds(*refit.gauss_bonnet));
+  folded_torus.gauss_bonnet->total.fold = fold;
+  ASSERT_TRUE(folds(folded_torus));
+  const Embedding* torus_before = folded_torus.surface.get();
+  const ComponentEmbedding kept = embed_unfolded(torus, folded_torus.map, folded_torus, {});
+  EXPECT_EQ(kept.surface.get(), torus_before);
+  EXPECT_EQ(kept.smoothness, 0);
+}
+
+// EmbedOptions::unfold off keeps the first fit: tetrahedron.off folds as fitted (the ladder
+// unfolds it at 1e-2 by default, TetrahedraImmersed).
+TEST(TotalCurvature, UnfoldOffKeepsTheFoldedFit) {
+  EmbedOptions plain;
+  plain.unfold = false;
+  const ComponentEmbedding e = embed(cgal("tetrahedron.off"), plain).components.at(0);
+  EXPECT_TRUE(folds(e));
+  EXPECT_EQ(e.smoothness, 0);
 }
 
 // Surfaces with boundary have no Gauss–Bonnet figure of this kind (their boundary's geodesic

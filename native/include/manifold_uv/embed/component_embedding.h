@@ -35,6 +35,9 @@ struct EmbedOptions {
   /// this many levels (coarse_embedding.h; 0: never) and this many refined triangles.
   int refine_max_levels = 3;
   int refine_max_triangles = 20000;
+  /// Folded spline fits are refitted stiffer (embed_unfolded); off, embed() keeps the first
+  /// fit as it is (to measure a fold, or where its cost does not pay).
+  bool unfold = true;
 };
 
 struct MeshRefinement;
@@ -118,17 +121,20 @@ bool folds(const ComponentEmbedding& e);
 /// fallback's kRefinedVertexErrorMax, is kept. The weight is not monotone in its effect
 /// (tetrahedron.off holds at 1e-2 and folds again at 1e-1; reference_tetrahedron.off holds
 /// at 3e-2 only; cross_quad.off is an immersion at 3e-2 with an unresolved bound and holds at
-/// 1e-1), hence the ladder. Only components of at most kUnfoldMaxTriangles triangles: no
-/// weight up to 1e-1 unfolds the distorted maps (anchor.off measured, elk.off at 1e-4; 3torus.off
-/// is small enough to try, and folds at every weight), and on a large one each step costs a
+/// 1e-1), hence the ladder. Only sphere components of at most kUnfoldMaxTriangles triangles:
+/// a coarse sphere's map is smoothed before the fit (sphere_map_smoothing.h), so what is left
+/// to fold it is the ringing the weight damps; the other builders' maps keep their crowding,
+/// which it does not (every weight of the ladder folds 3torus.off, refined: area ratios 3.7e-4
+/// to 1.3e-3, 13 s of refits for nothing; mpi.off at 1e-3 and 1e-1: 9.7e-6 and 5.1e-6;
+/// anchor.off at every weight, elk.off at 1e-4), and on a large component each step costs a
 /// whole embedding (15 s on anchor.off).
 constexpr double kUnfoldSmoothness[] = {1e-4, 1e-3, 1e-2, 3e-2, 1e-1};
 constexpr double kUnfoldVertexErrorGrowth = 2;
 constexpr int kUnfoldMaxTriangles = 128;
 
 /// folded  embed's result for `map` (the map it was fitted on, before any refinement) when
-/// folds(folded); returned unchanged when it does not fold, the method is not the spline or no
-/// stiffer fit passes. Cost: up to one embedding and Gauss–Bonnet check per weight.
+/// folds(folded); returned unchanged when it does not fold, the method is not the spline, the
+/// map is not a sphere's or larger than kUnfoldMaxTriangles, or no stiffer fit passes. Cost: up to one embedding and Gauss–Bonnet check per weight.
 ComponentEmbedding embed_unfolded(const PolygonMesh& mesh, const ComponentMap& map,
                                   ComponentEmbedding folded, const EmbedOptions& options);
 
