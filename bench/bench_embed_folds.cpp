@@ -32,7 +32,9 @@ struct ChartFigures {
 
 int main(int argc, char** argv) {
   if (argc < 2) {
-    std::fprintf(stderr, "usage: bench_embed_folds MESH [STEPS] [SMOOTHNESS] [INTERVALS] [SAMPLES_PER_CELL]\n");
+    std::fprintf(
+        stderr,
+        "usage: bench_embed_folds MESH [STEPS] [SMOOTHNESS] [INTERVALS] [SAMPLES_PER_CELL]\n");
     return 2;
   }
   const int steps = argc > 2 ? std::atoi(argv[2]) : 8;
@@ -54,11 +56,12 @@ int main(int argc, char** argv) {
     const std::vector<Eigen::Vector3d>& positions =
         e.refinement ? e.refinement->mesh.positions : mesh.positions;
     const int charts = atlas.chart_count();
-    std::printf("%s: %s genus %d, %zu fitted triangles (levels %d), %d charts, smoothness %g, "
-                "vertex_error_max %.3e\n",
-                argv[1], to_string(map.manifold).c_str(), map.genus, map.triangles.size(),
-                e.refinement ? e.refinement->levels : 0, charts,
-                e.smoothness > 0 ? e.smoothness : options.spline.smoothness, e.vertex_error_max);
+    std::printf(
+        "%s: %s genus %d, %zu fitted triangles (levels %d), %d charts, smoothness %g, "
+        "vertex_error_max %.3e\n",
+        argv[1], to_string(map.manifold).c_str(), map.genus, map.triangles.size(),
+        e.refinement ? e.refinement->levels : 0, charts,
+        e.smoothness > 0 ? e.smoothness : options.spline.smoothness, e.vertex_error_max);
     if (e.gauss_bonnet) {
       const TotalCurvature& tc = e.gauss_bonnet->total;
       std::printf("  gauss-bonnet: integral/2pi chi %.4f, bound/4pi %.2e, fold %s",
@@ -94,9 +97,10 @@ int main(int argc, char** argv) {
           for (int k = 0; k < charts; ++k) {
             if (!s.chart_embedding(k)) continue;
             if (k != p.chart && !atlas.adjacent(p.chart, k)) continue;
-            const auto psi = k == p.chart ? std::optional<ChartJet<2>>(ChartJet<2>{
-                                                p.st, Eigen::Matrix2d::Identity(), {}})
-                                          : atlas.transition(p.chart, k, p.st);
+            const auto psi =
+                k == p.chart
+                    ? std::optional<ChartJet<2>>(ChartJet<2>{p.st, Eigen::Matrix2d::Identity(), {}})
+                    : atlas.transition(p.chart, k, p.st);
             if (!psi) continue;
             const double b = atlas.proto_blend(k, psi->value).value(0);
             if (!(b > 0)) continue;
@@ -120,19 +124,21 @@ int main(int argc, char** argv) {
         }
       if (triangle_flips) flipped_triangles.push_back(t);
     }
-    std::printf("  blended: %lld of %lld points flipped (%.3f%%) in %zu triangles; of them %lld "
-                "where a chart with weight flips, %lld where none does (the blend)\n",
-                blended_flips, points, 100.0 * blended_flips / std::max(points, 1LL),
-                flipped_triangles.size(), fit_flips, blend_flips);
+    std::printf(
+        "  blended: %lld of %lld points flipped (%.3f%%) in %zu triangles; of them %lld "
+        "where a chart with weight flips, %lld where none does (the blend)\n",
+        blended_flips, points, 100.0 * blended_flips / std::max(points, 1LL),
+        flipped_triangles.size(), fit_flips, blend_flips);
     for (int k = 0; k < charts; ++k) {
       const ChartFigures& f = figures[k];
       const auto* spline = dynamic_cast<const SplineEmbedding*>(s.chart_embedding(k));
       if (f.flipped == 0 && f.dominant_flips == 0) continue;
-      std::printf("  chart %3d: %s %d intervals %zu levels, %lld weighted points, %lld flipped "
-                  "(%.2f%% of weight), dominant at %lld blended flips\n",
-                  k, spline ? "spline" : "other", spline ? spline->intervals() : 0,
-                  spline ? spline->levels().size() : 0, f.weighted, f.flipped,
-                  100 * f.flipped_weight / std::max(f.weight, 1e-300), f.dominant_flips);
+      std::printf(
+          "  chart %3d: %s %d intervals %zu levels, %lld weighted points, %lld flipped "
+          "(%.2f%% of weight), dominant at %lld blended flips\n",
+          k, spline ? "spline" : "other", spline ? spline->intervals() : 0,
+          spline ? spline->levels().size() : 0, f.weighted, f.flipped,
+          100 * f.flipped_weight / std::max(f.weight, 1e-300), f.dominant_flips);
     }
     std::printf("  flipped triangles:");
     for (std::size_t i = 0; i < flipped_triangles.size() && i < 40; ++i)

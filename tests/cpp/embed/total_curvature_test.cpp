@@ -245,6 +245,9 @@ TEST(TotalCurvature, UnfoldLeavesOtherEmbeddingsAlone) {
   const ComponentEmbedding refit = embed(torus, stiffer).components.at(0);
   ASSERT_TRUE(refit.gauss_bonnet);
   EXPECT_TRUE(gauss_bonnet_holds(*refit.gauss_bonnet));
+  EXPECT_LE(
+      refit.vertex_error_max,
+      std::max(kUnfoldVertexErrorGrowth * folded_torus.vertex_error_max, kRefinedVertexErrorMax));
   folded_torus.gauss_bonnet->total.fold = fold;
   ASSERT_TRUE(folds(folded_torus));
   const Embedding* torus_before = folded_torus.surface.get();

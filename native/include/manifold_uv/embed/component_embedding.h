@@ -134,7 +134,8 @@ constexpr int kUnfoldMaxTriangles = 128;
 
 /// folded  embed's result for `map` (the map it was fitted on, before any refinement) when
 /// folds(folded); returned unchanged when it does not fold, the method is not the spline, the
-/// map is not a sphere's or larger than kUnfoldMaxTriangles, or no stiffer fit passes. Cost: up to one embedding and Gauss–Bonnet check per weight.
+/// map is not a sphere's or larger than kUnfoldMaxTriangles, or no stiffer fit passes. Cost: up to
+/// one embedding and Gauss–Bonnet check per weight.
 ComponentEmbedding embed_unfolded(const PolygonMesh& mesh, const ComponentMap& map,
                                   ComponentEmbedding folded, const EmbedOptions& options);
 
