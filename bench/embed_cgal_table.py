@@ -25,19 +25,28 @@ SKIPPED = {"couplingdown.off", "turbine.off", "cheese.off"}
 
 
 def mesh_area(path):
-    """Total area of the mesh's polygons (fan-triangulated), from the OFF file."""
+    """Total area of the mesh's polygons (fan-triangulated), from the OFF file. Read line by
+    line: a vertex line may carry colours or normals after its three coordinates, a face line
+    a colour after its indices (COFF, NOFF)."""
     with open(path) as f:
-        words = [w for line in f for w in line.split("#")[0].split()]
-    k = 1 if words[0].upper().endswith("OFF") else 0
-    nv, nf = int(words[k]), int(words[k + 1])
-    k += 3
-    V = np.array(words[k:k + 3 * nv], dtype=float).reshape(nv, 3)
-    k += 3 * nv
+        lines = [ln.split("#")[0].split() for ln in f]
+    lines = [w for w in lines if w]
+    k = 0
+    if lines[0][0].upper().endswith("OFF"):
+        head = lines[0][1:]
+        k = 1
+        if not head:
+            head = lines[1]
+            k = 2
+    else:
+        head = lines[0]
+        k = 1
+    nv, nf = int(head[0]), int(head[1])
+    V = np.array([[float(x) for x in lines[k + i][:3]] for i in range(nv)])
     area = 0.0
-    for _ in range(nf):
-        n = int(words[k])
-        idx = [int(w) for w in words[k + 1:k + 1 + n]]
-        k += 1 + n
+    for words in lines[k + nv:k + nv + nf]:
+        n = int(words[0])
+        idx = [int(w) for w in words[1:1 + n]]
         for i in range(1, n - 1):
             area += 0.5 * np.linalg.norm(np.cross(V[idx[i]] - V[idx[0]], V[idx[i + 1]] - V[idx[0]]))
     return area
