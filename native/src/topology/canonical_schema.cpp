@@ -12,6 +12,7 @@
 #include "manifold_uv/error.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
 #include "manifold_uv/topology/homology_basis.h"
+#include "manifold_uv/topology/one_vertex_system.h"
 
 namespace manifold_uv {
 namespace {
@@ -20,6 +21,9 @@ using Edge = std::pair<int, int>;
 Edge key(int a, int b) { return std::minmax(a, b); }
 
 HalfedgeMesh surface_halfedges(const CanonicalSchema& s);
+std::set<Edge> greedy_cut(CanonicalSchema& s);
+bool moves_from_cut(CanonicalSchema& s, const CanonicalSchemaOptions& options,
+                    std::size_t budget, std::set<Edge> cut);
 
 // split_edges without its checks, for edges read off the surface and off the loops.
 void split_checked_edges(CanonicalSchema& s, const std::vector<std::array<int, 2>>& edges);
@@ -759,6 +763,19 @@ HalfedgeMesh surface_halfedges(const CanonicalSchema& s) {
 // (s left half done) once the vertex moves refine past `budget` triangles (0: no limit).
 bool loops_from_base(CanonicalSchema& s, const CanonicalSchemaOptions& options,
                      std::size_t budget) {
+  std::set<Edge> cut;
+  if (s.genus >= options.one_vertex_min_genus) {
+    // Strands: one corner vertex from the start, the base's corners each holding a phantom.
+    for (const auto& loop : one_vertex_loops(s))
+      for (std::size_t k = 0; k + 1 < loop.size(); ++k) cut.insert(key(loop[k], loop[k + 1]));
+  } else {
+    cut = greedy_cut(s);
+  }
+  return moves_from_cut(s, options, budget, std::move(cut));
+}
+
+// The base's star refined, then the greedy system's union of loops.
+std::set<Edge> greedy_cut(CanonicalSchema& s) {
   for (;;) {
     const HalfedgeMesh he = surface_halfedges(s);
     std::vector<std::array<int, 2>> star;
@@ -775,7 +792,12 @@ bool loops_from_base(CanonicalSchema& s, const CanonicalSchemaOptions& options,
   std::set<Edge> cut;
   for (const auto& loop : basis.loops)
     for (int h : loop) cut.insert(key(he.tail(h), he.head(h)));
+  return cut;
+}
 
+// The vertex and word moves from cut graph `cut`, then the handle slides and the tightening.
+bool moves_from_cut(CanonicalSchema& s, const CanonicalSchemaOptions& options,
+                    std::size_t budget, std::set<Edge> cut) {
   CutSurface cs(s, std::move(cut), s.base_vertex);
   cs.prune();
   const int limit = 64 * static_cast<int>(cs.walk().size()) + 64;
@@ -880,6 +902,9 @@ CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
   check_tightening(options.tighten_passes, options.tighten_margin);
   if (options.slide_moves < 0)
     throw InputError("handle slides must be >= 0, got " + std::to_string(options.slide_moves));
+  if (options.one_vertex_min_genus < 1)
+    throw InputError("the strands' least genus must be >= 1, got " +
+                     std::to_string(options.one_vertex_min_genus));
   CanonicalSchema s;
   s.positions = positions;
   s.triangles = triangles;

@@ -59,6 +59,11 @@ struct CanonicalSchemaOptions {
   int tighten_passes = 0;
   /// A side is replaced only by a path shorter than (1 - tighten_margin) times its length.
   double tighten_margin = 1e-3;
+  /// From this genus up the greedy loops are made disjoint at once by parallel strands
+  /// (one_vertex_system.h) instead of vertex moves, so only the word moves remain: on cheese
+  /// (genus 133) the vertex moves grew the surface quadratically (644k triangles, 90 s CPU at
+  /// the 1000th move, no end). Below it every mesh keeps its loops bit for bit.
+  int one_vertex_min_genus = 17;
 };
 
 /// The canonical system of a closed, consistently oriented manifold triangle surface (positions
