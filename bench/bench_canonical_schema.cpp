@@ -9,7 +9,8 @@
 // With --fingerprint first, canonical_schema alone with its default options, one line per
 // mesh: refined vertex and triangle counts, moves, loops_length to 17 digits, an FNV-1a hash
 // of the sides, triangles and positions (bit-identical loops give the same line), CPU
-// seconds and the process's peak resident memory. "slab:G:L" names the generated genus-G
+// seconds and the process's peak resident memory. With --strands first, one_vertex_loops alone
+// through the vertex nearest the centroid: refined triangles, loop vertices, CPU seconds. "slab:G:L" names the generated genus-G
 // slab subdivided L times (the tests' generated surfaces).
 #include <sys/resource.h>
 
@@ -27,6 +28,7 @@
 #include "manifold_uv/mesh/triangulation.h"
 #include "manifold_uv/topology/canonical_schema.h"
 #include "manifold_uv/topology/hole_capping.h"
+#include "manifold_uv/topology/one_vertex_system.h"
 #include "manifold_uv/topology/homology_basis.h"
 #include "manifold_uv/topology/topology.h"
 
@@ -80,10 +82,41 @@ int fingerprint(int argc, char** argv) {
   return 0;
 }
 
+int strands(int argc, char** argv) {
+  for (int i = 2; i < argc; ++i) {
+    const PolygonMesh mesh = load(argv[i]);
+    const Topology topo = analyze(mesh);
+    const CappedComponent cap = cap_holes(mesh, topo, 0, triangulate(mesh));
+    CanonicalSchema s;
+    s.positions = capped_positions(mesh, cap);
+    s.triangles = cap.triangles;
+    for (std::size_t t = 0; t < s.triangles.size(); ++t)
+      s.triangle_origin.push_back(static_cast<int>(t));
+    PolygonMesh pm;
+    pm.positions = s.positions;
+    for (const auto& t : s.triangles) pm.add_face({t[0], t[1], t[2]});
+    const HalfedgeMesh he(pm, std::vector<char>(pm.face_count(), 0));
+    s.base_vertex = homology_loops(he, s.positions).base_vertex;
+    const std::clock_t c0 = std::clock();
+    const std::vector<std::vector<int>> loops = one_vertex_loops(s);
+    const double cpu = static_cast<double>(std::clock() - c0) / CLOCKS_PER_SEC;
+    std::size_t on_loops = 0;
+    for (const auto& loop : loops) on_loops += loop.size() - 2;
+    rusage usage{};
+    getrusage(RUSAGE_SELF, &usage);
+    std::printf("%s	loops %zu	triangles %zu -> %zu	loop vertices %zu	cpu %.2f	peak %.0f MB\n",
+                argv[i], loops.size(), cap.triangles.size(), s.triangles.size(), on_loops, cpu,
+                usage.ru_maxrss / 1024.0);
+    std::fflush(stdout);
+  }
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   if (argc > 1 && std::strcmp(argv[1], "--fingerprint") == 0) return fingerprint(argc, argv);
+  if (argc > 1 && std::strcmp(argv[1], "--strands") == 0) return strands(argc, argv);
   for (int i = 1; i < argc; ++i) {
     const PolygonMesh mesh = load(argv[i]);
     const Topology topo = analyze(mesh);

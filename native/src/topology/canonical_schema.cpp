@@ -758,6 +758,56 @@ HalfedgeMesh surface_halfedges(const CanonicalSchema& s) {
   return HalfedgeMesh(pm, std::vector<char>(nt, 0));
 }
 
+// The word moves of loops_from_base, each chosen for the shortest new side: the path between
+// its two corners is homotopic to the disk's boundary between them, so the shorter of the two
+// boundary arcs bounds it. On cheese (genus 133, strands) the cut still grows past bound:
+// 41k edges before the first move, 118k at the 73rd, 320k at the 81st (788k at the 75th in
+// index order); the sides of the word moves are concatenations of earlier ones.
+bool shortest_word_move(CutSurface& cs, const Word& w, const std::vector<char>& in_block,
+                        const std::vector<Eigen::Vector3d>& x) {
+  const HalfedgeMesh& m = cs.he();
+  const int L = static_cast<int>(w.sides.size());
+  auto at = [&](int i) { return ((i % L) + L) % L; };
+  std::vector<double> prefix(L + 1, 0);
+  for (int i = 0; i < L; ++i) {
+    double l = 0;
+    for (int h : w.sides[i]) l += (x[m.head(h)] - x[m.tail(h)]).norm();
+    prefix[i + 1] = prefix[i] + l;
+  }
+  // The boundary from side `from` through side `to`, or the rest, the shorter.
+  auto bound = [&](int from, int to) {
+    const double a = to >= from ? prefix[to + 1] - prefix[from]
+                                : prefix[L] - prefix[from] + prefix[to + 1];
+    return std::min(a, prefix[L] - a);
+  };
+  double best = std::numeric_limits<double>::infinity();
+  int p = -1, q = -1, glue = -1;
+  // a c ā: cut from the corner before ā to the corner before c̄, glue along ā.
+  for (int i = 0; i < L; ++i) {
+    const int c = at(i + 1), abar = at(i + 2);
+    if (in_block[i] || in_block[c] || w.pair[i] != abar) continue;
+    const int cbar = w.pair[c];
+    const double l = bound(abar, at(cbar - 1));
+    if (l < best) best = l, p = c, q = at(cbar - 1), glue = abar;
+  }
+  if (glue < 0) {
+    // A linked pair a … b … ā … b̄: cut from the corner after a to the corner before ā.
+    for (int i = 0; i < L; ++i) {
+      if (in_block[i]) continue;
+      const int abar = w.pair[i], span = at(abar - i);
+      int b = -1;
+      for (int j = at(i + 1); j != abar && b < 0; j = at(j + 1))
+        if (at(w.pair[j] - i) > span) b = j;
+      if (b < 0) continue;
+      const double l = bound(at(i + 1), at(abar - 1));
+      if (l < best) best = l, p = i, q = at(abar - 1), glue = b;
+    }
+  }
+  if (glue < 0) return false;
+  cs.cut_and_paste(w.sides[p].back(), w.sides[q].back(), w.sides[glue]);
+  return true;
+}
+
 // The loops from s.base_vertex on the subdivided surface s: the base's star refined, the
 // greedy system, the vertex and word moves, then the handle slides and the tightening. False
 // (s left half done) once the vertex moves refine past `budget` triangles (0: no limit).
@@ -867,6 +917,10 @@ bool moves_from_cut(CanonicalSchema& s, const CanonicalSchemaOptions& options,
     // Three consecutive free sides a c ā: cut from the corner before ā to the corner before
     // c̄, glue along ā; c and the new side make a block.
     bool moved = false;
+    if (s.genus >= options.one_vertex_min_genus) {
+      moved = shortest_word_move(cs, w, in_block, s.positions);
+      if (!moved) throw std::logic_error("canonical_schema: a one-vertex word without a move");
+    }
     for (int i = 0; i < L && !moved; ++i) {
       const int c = at(i + 1), abar = at(i + 2);
       if (in_block[i] || in_block[c] || w.pair[i] != abar) continue;
