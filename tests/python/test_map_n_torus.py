@@ -33,6 +33,9 @@ SLOW = {"couplingdown.off", "turbine.off", "refined_elephant.off"}
 # `locate` give a vertex its own coordinate as 1 − 1.2e-6 (63 of 1841 vertices below 1 − 1e-7);
 # the inverse map now puts each moved copy's corners on their vertices' canonical points and
 # evaluates in a frame centred on the nearest corner, and every sampled vertex comes back as 1.
+# cheese (genus 133) is in neither set: its loops stage does not end (the word moves after the
+# strands grow the cut past bound, docs/n_torus_map.md §1 item 7), and a run that does not end
+# cannot be a strict xfail. OneVertexSystem.CheeseGetsDisjointLoops (C++, SLOW) checks its strands.
 RUN_SLOW = os.environ.get("MANIFOLD_UV_SLOW") == "1"
 def load(name):
     V, loops, sizes = _native.read_mesh(cgal_data.mesh_path(name))

@@ -1,8 +1,10 @@
 // Canonical loop systems on CGAL's closed orientable meshes of genus 2 to 11 (issue #5, item
 // 4): every property of canonical_checks.h, the loops found without a user. The three
 // largest (couplingdown, turbine, refined_elephant: 1–23 s of CPU each) run with
-// MANIFOLD_UV_SLOW=1. cheese (genus 133) is not here: its moves had not finished after 1020
-// of them (95 s of CPU, 696k triangles, 68 corner vertices left; docs/n_torus_map.md §1).
+// MANIFOLD_UV_SLOW=1. cheese (genus 133) is not here: a run that does not end cannot be a
+// test. Its vertex moves are gone (strands: one_vertex_system_test.cpp checks its 266
+// disjoint loops), but its word moves grow the cut past bound (320k cut edges, 1.23M
+// triangles at the 81st of 266; docs/n_torus_map.md §1, item 7).
 #include <gtest/gtest.h>
 
 #include <cstdio>

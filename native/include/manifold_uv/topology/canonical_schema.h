@@ -73,7 +73,10 @@ struct CanonicalSchemaOptions {
 /// base has 12n + 8 neighbours, so the moves' paths can run along edges. Throws InputError for
 /// no triangles, an index out of range, a boundary, genus 0. Up to genus 16, where the loops
 /// end over 3 times the greedy system's length (a twisted marking: couplingdown), handle
-/// slides and tightening are made and two more bases tried, the shortest loops kept. Cost O(moves · #T' log #T'); moves grow with the genus and the branching of the
+/// slides and tightening are made and two more bases tried, the shortest loops kept. From
+/// genus options.one_vertex_min_genus (17) up there are no vertex moves: the greedy loops are
+/// made disjoint by parallel strands (one_vertex_system.h) and only the word moves follow,
+/// each taken where the shorter boundary arc between its corners is shortest. Cost O(moves · #T' log #T'); moves grow with the genus and the branching of the
 /// tree–cotree cut graph (2 to 100 on the tested meshes), #T' with the refinement the moves
 /// need; three times that for a twisted marking.
 CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
