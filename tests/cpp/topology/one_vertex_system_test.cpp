@@ -12,6 +12,8 @@
 #include <ctime>
 #include <numeric>
 #include <set>
+#include <string>
+#include <utility>
 
 #include <Eigen/Geometry>
 
@@ -159,23 +161,42 @@ TEST(OneVertexSystem, StrandsAreSimpleDisjointLoopsCuttingOneDisk) {
   }
 }
 
+CanonicalSchema cgal_surface(const std::string& file, int genus) {
+  const PolygonMesh mesh = read_mesh(testing::cgal_meshes_dir() + "/" + file);
+  const Topology topo = analyze(mesh);
+  const CappedComponent cap = cap_holes(mesh, topo, 0, triangulate(mesh));
+  CanonicalSchema s;
+  s.genus = genus;
+  s.positions = capped_positions(mesh, cap);
+  s.triangles = cap.triangles;
+  s.triangle_origin.resize(s.triangles.size());
+  std::iota(s.triangle_origin.begin(), s.triangle_origin.end(), 0);
+  s.base_vertex = homology_loops(testing::refined_halfedges(s), s.positions).base_vertex;
+  return s;
+}
+
+// The strands on real meshes (coarse 3torus, needles on helmet, a capped hole): the same
+// checks, no subdivision first.
+TEST(OneVertexSystem, StrandsOnCgalMeshes) {
+  const std::pair<const char*, int> meshes[] = {
+      {"eight.off", 2}, {"joint.off", 2}, {"double-torus-3-holes.off", 2}, {"femur.off", 2},
+      {"3torus.off", 3}, {"elephant.off", 3}, {"helmet.off", 3}, {"anchor.off", 4},
+      {"anchor_dense.off", 4}};
+  for (const auto& [file, genus] : meshes) {
+    const CanonicalSchema input = cgal_surface(file, genus);
+    CanonicalSchema s = input;
+    const std::vector<std::vector<int>> loops = one_vertex_loops(s);
+    std::printf("%s: ", file);
+    expect_one_vertex_system(input, s, loops);
+  }
+}
+
 // cheese (genus 133, 17,786 triangles): 266 loops from the strands, where the vertex moves
 // grew the surface quadratically (644k triangles at the 1000th move, no end). Measured: 181k
 // refined triangles, 40.6k loop vertices, 0.2 s of CPU. Slow for the checks' 266 cocycles.
 TEST(OneVertexSystem, CheeseGetsDisjointLoops) {
   if (std::getenv("MANIFOLD_UV_SLOW") == nullptr) GTEST_SKIP() << "set MANIFOLD_UV_SLOW=1";
-  const PolygonMesh mesh = read_mesh(testing::cgal_meshes_dir() + "/cheese.off");
-  const Topology topo = analyze(mesh);
-  ASSERT_EQ(topo.components.size(), 1u);
-  const CappedComponent cap = cap_holes(mesh, topo, 0, triangulate(mesh));
-  CanonicalSchema input;
-  input.genus = 133;
-  input.positions = capped_positions(mesh, cap);
-  input.triangles = cap.triangles;
-  input.triangle_origin.resize(input.triangles.size());
-  std::iota(input.triangle_origin.begin(), input.triangle_origin.end(), 0);
-  input.base_vertex =
-      homology_loops(testing::refined_halfedges(input), input.positions).base_vertex;
+  const CanonicalSchema input = cgal_surface("cheese.off", 133);
   CanonicalSchema s = input;
   const std::clock_t start = std::clock();
   const std::vector<std::vector<int>> loops = one_vertex_loops(s);
