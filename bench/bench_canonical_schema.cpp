@@ -10,8 +10,8 @@
 // mesh: refined vertex and triangle counts, moves, loops_length to 17 digits, an FNV-1a hash
 // of the sides, triangles and positions (bit-identical loops give the same line), CPU
 // seconds and the process's peak resident memory. With --strands first, one_vertex_loops alone
-// through the vertex nearest the centroid: refined triangles, loop vertices, CPU seconds. "slab:G:L" names the generated genus-G
-// slab subdivided L times (the tests' generated surfaces).
+// through the vertex nearest the centroid: refined triangles, loop vertices, CPU seconds.
+// "slab:G:L" names the generated genus-G slab subdivided L times (the tests' generated surfaces).
 #include <sys/resource.h>
 
 #include <algorithm>
@@ -28,8 +28,8 @@
 #include "manifold_uv/mesh/triangulation.h"
 #include "manifold_uv/topology/canonical_schema.h"
 #include "manifold_uv/topology/hole_capping.h"
-#include "manifold_uv/topology/one_vertex_system.h"
 #include "manifold_uv/topology/homology_basis.h"
+#include "manifold_uv/topology/one_vertex_system.h"
 #include "manifold_uv/topology/topology.h"
 
 using namespace manifold_uv;
@@ -104,9 +104,11 @@ int strands(int argc, char** argv) {
     for (const auto& loop : loops) on_loops += loop.size() - 2;
     rusage usage{};
     getrusage(RUSAGE_SELF, &usage);
-    std::printf("%s	loops %zu	triangles %zu -> %zu	loop vertices %zu	cpu %.2f	peak %.0f MB\n",
-                argv[i], loops.size(), cap.triangles.size(), s.triangles.size(), on_loops, cpu,
-                usage.ru_maxrss / 1024.0);
+    std::printf(
+        "%s	loops %zu	triangles %zu -> %zu	loop vertices %zu	cpu %.2f	"
+        "peak %.0f MB\n",
+        argv[i], loops.size(), cap.triangles.size(), s.triangles.size(), on_loops, cpu,
+        usage.ru_maxrss / 1024.0);
     std::fflush(stdout);
   }
   return 0;

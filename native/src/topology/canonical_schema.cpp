@@ -22,8 +22,8 @@ Edge key(int a, int b) { return std::minmax(a, b); }
 
 HalfedgeMesh surface_halfedges(const CanonicalSchema& s);
 std::set<Edge> greedy_cut(CanonicalSchema& s);
-bool moves_from_cut(CanonicalSchema& s, const CanonicalSchemaOptions& options,
-                    std::size_t budget, std::set<Edge> cut);
+bool moves_from_cut(CanonicalSchema& s, const CanonicalSchemaOptions& options, std::size_t budget,
+                    std::set<Edge> cut);
 
 // split_edges without its checks, for edges read off the surface and off the loops.
 void split_checked_edges(CanonicalSchema& s, const std::vector<std::array<int, 2>>& edges);
@@ -776,8 +776,8 @@ bool shortest_word_move(CutSurface& cs, const Word& w, const std::vector<char>& 
   }
   // The boundary from side `from` through side `to`, or the rest, the shorter.
   auto bound = [&](int from, int to) {
-    const double a = to >= from ? prefix[to + 1] - prefix[from]
-                                : prefix[L] - prefix[from] + prefix[to + 1];
+    const double a =
+        to >= from ? prefix[to + 1] - prefix[from] : prefix[L] - prefix[from] + prefix[to + 1];
     return std::min(a, prefix[L] - a);
   };
   double best = std::numeric_limits<double>::infinity();
@@ -846,8 +846,8 @@ std::set<Edge> greedy_cut(CanonicalSchema& s) {
 }
 
 // The vertex and word moves from cut graph `cut`, then the handle slides and the tightening.
-bool moves_from_cut(CanonicalSchema& s, const CanonicalSchemaOptions& options,
-                    std::size_t budget, std::set<Edge> cut) {
+bool moves_from_cut(CanonicalSchema& s, const CanonicalSchemaOptions& options, std::size_t budget,
+                    std::set<Edge> cut) {
   CutSurface cs(s, std::move(cut), s.base_vertex);
   cs.prune();
   const int limit = 64 * static_cast<int>(cs.walk().size()) + 64;

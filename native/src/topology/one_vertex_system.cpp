@@ -1,13 +1,12 @@
 #include "manifold_uv/topology/one_vertex_system.h"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <limits>
 #include <stdexcept>
 #include <string>
 #include <utility>
-
-#include <Eigen/Geometry>
 
 #include "manifold_uv/error.h"
 #include "manifold_uv/mesh/halfedge_mesh.h"
@@ -44,13 +43,13 @@ int rotate_back(const HalfedgeMesh& m, int h) { return m.twin(m.next(m.next(h)))
 
 // One end of a generator edge: where its loop leaves the tree's neighbourhood.
 struct Exit {
-  int slot = -1;     // halfedge along the generator, leaving the tree vertex at this end
-  int loop = -1;     // generator index
-  int pos = -1;      // position in the depth-first tour of the tree
-  int subtree = -1;  // the base's child whose subtree holds tail(slot); -1 at the base
-  bool right = true;  // sweeps round its path's vertices in rotate order
-  std::vector<int> path;      // tree vertices from the base's child to tail(slot)
-  std::vector<int> crossed;   // halfedges crossed, each near its tail, in order
+  int slot = -1;             // halfedge along the generator, leaving the tree vertex at this end
+  int loop = -1;             // generator index
+  int pos = -1;              // position in the depth-first tour of the tree
+  int subtree = -1;          // the base's child whose subtree holds tail(slot); -1 at the base
+  bool right = true;         // sweeps round its path's vertices in rotate order
+  std::vector<int> path;     // tree vertices from the base's child to tail(slot)
+  std::vector<int> crossed;  // halfedges crossed, each near its tail, in order
   std::vector<std::pair<int, int>> points;  // (phantom, loop) vertex per crossing, then the exit
 };
 

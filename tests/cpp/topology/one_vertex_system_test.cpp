@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cstdio>
 #include <cstdlib>
 #include <ctime>
@@ -15,13 +16,11 @@
 #include <string>
 #include <utility>
 
-#include <Eigen/Geometry>
-
 #include "canonical_checks.h"
 #include "generated_meshes.h"
 #include "manifold_uv/error.h"
-#include "manifold_uv/mesh/halfedge_mesh.h"
 #include "manifold_uv/io/mesh_io.h"
+#include "manifold_uv/mesh/halfedge_mesh.h"
 #include "manifold_uv/mesh/triangulation.h"
 #include "manifold_uv/topology/hole_capping.h"
 #include "manifold_uv/topology/homology_basis.h"
@@ -124,8 +123,7 @@ void expect_one_vertex_system(const CanonicalSchema& input, const CanonicalSchem
   }
   for (std::size_t t = 0; t < input.triangles.size(); ++t) {
     const auto& o = input.triangles[t];
-    const double want = area(input.positions[o[0]], input.positions[o[1]],
-                             input.positions[o[2]]);
+    const double want = area(input.positions[o[0]], input.positions[o[1]], input.positions[o[2]]);
     EXPECT_NEAR(covered[t], want, 1e-9 * want) << "input triangle " << t;
   }
   // Every input edge's chain runs along it, monotonically, over refined edges.
@@ -148,8 +146,8 @@ void expect_one_vertex_system(const CanonicalSchema& input, const CanonicalSchem
         last = t;
       }
     }
-  std::printf("genus %d: %zu -> %zu triangles, %zu loop vertices, longest edge chain %zu\n",
-              genus, input.triangles.size(), s.triangles.size(), seen.size(), longest);
+  std::printf("genus %d: %zu -> %zu triangles, %zu loop vertices, longest edge chain %zu\n", genus,
+              input.triangles.size(), s.triangles.size(), seen.size(), longest);
 }
 
 TEST(OneVertexSystem, StrandsAreSimpleDisjointLoopsCuttingOneDisk) {
@@ -179,9 +177,9 @@ CanonicalSchema cgal_surface(const std::string& file, int genus) {
 // checks, no subdivision first.
 TEST(OneVertexSystem, StrandsOnCgalMeshes) {
   const std::pair<const char*, int> meshes[] = {
-      {"eight.off", 2}, {"joint.off", 2}, {"double-torus-3-holes.off", 2}, {"femur.off", 2},
-      {"3torus.off", 3}, {"elephant.off", 3}, {"helmet.off", 3}, {"anchor.off", 4},
-      {"anchor_dense.off", 4}};
+      {"eight.off", 2},  {"joint.off", 2},  {"double-torus-3-holes.off", 2},
+      {"femur.off", 2},  {"3torus.off", 3}, {"elephant.off", 3},
+      {"helmet.off", 3}, {"anchor.off", 4}, {"anchor_dense.off", 4}};
   for (const auto& [file, genus] : meshes) {
     const CanonicalSchema input = cgal_surface(file, genus);
     CanonicalSchema s = input;
