@@ -56,6 +56,44 @@ std::vector<SplineOptions> refined_fits(const EmbedOptions& options) {
 
 }  // namespace
 
+double mesh_stray(const PolygonMesh& mesh, const ComponentEmbedding& e, double diagonal) {
+  if (!e.surface) return INFINITY;
+  double gap = 0;
+  const Eigen::Vector3d probes[4] = {
+      {1.0 / 3, 1.0 / 3, 1.0 / 3}, {0.6, 0.2, 0.2}, {0.2, 0.6, 0.2}, {0.2, 0.2, 0.6}};
+  for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
+    const auto& tri = e.map.triangles[t];
+    for (const Eigen::Vector3d& b : probes) {
+      const Eigen::Vector3d flat = b[0] * mesh.positions[tri[0]] + b[1] * mesh.positions[tri[1]] +
+                                   b[2] * mesh.positions[tri[2]];
+      try {
+        gap = std::max(gap, (e.evaluate(static_cast<int>(t), b).position - flat).norm());
+      } catch (const InputError&) {
+        return INFINITY;
+      }
+    }
+  }
+  return std::max(e.vertex_error_max, gap / diagonal);
+}
+
+ComponentEmbedding embed_unstrayed(const PolygonMesh& mesh, ComponentEmbedding fitted,
+                                   const EmbedOptions& options) {
+  const long long T = static_cast<long long>(fitted.map.triangles.size());
+  if (!fitted.surface || fitted.refinement || options.refine_max_levels <= 0 || T == 0 ||
+      4 * T > options.refine_max_triangles)
+    return fitted;
+  const double diagonal = bounding_diagonal(mesh);
+  const double stray = mesh_stray(mesh, fitted, diagonal);
+  if (!(stray > kRefinedVertexErrorMax)) return fitted;
+  ComponentEmbedding attempt = fitted;
+  attempt.surface = nullptr;
+  attempt.failure =
+      "the surface strays from the mesh by " + std::to_string(stray) + " of the bounding diagonal";
+  ComponentEmbedding refined = embed_refined(mesh, std::move(attempt), options);
+  if (refined.surface && mesh_stray(mesh, refined, diagonal) < stray) return refined;
+  return fitted;
+}
+
 ComponentEmbedding embed_refined(const PolygonMesh& mesh, ComponentEmbedding unrefined,
                                  const EmbedOptions& options) {
   const auto start = std::chrono::steady_clock::now();

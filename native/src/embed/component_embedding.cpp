@@ -285,6 +285,7 @@ ComponentEmbedding embed_checked(const PolygonMesh& mesh, ComponentMap map,
       if (refined.surface) e = std::move(refined);
     }
   }
+  e = embed_unstrayed(mesh, std::move(e), options);
   e.gauss_bonnet = gauss_bonnet(e);
   return e;
 }

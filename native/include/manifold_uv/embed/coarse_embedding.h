@@ -31,6 +31,22 @@ constexpr double kSparseSamplesPerCell = 10;
 /// polygons of up to 10 sides, ear-clipped into needles) misses by 0.27 with the others and
 /// by 0.020 with it, at one level.
 
+/// How far the fitted component e strays from its mesh, relative to `diagonal`: the larger of
+/// its vertex_error_max and of the distance from its input triangles (#T of them) to the
+/// surface at their centroids and at (0.6, 0.2, 0.2) and its turns (the probes of the refined
+/// fits' face check). Infinity where a probe lies in no chart. Cost: 4 evaluations per
+/// triangle.
+double mesh_stray(const PolygonMesh& mesh, const ComponentEmbedding& e, double diagonal);
+
+/// An unrefined fit that strays from its mesh by more than kRefinedVertexErrorMax (a coarse
+/// component's spline swinging between its few vertices, where cells between them hold no
+/// data: corner_tris_with_hole.off's surface left its faces by 3 diagonals) is fitted again
+/// through the refinement (embed_refined), whose midpoints hold those cells, and the refined
+/// fit replaces it where it strays less. Only components of at most
+/// refine_max_triangles / 4 triangles, which can be refined at all, are checked.
+ComponentEmbedding embed_unstrayed(const PolygonMesh& mesh, ComponentEmbedding fitted,
+                                   const EmbedOptions& options);
+
 /// The unrefined attempt `unrefined` (its map is the input's, its failure why it has no
 /// surface) embedded again through a refinement of at most options.refine_max_levels levels
 /// and options.refine_max_triangles refined triangles. On success: map is the induced map
