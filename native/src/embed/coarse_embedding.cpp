@@ -4,6 +4,7 @@
 #include <chrono>
 #include <cmath>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -89,8 +90,14 @@ ComponentEmbedding embed_unstrayed(const PolygonMesh& mesh, ComponentEmbedding f
   attempt.surface = nullptr;
   attempt.failure =
       "the surface strays from the mesh by " + std::to_string(stray) + " of the bounding diagonal";
-  ComponentEmbedding refined = embed_refined(mesh, std::move(attempt), options);
-  if (refined.surface && mesh_stray(mesh, refined, diagonal) < stray) return refined;
+  // The fit stands as it is; a refined copy whose map cannot be solved (oblong-shuffled.off's
+  // first level: multigrid's coarse matrix loses its positive diagonal) is a refinement that
+  // did not help.
+  try {
+    ComponentEmbedding refined = embed_refined(mesh, std::move(attempt), options);
+    if (refined.surface && mesh_stray(mesh, refined, diagonal) < stray) return refined;
+  } catch (const std::runtime_error&) {
+  }
   return fitted;
 }
 

@@ -129,6 +129,20 @@ TEST(CoarseStray, ComponentsWithoutASurfaceStrayInfinitelyAndComeBackAsTheyWere)
   EXPECT_EQ(back.failure, "no map");
 }
 
+// oblong-shuffled.off (840 triangles, plane) strays (area 2.46 × the mesh's) and its refined
+// copy's map throws (multigrid's coarse matrix of level 1 loses its positive diagonal): the
+// unrefined fit is kept, as it was before fits were judged against the mesh.
+TEST(CoarseStray, ARefinementWhoseMapFailsKeepsTheFit) {
+  const PolygonMesh mesh = cgal_mesh("oblong-shuffled.off");
+  MeshEmbedding m;
+  ASSERT_NO_THROW(m = embed(mesh));
+  ASSERT_EQ(m.components.size(), 1u);
+  const ComponentEmbedding& e = m.components[0];
+  ASSERT_TRUE(e.surface) << e.failure;
+  EXPECT_FALSE(e.refinement);
+  EXPECT_GT(mesh_stray(mesh, e, bounding_diagonal(mesh)), kRefinedVertexErrorMax);
+}
+
 // hand.off (2,390 triangles, sphere): its sphere map crushes the fingers, where the even
 // chart's spline grid is too coarse; the refined copy's four times as many samples give it a
 // finer grid. Measured: vertex_error_max 0.198 → 0.071, area 1.293 → 0.996 of the mesh's,
