@@ -285,7 +285,6 @@ ComponentEmbedding embed_checked(const PolygonMesh& mesh, ComponentMap map,
       if (refined.surface) e = std::move(refined);
     }
   }
-  e = embed_unstrayed(mesh, std::move(e), options);
   e.gauss_bonnet = gauss_bonnet(e);
   return e;
 }
@@ -331,6 +330,15 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
     const auto fit_start = std::chrono::steady_clock::now();
     ComponentEmbedding e = embed_checked(mesh, map, options);
     if (folds(e)) e = embed_unfolded(mesh, map, std::move(e), options);
+    // A fit that strays from its mesh goes through the refinement (coarse_embedding.h), unless
+    // it is a fold's stiffer refit; the refined fit must not fold where this one did not.
+    if (e.smoothness == 0) {
+      ComponentEmbedding refined = embed_unstrayed(mesh, e, options);
+      if (refined.surface != e.surface) {
+        refined.gauss_bonnet = gauss_bonnet(refined);
+        if (!folds(refined) || folds(e)) e = std::move(refined);
+      }
+    }
     // A refined copy's own map counts as part of its fit.
     e.fit_seconds = seconds_since(fit_start);
     result.components.push_back(std::move(e));
