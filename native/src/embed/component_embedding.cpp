@@ -299,6 +299,7 @@ bool folds(const ComponentEmbedding& e) {
 ComponentEmbedding embed_unfolded(const PolygonMesh& mesh, const ComponentMap& map,
                                   ComponentEmbedding folded, const EmbedOptions& options) {
   if (options.method != EmbedMethod::spline || !folds(folded) ||
+      map.manifold != ManifoldKind::sphere ||
       map.triangles.size() > static_cast<std::size_t>(kUnfoldMaxTriangles))
     return folded;
   const double tolerated =
@@ -329,7 +330,7 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
         map = std::move(*smooth);
     const auto fit_start = std::chrono::steady_clock::now();
     ComponentEmbedding e = embed_checked(mesh, map, options);
-    if (folds(e)) e = embed_unfolded(mesh, map, std::move(e), options);
+    if (options.unfold && folds(e)) e = embed_unfolded(mesh, map, std::move(e), options);
     // A fit that strays from its mesh goes through the refinement (coarse_embedding.h), unless
     // it is a fold's stiffer refit; the refined fit must not fold where this one did not.
     if (e.smoothness == 0) {
