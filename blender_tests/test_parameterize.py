@@ -13,7 +13,7 @@ import helpers
 
 sys.path.append(os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "tests", "python"))
 import meshgen  # noqa: E402  (the Python tests' generated meshes)
-from manifold_uv import core, mesh_io, native, operators
+from manifold_uv import core, layers, mesh_io, native, operators
 
 CGAL = ("elk.off", "head.off", "mesh_with_border.off")  # torus, sphere, plane
 CHART_COUNTS = {"plane": 1, "cylinder": 3, "sphere": 6, "torus": 9}
@@ -235,6 +235,29 @@ class ParameterizeTest(LayerChecks, unittest.TestCase):
             with self.subTest(mesh=name):
                 reset()
                 self.run_on(load_cgal(name), manifold)
+
+    def test_faces_no_chart_window_holds_get_extended_coordinates(self):
+        # CGAL's 3torus: 11 of its 23 quads lie in no chart window; they get their chart's
+        # extended frame (INTERFACES.md's corner_st), so no corner is left without coordinates
+        # (tests/python/test_layers_extended_frame.py checks the arrays themselves).
+        obj = load_cgal("3torus.off")
+        helpers.select_only(obj)
+        parameterize()
+        mesh = obj.data
+        V, loop_vertices, face_sizes = mesh_io.mesh_arrays(mesh)
+        result = core.parameterize(V, (loop_vertices, face_sizes))
+        arrays = layers.corner_layers(result, V, face_sizes, core.atlas)
+        self.assertGreater(arrays.unheld_faces, 0)
+        C = arrays.chart_count
+        charts = np.stack([mesh_io.read_corner_floats(mesh, f"muv_chart_{c}", 2)
+                           for c in range(C)])
+        blends = np.stack([mesh_io.read_corner_floats(mesh, f"muv_blend_{c}", 1)
+                           for c in range(C)])
+        np.testing.assert_allclose(charts, arrays.chart_uv, atol=1e-6)
+        np.testing.assert_allclose(blends, arrays.blend, atol=1e-6)
+        np.testing.assert_allclose(blends.sum(axis=0), 1.0, atol=1e-6)
+        # A weighted corner at (0, 0) was the old texture hole's placeholder.
+        self.assertFalse(((blends > 0) & (charts == 0).all(axis=2)).any())
 
     def test_edit_mode(self):
         bpy.ops.mesh.primitive_torus_add(major_segments=24, minor_segments=8)

@@ -7,7 +7,8 @@ Layout: L loops (corners of the input polygons, Blender's mesh.loops) and F poly
   hold the corner's polygon. C is the largest chart count over the components.
 - blend (C, L) float32: chart c's blend weight at each corner, renormalised over the charts
   holding the polygon, so each corner's weights sum to 1; 0 where chart c does not hold the
-  polygon.
+  polygon. A polygon no chart's window holds (see corner_layers) takes the charts in which all
+  its corners have coordinates, the n-holed torus's extended frames included.
 - partition (F,), area (F,), conformal (F,): muv_partition and the two distortion layers.
 """
 import numpy as np
@@ -106,6 +107,46 @@ def _corner_blend(component, atlas, corners):
     return weights
 
 
+def _unheld_coordinates(component, chart_st, triangle_held, faces, corners, face_of_loop,
+                        loops, cc):
+    """For the loops (K,) of polygons no chart holds, one {chart: st} per loop: the charts the
+    polygon is given at that corner (see corner_layers) and its coordinates there. chart_st is
+    (3T, C, 2), triangle_held (T, C), corners (3T,) the triangle corners' loops. In triangle
+    order, so the same input gives the same choice. Cost O(triangles of those polygons · C)."""
+    if loops.size == 0:
+        return []
+    triangle_chart = np.asarray(component.triangle_chart, dtype=np.int64)
+    corner_st = np.asarray(component.corner_st, dtype=np.float64).reshape(-1, 2)
+    # n-holed torus: a chart but no window, its corners in that chart's extended frame.
+    extended = (triangle_chart >= 0) & ~triangle_held.any(axis=1)
+    wanted = np.zeros(face_of_loop.size and int(face_of_loop.max()) + 1, dtype=bool)
+    wanted[face_of_loop[loops]] = True
+    known = {}  # loop -> {chart: st}
+    for t in np.flatnonzero(wanted[faces]):
+        for k in range(3):
+            row = 3 * t + k
+            have = known.setdefault(int(corners[row]), {})
+            for c in np.flatnonzero(triangle_held[t]):
+                have.setdefault(int(c), chart_st[row, c])
+            if extended[t]:
+                have.setdefault(int(triangle_chart[t]), corner_st[row])
+    by_face = {}
+    for loop in loops.tolist():
+        by_face.setdefault(int(face_of_loop[loop]), []).append(loop)
+    common = {}
+    for f, face_loops in by_face.items():
+        charts = set(range(cc))
+        for loop in face_loops:
+            charts &= set(known.get(loop, {}))
+        common[f] = charts
+    out = []
+    for loop in loops.tolist():
+        have = known.get(loop, {})
+        charts = common[int(face_of_loop[loop])] or set(have)
+        out.append({c: have[c] for c in sorted(charts)})
+    return out
+
+
 def corner_layers(result, V, face_sizes, atlas_of):
     """The arrays of a core.parameterize `result` for a mesh with positions V (N,3) and
     polygons of face_sizes (F,); chart_uv and blend are float32, the precision of the mesh
@@ -115,11 +156,16 @@ def corner_layers(result, V, face_sizes, atlas_of):
 
     A polygon is held by chart c when all its triangles have finite chart_st in c. Each corner
     is read from one of the triangle corners it is (the last in triangle order; copies agree).
-    A polygon held by no chart (possible for a large polygon over a chart border) takes, at
-    each corner, the charts that hold that triangle; they are counted in unheld_faces. Where
-    the blend weights of the holding charts vanish at a corner (its point lies where only
-    non-holding charts blend), the corner takes weight 1 in the first holding chart, counted
-    in fallback_corners.
+    A polygon held by no chart (possible for a large polygon over a chart border) is counted in
+    unheld_faces. Its corners' coordinates are gathered from all its triangles: their finite
+    chart_st, and for an n-holed torus triangle no window holds (chart_st NaN everywhere) its
+    corner_st in triangle_chart's extended frame, which agree with the chart's own coordinates
+    wherever the corner lies in that chart's window. The polygon takes the charts in which
+    every corner has coordinates, or, where there is none, at each corner the charts in which
+    it has. Where the blend weights of those charts vanish at a corner (its point lies where
+    only other charts blend, or outside the window of an extended frame), the corner takes
+    weight 1 in the first of them, counted in fallback_corners. So every corner of a mapped
+    component has coordinates and weights summing to 1.
     """
     V = np.asarray(V, dtype=np.float64)
     face_sizes = np.asarray(face_sizes)
@@ -164,7 +210,12 @@ def corner_layers(result, V, face_sizes, atlas_of):
         held = face_held[face_of_loop[loops]]
         no_chart = ~held.any(axis=1)
         unheld += int(np.unique(face_of_loop[loops][no_chart]).size)
-        held[no_chart] = triangle_held[picked[no_chart] // 3]
+        fallback_st = _unheld_coordinates(component, chart_st, triangle_held, faces, corners,
+                                          face_of_loop, loops[no_chart], cc)
+        rows_no_chart = np.flatnonzero(no_chart)
+        for row, charts in zip(rows_no_chart, fallback_st):
+            held[row] = False
+            held[row, list(charts)] = True
         w = _corner_blend(component, atlas_of(component.manifold, component.genus), picked)
         w[~held] = 0.0
         total = w.sum(axis=1)
@@ -190,6 +241,9 @@ def corner_layers(result, V, face_sizes, atlas_of):
             st = st.astype(np.float32)
             for c in range(cc):
                 chart_uv[c, target] = st[:, c]
+        for row, charts in zip(rows_no_chart, fallback_st):
+            for c, value in charts.items():
+                chart_uv[c, loops[row]] = value
         face_mask = np.zeros(F, dtype=bool)
         face_mask[faces] = True
         tri_area = _triangle_areas(V, np.asarray(component.triangles, dtype=np.int64))

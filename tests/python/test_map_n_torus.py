@@ -99,10 +99,13 @@ def test_cgal_mesh_maps_onto_the_hyperbolic_polygon(name):
     # Each corner's chart coordinates lead back to its vertex's canonical point.
     atlas = core.atlas("n_torus", genus)
     canonical = dict(zip(c.vertex_ids.tolist(), c.vertex_canonical))
-    # Strongly stretched triangles may be held by no chart; they are counted.
-    assert c.faces_without_chart == int((c.triangle_chart < 0).sum())
-    for chart in np.unique(c.triangle_chart[c.triangle_chart >= 0]):
-        rows = np.nonzero(c.triangle_chart == chart)[0]
+    # Strongly stretched triangles may be held by no chart window; they are counted, and get
+    # their chart's extended frame (test_layers_extended_frame.py, extended_frame_test.cpp).
+    windowed = np.isfinite(c.chart_st).all(axis=(1, 3)).any(axis=1)
+    assert (c.triangle_chart >= 0).all()
+    assert c.faces_without_chart == int((~windowed).sum())
+    for chart in np.unique(c.triangle_chart):
+        rows = np.nonzero((c.triangle_chart == chart) & windowed)[0]
         back = atlas.chart_to_canonical(int(chart), c.corner_st[rows].reshape(-1, 2))
         want = np.array([canonical[v] for v in c.triangles[rows].reshape(-1)])
         assert np.abs(back - want).max() < 1e-8
@@ -160,8 +163,10 @@ def chart_cases():
 @pytest.mark.parametrize("name", list(chart_cases()))
 def test_every_face_lies_in_one_chart(name):
     c = parameterized(name).components[0]
-    assert c.faces_without_chart == int((c.triangle_chart < 0).sum())
-    # A packed atlas and the per-chart layers need every face in one chart.
+    windowed = np.isfinite(c.chart_st).all(axis=(1, 3)).any(axis=1)
+    assert c.faces_without_chart == int((~windowed).sum())
+    # Seamless per-chart layers need every face in one chart's window (the others get an
+    # extended frame, test_layers_extended_frame.py).
     assert c.faces_without_chart == 0, f"{c.faces_without_chart} faces without a chart"
 
 

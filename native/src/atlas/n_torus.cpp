@@ -274,6 +274,40 @@ Complex disk_point(const Eigen::Vector3d& P) {
 
 }  // namespace
 
+namespace {
+
+// The point st of chart c's extended frame on the disk, InputError outside the frame.
+Complex extended_point(const NTorusAtlas& atlas, int c, const Eigen::Vector2d& st) {
+  const double scale =
+      atlas.chart_shape(c) == ChartShape::square ? atlas.edge_scale() : atlas.disk_scale();
+  if (!st.allFinite() || !(scale * scale * st.squaredNorm() < 1.0)) {
+    std::ostringstream out;
+    out << "(" << st.x() << ", " << st.y() << ") lies outside chart " << c
+        << "'s extended frame (|st| < " << 1.0 / scale << " expected)";
+    throw InputError(out.str());
+  }
+  return atlas.chart_cover(c)(to_complex(st));
+}
+
+}  // namespace
+
+Eigen::Vector3d NTorusAtlas::extended_to_canonical(int c, const Eigen::Vector2d& st) const {
+  check_chart(c);
+  const Complex z = extended_point(*this, c, st);
+  const Complex r = polygon_.reduction(z)(z);
+  return {r.real(), r.imag(), 0.0};
+}
+
+std::optional<Lft> NTorusAtlas::extended_to_chart(int c, const Eigen::Vector2d& st, int d) const {
+  check_chart(c);
+  check_chart(d);
+  const Complex z = extended_point(*this, c, st);
+  const Lft g = polygon_.reduction(z);
+  const std::optional<Lft> lift = chart_lift(d, g(z));
+  if (!lift) return std::nullopt;
+  return ((identity(g) ? *lift : *lift * g) * cover_[c]).normalized();
+}
+
 std::optional<CanonicalJet> NTorusAtlas::canonical_to_chart(int c, const Eigen::Vector3d& P) const {
   check_chart(c);
   const Complex z = disk_point(P);

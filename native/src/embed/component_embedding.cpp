@@ -227,8 +227,11 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
     e.failure = e.map.failure.empty() ? "the map is not bijective" : e.map.failure;
     return e;
   }
-  if (e.map.faces_without_chart > 0) {
-    e.failure = std::to_string(e.map.faces_without_chart) +
+  // The n-holed torus's faces in no window are evaluated through their chart's extended frame
+  // (mesh_point.h); only faces with no chart at all are refused.
+  const auto chartless = std::count(e.map.triangle_chart.begin(), e.map.triangle_chart.end(), -1);
+  if (chartless > 0) {
+    e.failure = std::to_string(chartless) +
                 " faces lie in no single chart: the smooth surface cannot be evaluated on them" +
                 too_coarse(e.map.manifold);
     return e;

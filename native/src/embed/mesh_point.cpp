@@ -4,6 +4,7 @@
 #include <cstdio>
 #include <string>
 
+#include "manifold_uv/atlas/n_torus.h"
 #include "manifold_uv/error.h"
 
 namespace manifold_uv {
@@ -18,6 +19,12 @@ void check_mesh_point(int triangle, int triangles, const Eigen::Vector3d& bary) 
                      " are not finite");
 }
 
+Eigen::Vector2d mesh_point_st(const Atlas& atlas, const MeshPointChart& p,
+                              const Eigen::Vector3d& bary) {
+  if (!p.frame) return atlas.triangle_point(p.chart, p.corners, bary);
+  return to_vector(p.frame->to_chart(to_complex(atlas.triangle_point(p.frame->chart, p.corners, bary))));
+}
+
 MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int triangle,
                                 const Eigen::Vector3d& bary) {
   const int T = static_cast<int>(map.triangles.size());
@@ -29,6 +36,19 @@ MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int
   p.corners = map.corner_st[triangle];
   p.st = atlas.triangle_point(p.chart, p.corners, bary);
   if (atlas.in_chart(p.chart, p.st)) return p;
+  // Outside the window of an extended frame: the partition chart of the point holds it.
+  const auto* nt = dynamic_cast<const NTorusAtlas*>(&atlas);
+  if (nt && in_extended_frame(map, triangle)) {
+    const int d = nt->partition_chart(nt->extended_to_canonical(p.chart, p.st));
+    const std::optional<Lft> m = nt->extended_to_chart(p.chart, p.st, d);
+    const Eigen::Vector2d st = m ? to_vector((*m)(to_complex(p.st))) : p.st;
+    if (m && atlas.in_chart(d, st)) {
+      p.frame = MeshPointChart::Frame{p.chart, *m};
+      p.chart = d;
+      p.st = st;
+      return p;
+    }
+  }
   const int C = map.charts;
   if (static_cast<std::size_t>(T) * 3 * C * 2 == map.chart_st.size()) {
     for (int c = 0; c < C; ++c) {
@@ -42,7 +62,7 @@ MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int
       }
       if (!held) continue;
       const Eigen::Vector2d st = atlas.triangle_point(c, corners, bary);
-      if (atlas.in_chart(c, st)) return {c, corners, st};
+      if (atlas.in_chart(c, st)) return {c, corners, st, std::nullopt};
     }
   }
   char where[96];

@@ -19,7 +19,7 @@ double surface_area(const Embedding& surface, const ComponentMap& map) {
           mesh_point_chart(atlas, map, static_cast<int>(t), {1 - q.u - q.v, q.u, q.v});
       const int c = p.chart;
       auto at = [&](double u, double v) {
-        return atlas.triangle_point(c, p.corners, {1 - u - v, u, v});
+        return mesh_point_st(atlas, p, {1 - u - v, u, v});
       };
       const Eigen::Vector2d& st = p.st;
       const Eigen::Vector2d du = (at(q.u + h, q.v) - at(q.u - h, q.v)) / (2 * h);

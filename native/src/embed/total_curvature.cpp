@@ -38,7 +38,7 @@ class Quadrature {
     // The Jacobian of triangle_point by central differences, as surface_area does.
     constexpr double h = 1e-6;
     const auto at = [&](double u, double v) {
-      return surface_.atlas().triangle_point(p.chart, p.corners, {1 - u - v, u, v});
+      return mesh_point_st(surface_.atlas(), p, {1 - u - v, u, v});
     };
     const Eigen::Vector2d du = (at(uv.x() + h, uv.y()) - at(uv.x() - h, uv.y())) / (2 * h);
     const Eigen::Vector2d dv = (at(uv.x(), uv.y() + h) - at(uv.x(), uv.y() - h)) / (2 * h);

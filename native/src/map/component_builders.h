@@ -39,6 +39,10 @@ struct ComponentImage {
   std::vector<Eigen::Vector3d> vertex;
   std::vector<int> triangle_chart;
   std::vector<std::array<Eigen::Vector2d, 3>> corner_st;
+  // n-holed torus: 1 where no chart's window holds the triangle whole, so that triangle_chart
+  // is the chart missing it least and corner_st lie in that chart's extended frame (empty for
+  // the other manifolds: none).
+  std::vector<char> triangle_extended;
   bool valid = false;
   int flipped = 0;
   std::string failure;

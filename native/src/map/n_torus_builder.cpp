@@ -26,17 +26,20 @@ ComponentImage build_n_torus(const LocalSurface& s, const Atlas& atlas, double d
   const int T = static_cast<int>(triangles.size());
   b.triangle_chart.assign(T, -1);
   b.corner_st.assign(T, {});
+  b.triangle_extended.assign(T, 0);
   for (int t = 0; t < T; ++t) {
     const auto& z = map.corners[t];
     b.corners.push_back({point(z[0]), point(z[1]), point(z[2])});
-    // The chart holding the triangle with the widest margin (chart_fit_relax.h).
-    double best = 0;
+    // The chart holding the triangle with the widest margin (chart_fit_relax.h); where no
+    // window holds it, the chart missing it least, whose extended frame (n_torus.h) holds its
+    // connected copy as a positive geodesic triangle: ties to the lower chart either way.
+    double best = INFINITY;
     for (int c = 0; c < atlas.chart_count(); ++c) {
       std::array<Eigen::Vector2d, 3> st;
       const double excess = n_torus_chart_excess(nt, z, c, st);
-      if (excess <= best && (b.triangle_chart[t] < 0 || excess < best))
-        best = excess, b.triangle_chart[t] = c, b.corner_st[t] = st;
+      if (excess < best) best = excess, b.triangle_chart[t] = c, b.corner_st[t] = st;
     }
+    b.triangle_extended[t] = b.triangle_chart[t] >= 0 && best > 0;
   }
   b.flipped = map.flipped;
   const double area = nt.polygon().area();

@@ -20,6 +20,13 @@ namespace {
 constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 }  // namespace
 
+bool in_extended_frame(const ComponentMap& map, int t) {
+  const int C = map.charts, c = map.triangle_chart[t];
+  return map.manifold == ManifoldKind::n_torus && c >= 0 &&
+         map.chart_st.size() == map.triangles.size() * 3 * C * 2 &&
+         std::isnan(map.chart_st[(static_cast<std::size_t>(t) * 3 * C + c) * 2]);
+}
+
 Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (options.relax_resolves < 0 || options.relax_sweeps < 0)
@@ -89,6 +96,9 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       cm.triangle_face.push_back(s.capped.triangle_face[t]);
       cm.triangle_corner.push_back(s.capped.triangle_corner[t]);
       cm.triangle_chart.push_back(b.triangle_chart[t]);
+      // A triangle held only by its chart's extended frame gets no window coordinates.
+      const bool extended = !b.triangle_extended.empty() && b.triangle_extended[t];
+      const int window_chart = extended ? -1 : b.triangle_chart[t];
       std::array<Eigen::Vector3d, 3> canonical;
       for (int k = 0; k < 3; ++k) canonical[k] = b.vertex[s.mesh.corner_vertex[3 * t + k]];
       // The n-holed torus gives one connected copy, which may reach past the polygon.
@@ -104,16 +114,16 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
       for (int k = 0; k < 3; ++k)
         for (int c = 0; c < C; ++c) {
           std::optional<Eigen::Vector2d> st;
-          if (c == b.triangle_chart[t]) {
+          if (c == window_chart) {
             st = b.corner_st[t][k];
-          } else if (b.triangle_chart[t] >= 0 && may_hold[c]) {
+          } else if (window_chart >= 0 && may_hold[c]) {
             const auto psi = atlas->transition(b.triangle_chart[t], c, b.corner_st[t][k]);
             if (psi) st = psi->value;
           }
           cm.chart_st.push_back(st ? st->x() : kNaN);
           cm.chart_st.push_back(st ? st->y() : kNaN);
         }
-      if (b.triangle_chart[t] < 0) ++cm.faces_without_chart;
+      if (window_chart < 0) ++cm.faces_without_chart;
     }
     // The corners and their chart positions are the builder's where no cap was left out,
     // moved rather than copied (120 bytes a triangle).
@@ -178,7 +188,8 @@ Parameterization parameterize(const PolygonMesh& mesh, const MapOptions& options
         Eigen::Vector3d centroid = (cm.corner_canonical[t][0] + cm.corner_canonical[t][1] + cm.corner_canonical[t][2]) / 3;
         if (cm.manifold == ManifoldKind::sphere) centroid.normalize();
         int p = atlas->partition_chart(centroid);
-        if (std::isnan(cm.chart_st[((t * 3) * C + p) * 2])) p = cm.triangle_chart[t];
+        if (std::isnan(cm.chart_st[((t * 3) * C + p) * 2]))
+          p = in_extended_frame(cm, static_cast<int>(t)) ? -1 : cm.triangle_chart[t];
         if (p < 0) continue;
         result.face_partition[f] = p;
         face_group[f] = group_base + p;

@@ -71,6 +71,18 @@ class NTorusAtlas : public Atlas {
   /// The single LFT taking chart c onto one connected copy of its image in the disk (the
   /// tiling's universal cover): S(μ), S(e^{iaω})T(γ)S(λ), S(e^{iω/2})T(Ω)S(δ).
   const Lft& chart_cover(int c) const { return cover_[c]; }
+  /// Chart c's extended frame is all of its Poincaré frame, st with scale · |st| < 1 (scale:
+  /// edge_scale() or disk_scale()), taken by chart_cover(c) onto the whole disk: past the
+  /// window it is the universal cover seen from the chart. A triangle held by no window still
+  /// has a positive geodesic copy there (triangle_point works on it unchanged).
+  /// extended_to_canonical: the representative in the central polygon of the frame's point st.
+  /// InputError unless c is a chart and st lies in the frame. O(reduction steps).
+  Eigen::Vector3d extended_to_canonical(int c, const Eigen::Vector2d& st) const;
+  /// The LFT carrying chart c's extended frame near st into chart d's coordinates, where d's
+  /// window holds that point (nothing where it does not): exact, holomorphic, so a triangle
+  /// parametrised in c's frame keeps its parametrisation in d. InputError as above, or for d
+  /// out of range. O(reduction steps + pieces of d).
+  std::optional<Lft> extended_to_chart(int c, const Eigen::Vector2d& st, int d) const;
   /// Scale of the edge charts, λ = 7/8 (eq. 39).
   double edge_scale() const { return edge_scale_; }
   /// Scale μ = δ of the inside and corner charts (eqs. 35, 44): both are hyperbolic disks of

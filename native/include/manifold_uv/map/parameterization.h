@@ -62,8 +62,10 @@ struct ComponentMap {
   /// add up to the domain's (1, or 4π for the sphere's solid angles).
   bool bijective = false;
   int flipped_faces = 0;
-  /// Faces whose three corners no single chart holds (possible on meshes of a few faces, e.g.
-  /// a tetrahedron's faces are too large for any of the sphere's charts).
+  /// Faces whose three corners no single chart's window holds (possible on meshes of a few
+  /// faces, e.g. a tetrahedron's faces are too large for any of the sphere's charts, and on
+  /// stretched n-holed torus maps). The n-holed torus's are still given a chart, in its
+  /// extended frame (triangle_chart); they are counted here all the same.
   int faces_without_chart = 0;
   /// Why the map is not bijective (empty when it is).
   std::string failure;
@@ -80,12 +82,17 @@ struct ComponentMap {
   std::vector<std::array<int, 3>> triangles;
   std::vector<int> triangle_face;
   std::vector<std::array<int, 3>> triangle_corner;
-  /// #T a chart holding the whole triangle (-1 where none does).
+  /// #T a chart holding the whole triangle; where no chart's window does, -1, except on the
+  /// n-holed torus: there the chart that misses it least (the smallest hyperbolic excess of
+  /// chart_fit_relax.h, ties to the lower chart), whose extended frame (NTorusAtlas, every
+  /// chart map is one LFT on the whole Poincaré disk) holds the triangle's connected copy as a
+  /// positive geodesic triangle. in_extended_frame() tells the two apart.
   std::vector<int> triangle_chart;
-  /// #T the corners in triangle_chart.
+  /// #T the corners in triangle_chart (in its extended frame for in_extended_frame triangles:
+  /// st beyond the window, |st| < 1 / scale; triangle_point parametrises them as inside).
   std::vector<std::array<Eigen::Vector2d, 3>> corner_st;
-  /// #T × 3 × charts × 2, row-major: corners in every chart, NaN where a chart does not hold
-  /// the whole triangle.
+  /// #T × 3 × charts × 2, row-major: corners in every chart, NaN where a chart's window does
+  /// not hold the whole triangle (in every chart for in_extended_frame triangles).
   std::vector<double> chart_st;
   /// #T corners on the canonical surface.
   std::vector<std::array<Eigen::Vector3d, 3>> corner_canonical;
@@ -106,6 +113,11 @@ struct Parameterization {
   double utilisation = 0;
   double seconds = 0;
 };
+
+/// Whether triangle t of an n-holed torus map is held by no chart window, its corner_st in
+/// triangle_chart's extended frame (chart_st NaN there). False on the other manifolds and
+/// where chart_st is not #T × 3 × charts × 2. O(1); precondition 0 ≤ t < #T.
+bool in_extended_frame(const ComponentMap& map, int t);
 
 /// Maps every component of the mesh onto the manifold of its topology. Throws InputError for
 /// bad meshes (as analyze() does) and for non-orientable components. A component whose map

@@ -1,0 +1,134 @@
+// Mesh points of n-holed torus triangles that no chart window holds (in_extended_frame): the
+// triangle is parametrised in its chart's extended frame and each point carried by one exact
+// LFT into the chart whose partition region holds it (mesh_point.h). CGAL's 3torus keeps 16
+// such triangles; its smooth surface is now evaluated on them, without the coarse-mesh
+// refinement.
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+#include "manifold_uv/atlas/n_torus.h"
+#include "manifold_uv/embed/component_embedding.h"
+#include "manifold_uv/embed/mesh_point.h"
+#include "manifold_uv/error.h"
+#include "manifold_uv/io/mesh_io.h"
+#include "manifold_uv/map/parameterization.h"
+#include "map/map_test_support.h"
+
+namespace manifold_uv::testing {
+namespace {
+
+PolygonMesh three_torus() {
+  const std::string dir = cgal_meshes_dir();
+  EXPECT_FALSE(dir.empty()) << "tests/cgal_data.py could not extract CGAL's meshes";
+  return read_mesh(dir + "/3torus.off");
+}
+
+TEST(ExtendedMeshPoint, PointsGoIntoAChartHoldingThemThroughTheTrianglesFrame) {
+  const ComponentMap m = parameterize(three_torus()).components.at(0);
+  const NTorusAtlas atlas(m.genus);
+  constexpr int k = 6;
+  int extended = 0, carried = 0;
+  double worst = 0, worst_st = 0;
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    if (!in_extended_frame(m, static_cast<int>(t))) continue;
+    ++extended;
+    const int c = m.triangle_chart[t];
+    for (int j = 0; j <= k; ++j)
+      for (int i = 0; i + j <= k; ++i) {
+        const Eigen::Vector3d bary(double(k - i - j) / k, double(i) / k, double(j) / k);
+        const MeshPointChart p = mesh_point_chart(atlas, m, static_cast<int>(t), bary);
+        ASSERT_TRUE(atlas.in_chart(p.chart, p.st)) << "triangle " << t;
+        // The same surface point as the triangle's own parametrisation in its frame.
+        const Eigen::Vector3d want =
+            atlas.extended_to_canonical(c, atlas.triangle_point(c, m.corner_st[t], bary));
+        worst = std::max(worst, (atlas.chart_to_canonical(p.chart, p.st).value - want).norm());
+        // And the quadratures' parametrisation gives that point back.
+        worst_st = std::max(worst_st, (mesh_point_st(atlas, p, bary) - p.st).norm());
+        if (p.frame) {
+          ++carried;
+          EXPECT_EQ(p.frame->chart, c);
+          EXPECT_EQ(p.chart, atlas.partition_chart(want));
+        } else {
+          EXPECT_EQ(p.chart, c);
+        }
+      }
+  }
+  EXPECT_GT(extended, 0);
+  EXPECT_GT(carried, 0) << "every point lay in its triangle's own window";
+  EXPECT_LT(worst, 1e-10);
+  EXPECT_EQ(worst_st, 0);
+  std::printf("[ figures  ] 3torus: %d extended triangles, %d of their points carried into "
+              "another chart, canonical agreement %.1e\n",
+              extended, carried, worst);
+}
+
+TEST(ExtendedMeshPoint, WindowTrianglesKeepTheirChartAndParametrisation) {
+  const ComponentMap m = parameterize(three_torus()).components.at(0);
+  const NTorusAtlas atlas(m.genus);
+  for (std::size_t t = 0; t < m.triangles.size(); ++t) {
+    if (in_extended_frame(m, static_cast<int>(t))) continue;
+    const Eigen::Vector3d bary(0.2, 0.3, 0.5);
+    const MeshPointChart p = mesh_point_chart(atlas, m, static_cast<int>(t), bary);
+    EXPECT_FALSE(p.frame);
+    EXPECT_EQ(p.st, atlas.triangle_point(p.chart, p.corners, bary));
+    EXPECT_EQ(mesh_point_st(atlas, p, bary), p.st);
+  }
+}
+
+TEST(ExtendedMeshPoint, BadMeshPointsAreRefused) {
+  const ComponentMap m = parameterize(three_torus()).components.at(0);
+  const NTorusAtlas atlas(m.genus);
+  int t = 0;
+  while (!in_extended_frame(m, t)) ++t;
+  EXPECT_THROW(mesh_point_chart(atlas, m, -1, {1, 0, 0}), InputError);
+  EXPECT_THROW(mesh_point_chart(atlas, m, static_cast<int>(m.triangles.size()), {1, 0, 0}),
+               InputError);
+  EXPECT_THROW(mesh_point_chart(atlas, m, t, {NAN, 0.5, 0.5}), InputError);
+  // Far past the triangle: its Klein combination leaves the disk.
+  EXPECT_THROW(mesh_point_chart(atlas, m, t, {-40, 20, 21}), InputError);
+}
+
+// The smooth surface is one function on the manifold: a vertex of an extended triangle,
+// evaluated there, is where the window triangles round it put it.
+TEST(ExtendedMeshPoint, ThreeTorusEmbedsWithoutRefinementAndAgreesAcrossCharts) {
+  const PolygonMesh mesh = three_torus();
+  EmbedOptions o;
+  o.refine_max_levels = 0;
+  o.compare_limit = false;
+  const MeshEmbedding embedded = embed(mesh, o);
+  const ComponentEmbedding& e = embedded.components.at(0);
+  ASSERT_TRUE(e.surface) << e.failure;
+  ASSERT_FALSE(e.refinement);
+  ASSERT_GT(e.map.faces_without_chart, 0);
+  EXPECT_TRUE(std::isfinite(e.vertex_error_max));
+  EXPECT_GT(e.area, 0);
+  double worst = 0;
+  int pairs = 0;
+  const double diagonal = bounding_diagonal(mesh);
+  for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
+    if (!in_extended_frame(e.map, static_cast<int>(t))) continue;
+    for (int k = 0; k < 3; ++k) {
+      const int v = e.map.triangles[t][k];
+      const Eigen::Vector3d here = e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
+      for (std::size_t u = 0; u < e.map.triangles.size(); ++u) {
+        if (in_extended_frame(e.map, static_cast<int>(u))) continue;
+        for (int q = 0; q < 3; ++q)
+          if (e.map.triangles[u][q] == v) {
+            const Eigen::Vector3d there =
+                e.evaluate(static_cast<int>(u), Eigen::Vector3d::Unit(q)).position;
+            worst = std::max(worst, (here - there).norm() / diagonal);
+            ++pairs;
+          }
+      }
+    }
+  }
+  EXPECT_GT(pairs, 0);
+  EXPECT_LT(worst, 1e-9);
+  std::printf("[ figures  ] 3torus without refinement: vertex_error_max %.3g, area %.4g, %d "
+              "vertex pairs across frames agree to %.1e\n",
+              e.vertex_error_max, e.area, pairs, worst);
+}
+
+}  // namespace
+}  // namespace manifold_uv::testing
