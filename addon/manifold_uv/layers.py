@@ -107,14 +107,16 @@ def _corner_blend(component, atlas, corners):
     return weights
 
 
-def _unheld_coordinates(component, chart_st, triangle_held, faces, corners, face_of_loop,
+def _unheld_coordinates(component, atlas, chart_st, triangle_held, faces, corners, face_of_loop,
                         loops, cc):
     """For the loops (K,) of polygons no chart holds, one {chart: st} per loop: the charts the
-    polygon is given at that corner (see corner_layers) and its coordinates there. chart_st is
-    (3T, C, 2), triangle_held (T, C), corners (3T,) the triangle corners' loops. In triangle
-    order, so the same input gives the same choice. Cost O(triangles of those polygons · C)."""
+    polygon is given at that corner (see corner_layers) and its coordinates there; and one set
+    per loop of those charts whose coordinates lie past the chart's window (an extended
+    frame's). chart_st is (3T, C, 2), triangle_held (T, C), corners (3T,) the triangle corners'
+    loops. In triangle order, so the same input gives the same choice. Cost O(triangles of
+    those polygons · C)."""
     if loops.size == 0:
-        return []
+        return [], []
     triangle_chart = np.asarray(component.triangle_chart, dtype=np.int64)
     corner_st = np.asarray(component.corner_st, dtype=np.float64).reshape(-1, 2)
     # n-holed torus: a chart but no window, its corners in that chart's extended frame.
@@ -139,12 +141,14 @@ def _unheld_coordinates(component, chart_st, triangle_held, faces, corners, face
         for loop in face_loops:
             charts &= set(known.get(loop, {}))
         common[f] = charts
-    out = []
+    out, past = [], []
     for loop in loops.tolist():
         have = known.get(loop, {})
         charts = common[int(face_of_loop[loop])] or set(have)
         out.append({c: have[c] for c in sorted(charts)})
-    return out
+        past.append({c for c in charts
+                     if np.isnan(atlas.chart_to_canonical(c, have[c][None])).any()})
+    return out, past
 
 
 def corner_layers(result, V, face_sizes, atlas_of):
@@ -210,14 +214,20 @@ def corner_layers(result, V, face_sizes, atlas_of):
         held = face_held[face_of_loop[loops]]
         no_chart = ~held.any(axis=1)
         unheld += int(np.unique(face_of_loop[loops][no_chart]).size)
-        fallback_st = _unheld_coordinates(component, chart_st, triangle_held, faces, corners,
-                                          face_of_loop, loops[no_chart], cc)
+        atlas = atlas_of(component.manifold, component.genus)
+        fallback_st, past_window = _unheld_coordinates(component, atlas, chart_st, triangle_held,
+                                                       faces, corners, face_of_loop,
+                                                       loops[no_chart], cc)
         rows_no_chart = np.flatnonzero(no_chart)
         for row, charts in zip(rows_no_chart, fallback_st):
             held[row] = False
             held[row, list(charts)] = True
-        w = _corner_blend(component, atlas_of(component.manifold, component.genus), picked)
+        w = _corner_blend(component, atlas, picked)
         w[~held] = 0.0
+        # An extended frame's corner past the window is another copy of the point than the
+        # chart's own: no blend there (the proto-blend of its coordinates is 0).
+        for row, charts in zip(rows_no_chart, past_window):
+            w[row, list(charts)] = 0.0
         total = w.sum(axis=1)
         vanishing = total <= 1e-12
         fallback += int(np.count_nonzero(vanishing))

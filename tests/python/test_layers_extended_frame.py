@@ -59,13 +59,17 @@ def test_every_corner_has_weights_summing_to_one_and_real_coordinates(three_toru
     # the fallback corners, whose coordinates are the extended frame's (checked below).
     canonical = dict(zip(c.vertex_ids.tolist(), c.vertex_canonical))
     truth = atlas.canonical_to_charts(np.array([canonical[v] for v in loops.tolist()]))
-    positive = arrays.blend > 0
+    positive = arrays.blend.T > 0  # (L, C)
     uv = np.transpose(arrays.chart_uv, (1, 0, 2))  # (L, C, 2)
     has_truth = np.isfinite(truth).all(axis=2)
-    both = positive.T & has_truth
+    in_window = np.stack([np.isfinite(atlas.chart_to_canonical(ch, uv[:, ch])).all(axis=1)
+                          for ch in range(arrays.chart_count)], axis=1)
+    both = positive & in_window
     assert both.sum() > loops.size // 2
+    assert has_truth[both].all()
     np.testing.assert_allclose(uv[both], truth[both], atol=1e-5)
-    assert int((positive.T & ~has_truth).sum()) <= arrays.fallback_corners
+    # Weight past a window (another copy of the point) only where the corner had no weight.
+    assert int((positive & ~in_window).sum()) <= arrays.fallback_corners
     # The unheld polygons' corners in their triangles' extended frames: the map's corner_st.
     extended = ~np.isfinite(c.chart_st).all(axis=(1, 3)).any(axis=1)
     checked = 0
@@ -73,7 +77,7 @@ def test_every_corner_has_weights_summing_to_one_and_real_coordinates(three_toru
         ch = int(c.triangle_chart[t])
         for k in range(3):
             loop = int(c.triangle_corner[t, k])
-            if arrays.blend[ch, loop] > 0 and not has_truth[loop, ch]:
+            if arrays.blend[ch, loop] > 0 and not in_window[loop, ch]:
                 np.testing.assert_allclose(arrays.chart_uv[ch, loop], c.corner_st[t, k],
                                            atol=1e-6)
                 checked += 1
