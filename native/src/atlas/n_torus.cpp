@@ -301,11 +301,22 @@ Eigen::Vector3d NTorusAtlas::extended_to_canonical(int c, const Eigen::Vector2d&
 std::optional<Lft> NTorusAtlas::extended_to_chart(int c, const Eigen::Vector2d& st, int d) const {
   check_chart(c);
   check_chart(d);
-  const Complex z = extended_point(*this, c, st);
+  const std::optional<Lft> to_d = disk_to_chart(extended_point(*this, c, st), d);
+  if (!to_d) return std::nullopt;
+  return (*to_d * cover_[c]).normalized();
+}
+
+std::optional<Lft> NTorusAtlas::disk_to_chart(Complex z, int d) const {
+  check_chart(d);
+  if (!std::isfinite(z.real()) || !std::isfinite(z.imag()) || !(std::norm(z) < 1.0)) {
+    std::ostringstream out;
+    out << "(" << z.real() << ", " << z.imag() << ") lies outside the Poincaré disk";
+    throw InputError(out.str());
+  }
   const Lft g = polygon_.reduction(z);
   const std::optional<Lft> lift = chart_lift(d, g(z));
   if (!lift) return std::nullopt;
-  return ((identity(g) ? *lift : *lift * g) * cover_[c]).normalized();
+  return (identity(g) ? *lift : *lift * g).normalized();
 }
 
 std::optional<CanonicalJet> NTorusAtlas::canonical_to_chart(int c, const Eigen::Vector3d& P) const {

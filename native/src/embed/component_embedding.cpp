@@ -228,10 +228,15 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
     return e;
   }
   // The n-holed torus's faces in no window are evaluated through their chart's extended frame
-  // (mesh_point.h); only faces with no chart at all are refused.
+  // (mesh_point.h), except on components small enough for two levels of the coarse-mesh
+  // refinement, which samples the surface better there (3torus: area 1.15 of the mesh's
+  // refined, 3.7 through the frames of its 19 vertices). Faces with no chart are refused.
   const auto chartless = std::count(e.map.triangle_chart.begin(), e.map.triangle_chart.end(), -1);
-  if (chartless > 0) {
-    e.failure = std::to_string(chartless) +
+  const bool refinable = options.refine_max_levels > 0 &&
+                         16 * e.map.triangles.size() <=
+                             static_cast<std::size_t>(std::max(options.refine_max_triangles, 0));
+  if (chartless > 0 || (e.map.faces_without_chart > 0 && refinable)) {
+    e.failure = std::to_string(e.map.faces_without_chart) +
                 " faces lie in no single chart: the smooth surface cannot be evaluated on them" +
                 too_coarse(e.map.manifold);
     return e;

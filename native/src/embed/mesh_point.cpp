@@ -22,8 +22,33 @@ void check_mesh_point(int triangle, int triangles, const Eigen::Vector3d& bary) 
 Eigen::Vector2d mesh_point_st(const Atlas& atlas, const MeshPointChart& p,
                               const Eigen::Vector3d& bary) {
   if (!p.frame) return atlas.triangle_point(p.chart, p.corners, bary);
-  return to_vector(p.frame->to_chart(to_complex(atlas.triangle_point(p.frame->chart, p.corners, bary))));
+  if (!bary.allFinite()) throw InputError("barycentric coordinates must be finite");
+  Complex k = 0.0;
+  for (int v = 0; v < 3; ++v) k += bary(v) * poincare_to_klein(p.frame->corners[v]);
+  if (!(std::norm(k) < 1.0))
+    throw InputError("barycentric coordinates reach past the Klein disk (use a convex combination)");
+  return to_vector(p.frame->to_chart(klein_to_poincare(k)));
 }
+
+namespace {
+
+// Triangle t's connected copy in the frame centred on its Klein centroid, and that frame's
+// point at bary, on the disk.
+MeshPointChart::Frame centred_frame(const ComponentMap& map, int t, Lft& back) {
+  std::array<Complex, 3> z;
+  Complex centroid = 0.0;
+  for (int k = 0; k < 3; ++k) {
+    z[k] = {map.corner_canonical[t][k].x(), map.corner_canonical[t][k].y()};
+    centroid += poincare_to_klein(z[k]) / 3.0;
+  }
+  const Lft to = to_origin(klein_to_poincare(centroid));
+  back = to.inverse();
+  MeshPointChart::Frame f;
+  for (int k = 0; k < 3; ++k) f.corners[k] = to(z[k]);
+  return f;
+}
+
+}  // namespace
 
 MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int triangle,
                                 const Eigen::Vector3d& bary) {
@@ -34,21 +59,26 @@ MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int
   if (p.chart < 0)
     throw InputError("triangle " + std::to_string(triangle) + " lies in no single chart");
   p.corners = map.corner_st[triangle];
-  p.st = atlas.triangle_point(p.chart, p.corners, bary);
-  if (atlas.in_chart(p.chart, p.st)) return p;
-  // Outside the window of an extended frame: the partition chart of the point holds it.
+  // A triangle no window holds: its point, placed in the frame centred on it, goes into the
+  // chart whose partition region holds it.
   const auto* nt = dynamic_cast<const NTorusAtlas*>(&atlas);
   if (nt && in_extended_frame(map, triangle)) {
-    const int d = nt->partition_chart(nt->extended_to_canonical(p.chart, p.st));
-    const std::optional<Lft> m = nt->extended_to_chart(p.chart, p.st, d);
-    const Eigen::Vector2d st = m ? to_vector((*m)(to_complex(p.st))) : p.st;
-    if (m && atlas.in_chart(d, st)) {
-      p.frame = MeshPointChart::Frame{p.chart, *m};
+    Lft back;
+    MeshPointChart::Frame f = centred_frame(map, triangle, back);
+    f.to_chart = Lft{};
+    p.frame = f;
+    const Complex z = back(to_complex(mesh_point_st(atlas, p, bary)));
+    const int d = nt->partition_chart({z.real(), z.imag(), 0.0});
+    if (const std::optional<Lft> m = nt->disk_to_chart(z, d)) {
+      p.frame->to_chart = (*m * back).normalized();
       p.chart = d;
-      p.st = st;
-      return p;
+      p.st = mesh_point_st(atlas, p, bary);
+      if (atlas.in_chart(d, p.st)) return p;
     }
+    p.frame.reset();
   }
+  p.st = atlas.triangle_point(p.chart, p.corners, bary);
+  if (atlas.in_chart(p.chart, p.st)) return p;
   const int C = map.charts;
   if (static_cast<std::size_t>(T) * 3 * C * 2 == map.chart_st.size()) {
     for (int c = 0; c < C; ++c) {

@@ -27,40 +27,44 @@ PolygonMesh three_torus() {
 TEST(ExtendedMeshPoint, PointsGoIntoAChartHoldingThemThroughTheTrianglesFrame) {
   const ComponentMap m = parameterize(three_torus()).components.at(0);
   const NTorusAtlas atlas(m.genus);
+  std::vector<Eigen::Vector3d> canonical_of(m.vertex_ids.size() + m.triangles.size() * 3);
+  for (std::size_t i = 0; i < m.vertex_ids.size(); ++i) canonical_of.at(m.vertex_ids[i]) = m.vertex_canonical[i];
   constexpr int k = 6;
-  int extended = 0, carried = 0;
-  double worst = 0, worst_st = 0;
+  int extended = 0, points = 0, located = 0;
+  double worst_corner = 0, worst_st = 0;
   for (std::size_t t = 0; t < m.triangles.size(); ++t) {
     if (!in_extended_frame(m, static_cast<int>(t))) continue;
     ++extended;
-    const int c = m.triangle_chart[t];
     for (int j = 0; j <= k; ++j)
       for (int i = 0; i + j <= k; ++i) {
         const Eigen::Vector3d bary(double(k - i - j) / k, double(i) / k, double(j) / k);
         const MeshPointChart p = mesh_point_chart(atlas, m, static_cast<int>(t), bary);
+        ASSERT_TRUE(p.frame) << "triangle " << t;
         ASSERT_TRUE(atlas.in_chart(p.chart, p.st)) << "triangle " << t;
-        // The same surface point as the triangle's own parametrisation in its frame.
-        const Eigen::Vector3d want =
-            atlas.extended_to_canonical(c, atlas.triangle_point(c, m.corner_st[t], bary));
-        worst = std::max(worst, (atlas.chart_to_canonical(p.chart, p.st).value - want).norm());
-        // And the quadratures' parametrisation gives that point back.
+        const Eigen::Vector3d P = atlas.chart_to_canonical(p.chart, p.st).value;
+        EXPECT_EQ(p.chart, atlas.partition_chart(P));
+        // The quadratures' parametrisation gives the point back.
         worst_st = std::max(worst_st, (mesh_point_st(atlas, p, bary) - p.st).norm());
-        if (p.frame) {
-          ++carried;
-          EXPECT_EQ(p.frame->chart, c);
-          EXPECT_EQ(p.chart, atlas.partition_chart(want));
-        } else {
-          EXPECT_EQ(p.chart, c);
+        const int corner = bary.maxCoeff() == 1 ? static_cast<int>(bary[1] == 1) + 2 * (bary[2] == 1) : -1;
+        if (corner >= 0) {
+          worst_corner = std::max(worst_corner, (P - canonical_of.at(m.triangles[t][corner])).norm());
+        } else if (bary.minCoeff() > 0) {
+          // Inside: a point of this triangle, never of another (locate has gaps on 3torus's
+          // huge triangles, extended_frame_test.cpp).
+          const int found = m.inverse->locate(P).first;
+          EXPECT_TRUE(found == static_cast<int>(t) || found < 0) << "triangle " << t << " in " << found;
+          located += found == static_cast<int>(t);
+          ++points;
         }
       }
   }
   EXPECT_GT(extended, 0);
-  EXPECT_GT(carried, 0) << "every point lay in its triangle's own window";
-  EXPECT_LT(worst, 1e-10);
+  EXPECT_GT(located, points / 2);
+  EXPECT_LT(worst_corner, 1e-9);
   EXPECT_EQ(worst_st, 0);
-  std::printf("[ figures  ] 3torus: %d extended triangles, %d of their points carried into "
-              "another chart, canonical agreement %.1e\n",
-              extended, carried, worst);
+  std::printf("[ figures  ] 3torus: %d extended triangles, corners back to %.1e, %d of %d inside "
+              "points located in their own triangle\n",
+              extended, worst_corner, located, points);
 }
 
 TEST(ExtendedMeshPoint, WindowTrianglesKeepTheirChartAndParametrisation) {

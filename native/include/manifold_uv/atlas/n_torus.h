@@ -83,6 +83,10 @@ class NTorusAtlas : public Atlas {
   /// parametrised in c's frame keeps its parametrisation in d. InputError as above, or for d
   /// out of range. O(reduction steps + pieces of d).
   std::optional<Lft> extended_to_chart(int c, const Eigen::Vector2d& st, int d) const;
+  /// The same from the disk itself: the LFT carrying the neighbourhood of z (any copy of the
+  /// polygon, |z| < 1) into chart d's coordinates where d's window holds z's point, nothing
+  /// where it does not. InputError for |z| ≥ 1 or d out of range. O(reduction steps + pieces).
+  std::optional<Lft> disk_to_chart(Complex z, int d) const;
   /// Scale of the edge charts, λ = 7/8 (eq. 39).
   double edge_scale() const { return edge_scale_; }
   /// Scale μ = δ of the inside and corner charts (eqs. 35, 44): both are hyperbolic disks of

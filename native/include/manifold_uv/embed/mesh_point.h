@@ -2,8 +2,8 @@
 /// \file Mesh points (triangle, barycentric) in chart coordinates, through the map: the
 /// triangle's own chart first, and where a large triangle's image leaves that chart between
 /// its corners, another chart that holds all three corners. An n-holed torus triangle that no
-/// window holds (in_extended_frame, parameterization.h) is parametrised in its chart's
-/// extended frame, and each point carried by one exact LFT into the chart whose partition
+/// window holds (in_extended_frame, parameterization.h) is parametrised in a frame centred on
+/// its connected copy, and each point carried by one exact LFT into the chart whose partition
 /// region holds it.
 #include <array>
 #include <optional>
@@ -17,22 +17,24 @@ namespace manifold_uv {
 
 struct MeshPointChart {
   int chart;
-  /// The triangle's corners in `chart` (in frame->chart's extended frame when frame is set)
-  /// and the point itself, always in `chart`.
+  /// The triangle's corners in `chart` (unused when frame is set) and the point itself,
+  /// always in `chart`.
   std::array<Eigen::Vector2d, 3> corners;
   Eigen::Vector2d st;
-  /// The triangle's own parametrisation where it is not `chart`'s: the chart whose extended
-  /// frame holds the corners, and the LFT from that frame to `chart`.
+  /// The triangle's own parametrisation where it is not `chart`'s (in_extended_frame
+  /// triangles): its corners in a Poincaré frame centred on its connected copy, combined in
+  /// the Klein model there (§5.2, well conditioned however far the copy reaches), and the LFT
+  /// from that frame to `chart`.
   struct Frame {
-    int chart;
+    std::array<Complex, 3> corners;
     Lft to_chart;
   };
   std::optional<Frame> frame;
 };
 
 /// The point at bary of p's triangle in p.chart's coordinates, parametrised as p is
-/// (triangle_point on p.corners, carried by p.frame's LFT if set): what quadratures
-/// differentiate for their Jacobians. InputError as triangle_point. O(1).
+/// (triangle_point on p.corners, or the Klein step in p.frame carried by its LFT): what
+/// quadratures differentiate for their Jacobians. InputError as triangle_point. O(1).
 Eigen::Vector2d mesh_point_st(const Atlas& atlas, const MeshPointChart& p,
                               const Eigen::Vector3d& bary);
 
