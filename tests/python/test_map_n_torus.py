@@ -106,6 +106,8 @@ def test_cgal_mesh_maps_onto_the_hyperbolic_polygon(name):
     assert c.faces_without_chart == int((~windowed).sum())
     for chart in np.unique(c.triangle_chart):
         rows = np.nonzero((c.triangle_chart == chart) & windowed)[0]
+        if rows.size == 0:
+            continue
         back = atlas.chart_to_canonical(int(chart), c.corner_st[rows].reshape(-1, 2))
         want = np.array([canonical[v] for v in c.triangles[rows].reshape(-1)])
         assert np.abs(back - want).max() < 1e-8
