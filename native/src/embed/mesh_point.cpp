@@ -19,18 +19,30 @@ void check_mesh_point(int triangle, int triangles, const Eigen::Vector3d& bary) 
                      " are not finite");
 }
 
+namespace {
+Complex inside_disk_point(Complex z);
+}  // namespace
+
 Eigen::Vector2d mesh_point_st(const Atlas& atlas, const MeshPointChart& p,
                               const Eigen::Vector3d& bary) {
   if (!p.frame) return atlas.triangle_point(p.chart, p.corners, bary);
   if (!bary.allFinite()) throw InputError("barycentric coordinates must be finite");
   Complex k = 0.0;
   for (int v = 0; v < 3; ++v) k += bary(v) * poincare_to_klein(p.frame->corners[v]);
-  if (!(std::norm(k) < 1.0))
+  if (!std::isfinite(std::norm(k)) || std::norm(k) >= 1 + 1e-9)
     throw InputError("barycentric coordinates reach past the Klein disk (use a convex combination)");
-  return to_vector(p.frame->to_chart(klein_to_poincare(k)));
+  return to_vector(p.frame->to_chart(klein_to_poincare(inside_disk_point(k))));
 }
 
 namespace {
+
+// Crowded maps' copies reach the rim to within rounding (couplingdown: 1 − |z| ≈ 1e-16), where
+// a convex combination or an isometry can round onto it: such a point is put just inside.
+Complex inside_disk_point(Complex z) {
+  constexpr double kRim = 1 - 0x1p-52;
+  const double r = std::abs(z);
+  return r < kRim ? z : z * (kRim / r);
+}
 
 // Triangle t's connected copy in the frame centred on its Klein centroid, and that frame's
 // point at bary, on the disk.
@@ -44,7 +56,7 @@ MeshPointChart::Frame centred_frame(const ComponentMap& map, int t, Lft& back) {
   const Lft to = to_origin(klein_to_poincare(centroid));
   back = to.inverse();
   MeshPointChart::Frame f;
-  for (int k = 0; k < 3; ++k) f.corners[k] = to(z[k]);
+  for (int k = 0; k < 3; ++k) f.corners[k] = inside_disk_point(to(z[k]));
   return f;
 }
 
@@ -67,7 +79,7 @@ MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int
     MeshPointChart::Frame f = centred_frame(map, triangle, back);
     f.to_chart = Lft{};
     p.frame = f;
-    const Complex z = back(to_complex(mesh_point_st(atlas, p, bary)));
+    const Complex z = inside_disk_point(back(to_complex(mesh_point_st(atlas, p, bary))));
     const int d = nt->partition_chart({z.real(), z.imag(), 0.0});
     if (const std::optional<Lft> m = nt->disk_to_chart(z, d)) {
       p.frame->to_chart = (*m * back).normalized();
