@@ -80,14 +80,22 @@ MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int
     f.to_chart = Lft{};
     p.frame = f;
     const Complex z = inside_disk_point(back(to_complex(mesh_point_st(atlas, p, bary))));
-    const int d = nt->partition_chart({z.real(), z.imag(), 0.0});
+    const Eigen::Vector3d P(z.real(), z.imag(), 0.0);
+    const int d = nt->partition_chart(P);
     if (const std::optional<Lft> m = nt->disk_to_chart(z, d)) {
       p.frame->to_chart = (*m * back).normalized();
       p.chart = d;
       p.st = mesh_point_st(atlas, p, bary);
       if (atlas.in_chart(d, p.st)) return p;
+      // Near the rim the composed LFT can round past the window: the chart's own (clamped)
+      // coordinates of the point.
+      if (const auto jet = nt->canonical_to_chart(d, P)) {
+        p.st = jet->value;
+        return p;
+      }
     }
-    p.frame.reset();
+    throw InputError("the point at barycentric coordinates of triangle " + std::to_string(triangle) +
+                     " (held by no chart window) could not be carried into its partition chart");
   }
   p.st = atlas.triangle_point(p.chart, p.corners, bary);
   if (atlas.in_chart(p.chart, p.st)) return p;
