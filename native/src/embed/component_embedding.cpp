@@ -235,10 +235,22 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
   const bool refinable = options.refine_max_levels > 0 &&
                          16 * e.map.triangles.size() <=
                              static_cast<std::size_t>(std::max(options.refine_max_triangles, 0));
-  if (chartless > 0 || (e.map.faces_without_chart > 0 && refinable)) {
+  std::string frame_gap;  // why an extended frame cannot place a triangle's points
+  if (chartless == 0 && e.map.faces_without_chart > 0 && !refinable) {
+    const std::unique_ptr<Atlas> atlas = make_atlas(e.map.manifold, e.map.genus);
+    for (std::size_t t = 0; t < e.map.triangles.size() && frame_gap.empty(); ++t)
+      if (in_extended_frame(e.map, static_cast<int>(t))) try {
+          for (const Eigen::Vector3d& b : {Eigen::Vector3d(1.0 / 3, 1.0 / 3, 1.0 / 3), Eigen::Vector3d(1, 0, 0),
+                                           Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)})
+            mesh_point_chart(*atlas, e.map, static_cast<int>(t), b);
+        } catch (const InputError& error) {
+          frame_gap = " (triangle " + std::to_string(t) + "'s extended frame: " + error.what() + ")";
+        }
+  }
+  if (chartless > 0 || (e.map.faces_without_chart > 0 && refinable) || !frame_gap.empty()) {
     e.failure = std::to_string(e.map.faces_without_chart) +
                 " faces lie in no single chart: the smooth surface cannot be evaluated on them" +
-                too_coarse(e.map.manifold);
+                frame_gap + too_coarse(e.map.manifold);
     return e;
   }
   e.surface =
