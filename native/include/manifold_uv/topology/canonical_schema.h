@@ -59,6 +59,11 @@ struct CanonicalSchemaOptions {
   int tighten_passes = 0;
   /// A side is replaced only by a path shorter than (1 - tighten_margin) times its length.
   double tighten_margin = 1e-3;
+  /// From this genus up the greedy loops are made disjoint at once by parallel strands
+  /// (one_vertex_system.h) instead of vertex moves, so only the word moves remain: on cheese
+  /// (genus 133) the vertex moves grew the surface quadratically (644k triangles, 90 s CPU at
+  /// the 1000th move, no end). Below it every mesh keeps its loops bit for bit.
+  int one_vertex_min_genus = 17;
 };
 
 /// The canonical system of a closed, consistently oriented manifold triangle surface (positions
@@ -68,7 +73,10 @@ struct CanonicalSchemaOptions {
 /// base has 12n + 8 neighbours, so the moves' paths can run along edges. Throws InputError for
 /// no triangles, an index out of range, a boundary, genus 0. Up to genus 16, where the loops
 /// end over 3 times the greedy system's length (a twisted marking: couplingdown), handle
-/// slides and tightening are made and two more bases tried, the shortest loops kept. Cost O(moves · #T' log #T'); moves grow with the genus and the branching of the
+/// slides and tightening are made and two more bases tried, the shortest loops kept. From
+/// genus options.one_vertex_min_genus (17) up there are no vertex moves: the greedy loops are
+/// made disjoint by parallel strands (one_vertex_system.h) and only the word moves follow,
+/// each taken where the shorter boundary arc between its corners is shortest. Cost O(moves · #T' log #T'); moves grow with the genus and the branching of the
 /// tree–cotree cut graph (2 to 100 on the tested meshes), #T' with the refinement the moves
 /// need; three times that for a twisted marking.
 CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
