@@ -158,21 +158,17 @@ def test_cgal_meshes_report_finite_fields(name):
         assert np.isfinite([d["opensubdiv"][k] for k in OSD_FIELDS - {"scheme"}]).all()
 
 
-def test_faces_in_no_window_embed_through_extended_frames(cli):
+def test_faces_in_no_chart_exit_3(cli):
     # CGAL's 3torus (46 triangles for genus 3) maps bijectively, but 16 of its faces lie in no
-    # chart window even after the map's chart fit (test_map_n_torus.py). Without the coarse-mesh
-    # refinement (test_embed_coarse.py) they are evaluated through their charts' extended
-    # frames (mesh_point.h): the surface passes through the vertices, but with 19 vertices for
-    # 8 charts it balloons between them (area 3.6 of the mesh's, measured; 1.15 refined).
+    # single chart of the n-torus atlas even after the map's chart fit (test_map_n_torus.py),
+    # so no smooth surface can be evaluated on them (without the coarse-mesh refinement,
+    # test_embed_coarse.py). The coarse genus-2 slab that showed this before fits now.
     path = cgal_data.mesh_path("3torus.off")
     mapped = json.loads(run(cli, "map", path, "--json").stdout)["components"][0]
     assert mapped["bijective"] and mapped["faces_without_chart"] > 0
     p = run(cli, "embed", path, "--json", "--refine-levels", "0")
     c = json.loads(p.stdout)["components"][0]
-    assert p.returncode == 0 and c.get("failure") is None and c["refinement_levels"] == 0
-    assert c["vertex_error_max"] < 0.01
-    V, loops, sizes = _native.read_mesh(path)
-    assert 1 < c["area"] / mesh_area(V, loops, sizes) < 5
+    assert p.returncode == 3 and "no single chart" in c["failure"] and c["area"] is None
 
 
 def mesh_area(V, loops, sizes):

@@ -227,30 +227,10 @@ ComponentEmbedding embed_component(const PolygonMesh& mesh, ComponentMap map,
     e.failure = e.map.failure.empty() ? "the map is not bijective" : e.map.failure;
     return e;
   }
-  // The n-holed torus's faces in no window are evaluated through their chart's extended frame
-  // (mesh_point.h), except on components small enough for two levels of the coarse-mesh
-  // refinement, which samples the surface better there (3torus: area 1.15 of the mesh's
-  // refined, 3.7 through the frames of its 19 vertices). Faces with no chart are refused.
-  const auto chartless = std::count(e.map.triangle_chart.begin(), e.map.triangle_chart.end(), -1);
-  const bool refinable = options.refine_max_levels > 0 &&
-                         16 * e.map.triangles.size() <=
-                             static_cast<std::size_t>(std::max(options.refine_max_triangles, 0));
-  std::string frame_gap;  // why an extended frame cannot place a triangle's points
-  if (chartless == 0 && e.map.faces_without_chart > 0 && !refinable) {
-    const std::unique_ptr<Atlas> atlas = make_atlas(e.map.manifold, e.map.genus);
-    for (std::size_t t = 0; t < e.map.triangles.size() && frame_gap.empty(); ++t)
-      if (in_extended_frame(e.map, static_cast<int>(t))) try {
-          for (const Eigen::Vector3d& b : {Eigen::Vector3d(1.0 / 3, 1.0 / 3, 1.0 / 3), Eigen::Vector3d(1, 0, 0),
-                                           Eigen::Vector3d(0, 1, 0), Eigen::Vector3d(0, 0, 1)})
-            mesh_point_chart(*atlas, e.map, static_cast<int>(t), b);
-        } catch (const InputError& error) {
-          frame_gap = " (triangle " + std::to_string(t) + "'s extended frame: " + error.what() + ")";
-        }
-  }
-  if (chartless > 0 || (e.map.faces_without_chart > 0 && refinable) || !frame_gap.empty()) {
+  if (e.map.faces_without_chart > 0) {
     e.failure = std::to_string(e.map.faces_without_chart) +
                 " faces lie in no single chart: the smooth surface cannot be evaluated on them" +
-                frame_gap + too_coarse(e.map.manifold);
+                too_coarse(e.map.manifold);
     return e;
   }
   e.surface =

@@ -1,8 +1,8 @@
 // Mesh points of n-holed torus triangles that no chart window holds (in_extended_frame): the
 // triangle is parametrised in its chart's extended frame and each point carried by one exact
 // LFT into the chart whose partition region holds it (mesh_point.h). CGAL's 3torus keeps 16
-// such triangles; its smooth surface is now evaluated on them, without the coarse-mesh
-// refinement.
+// such triangles. (embed still refuses such components: on couplingdown and turbine some
+// points' frames fail, see the README.)
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -91,47 +91,6 @@ TEST(ExtendedMeshPoint, BadMeshPointsAreRefused) {
   EXPECT_THROW(mesh_point_chart(atlas, m, t, {NAN, 0.5, 0.5}), InputError);
   // Far past the triangle: its Klein combination leaves the disk.
   EXPECT_THROW(mesh_point_chart(atlas, m, t, {-40, 20, 21}), InputError);
-}
-
-// The smooth surface is one function on the manifold: a vertex of an extended triangle,
-// evaluated there, is where the window triangles round it put it.
-TEST(ExtendedMeshPoint, ThreeTorusEmbedsWithoutRefinementAndAgreesAcrossCharts) {
-  const PolygonMesh mesh = three_torus();
-  EmbedOptions o;
-  o.refine_max_levels = 0;
-  o.compare_limit = false;
-  const MeshEmbedding embedded = embed(mesh, o);
-  const ComponentEmbedding& e = embedded.components.at(0);
-  ASSERT_TRUE(e.surface) << e.failure;
-  ASSERT_FALSE(e.refinement);
-  ASSERT_GT(e.map.faces_without_chart, 0);
-  EXPECT_TRUE(std::isfinite(e.vertex_error_max));
-  EXPECT_GT(e.area, 0);
-  double worst = 0;
-  int pairs = 0;
-  const double diagonal = bounding_diagonal(mesh);
-  for (std::size_t t = 0; t < e.map.triangles.size(); ++t) {
-    if (!in_extended_frame(e.map, static_cast<int>(t))) continue;
-    for (int k = 0; k < 3; ++k) {
-      const int v = e.map.triangles[t][k];
-      const Eigen::Vector3d here = e.evaluate(static_cast<int>(t), Eigen::Vector3d::Unit(k)).position;
-      for (std::size_t u = 0; u < e.map.triangles.size(); ++u) {
-        if (in_extended_frame(e.map, static_cast<int>(u))) continue;
-        for (int q = 0; q < 3; ++q)
-          if (e.map.triangles[u][q] == v) {
-            const Eigen::Vector3d there =
-                e.evaluate(static_cast<int>(u), Eigen::Vector3d::Unit(q)).position;
-            worst = std::max(worst, (here - there).norm() / diagonal);
-            ++pairs;
-          }
-      }
-    }
-  }
-  EXPECT_GT(pairs, 0);
-  EXPECT_LT(worst, 1e-9);
-  std::printf("[ figures  ] 3torus without refinement: vertex_error_max %.3g, area %.4g, %d "
-              "vertex pairs across frames agree to %.1e\n",
-              e.vertex_error_max, e.area, pairs, worst);
 }
 
 }  // namespace
