@@ -274,6 +274,51 @@ Complex disk_point(const Eigen::Vector3d& P) {
 
 }  // namespace
 
+namespace {
+
+// The point st of chart c's extended frame on the disk, InputError outside the frame.
+Complex extended_point(const NTorusAtlas& atlas, int c, const Eigen::Vector2d& st) {
+  const double scale =
+      atlas.chart_shape(c) == ChartShape::square ? atlas.edge_scale() : atlas.disk_scale();
+  if (!st.allFinite() || !(scale * scale * st.squaredNorm() < 1.0)) {
+    std::ostringstream out;
+    out << "(" << st.x() << ", " << st.y() << ") lies outside chart " << c
+        << "'s extended frame (|st| < " << 1.0 / scale << " expected)";
+    throw InputError(out.str());
+  }
+  return atlas.chart_cover(c)(to_complex(st));
+}
+
+}  // namespace
+
+Eigen::Vector3d NTorusAtlas::extended_to_canonical(int c, const Eigen::Vector2d& st) const {
+  check_chart(c);
+  const Complex z = extended_point(*this, c, st);
+  const Complex r = polygon_.reduction(z)(z);
+  return {r.real(), r.imag(), 0.0};
+}
+
+std::optional<Lft> NTorusAtlas::extended_to_chart(int c, const Eigen::Vector2d& st, int d) const {
+  check_chart(c);
+  check_chart(d);
+  const std::optional<Lft> to_d = disk_to_chart(extended_point(*this, c, st), d);
+  if (!to_d) return std::nullopt;
+  return (*to_d * cover_[c]).normalized();
+}
+
+std::optional<Lft> NTorusAtlas::disk_to_chart(Complex z, int d) const {
+  check_chart(d);
+  if (!std::isfinite(z.real()) || !std::isfinite(z.imag()) || !(std::norm(z) < 1.0)) {
+    std::ostringstream out;
+    out << "(" << z.real() << ", " << z.imag() << ") lies outside the Poincaré disk";
+    throw InputError(out.str());
+  }
+  const Lft g = polygon_.reduction(z);
+  const std::optional<Lft> lift = chart_lift(d, g(z));
+  if (!lift) return std::nullopt;
+  return (identity(g) ? *lift : *lift * g).normalized();
+}
+
 std::optional<CanonicalJet> NTorusAtlas::canonical_to_chart(int c, const Eigen::Vector3d& P) const {
   check_chart(c);
   const Complex z = disk_point(P);
