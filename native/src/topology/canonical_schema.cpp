@@ -20,7 +20,6 @@ namespace {
 using Edge = std::pair<int, int>;
 Edge key(int a, int b) { return std::minmax(a, b); }
 
-HalfedgeMesh surface_halfedges(const CanonicalSchema& s);
 std::set<Edge> greedy_cut(CanonicalSchema& s);
 bool moves_from_cut(CanonicalSchema& s, const CanonicalSchemaOptions& options, std::size_t budget,
                     std::set<Edge> cut);
@@ -742,8 +741,6 @@ int tighten_loops(CanonicalSchema& s, int passes, double margin) {
   return replaced;
 }
 
-namespace {
-
 HalfedgeMesh surface_halfedges(const CanonicalSchema& s) {
   // The corner arrays filled directly: this runs after every lane round and refining move.
   PolygonMesh pm;
@@ -757,6 +754,8 @@ HalfedgeMesh surface_halfedges(const CanonicalSchema& s) {
   }
   return HalfedgeMesh(pm, std::vector<char>(nt, 0));
 }
+
+namespace {
 
 // The word moves of loops_from_base, each chosen for the shortest new side: the path between
 // its two corners is homotopic to the disk's boundary between them, so the shorter of the two

@@ -15,29 +15,6 @@
 namespace manifold_uv {
 namespace {
 
-HalfedgeMesh halfedges_of(const CanonicalSchema& s) {
-  PolygonMesh pm;
-  pm.positions = s.positions;
-  const int nt = static_cast<int>(s.triangles.size());
-  pm.corner_vertex.resize(3 * static_cast<std::size_t>(nt));
-  pm.face_start.resize(nt + 1);
-  for (int t = 0; t < nt; ++t) {
-    pm.face_start[t + 1] = 3 * (t + 1);
-    for (int k = 0; k < 3; ++k) pm.corner_vertex[3 * t + k] = s.triangles[t][k];
-  }
-  return HalfedgeMesh(pm, std::vector<char>(nt, 0));
-}
-
-int halfedge_between(const HalfedgeMesh& m, int a, int b) {
-  const int h0 = m.vertex_halfedge(a);
-  int h = h0;
-  do {
-    if (m.head(h) == b) return h;
-    h = m.rotate(h);
-  } while (h != h0);
-  return -1;
-}
-
 // The step of rotate the other way round tail(h).
 int rotate_back(const HalfedgeMesh& m, int h) { return m.twin(m.next(m.next(h))); }
 
@@ -104,7 +81,7 @@ std::vector<std::vector<int>> one_vertex_loops(CanonicalSchema& s) {
   std::vector<int> parent(nv0, -1);
   std::vector<std::pair<int, int>> generators;
   {
-    const HalfedgeMesh m = halfedges_of(s);
+    const HalfedgeMesh m = surface_halfedges(s);
     const HomologyBasis basis = homology_loops(m, s.positions, base);
     for (std::size_t k = 0; k < basis.loops.size(); ++k) {
       const std::vector<int>& loop = basis.loops[k];
@@ -143,11 +120,11 @@ std::vector<std::vector<int>> one_vertex_loops(CanonicalSchema& s) {
     parent.resize(s.positions.size(), -1);
   }
 
-  const HalfedgeMesh m = halfedges_of(s);
+  const HalfedgeMesh m = surface_halfedges(s);
   const int nv = m.vertex_count(), nh = m.halfedge_count(), nf = m.face_count();
   std::vector<int> up(nv, -1);  // halfedge from a tree vertex to its parent
   for (int v = 0; v < nv; ++v)
-    if (parent[v] >= 0) up[v] = halfedge_between(m, v, parent[v]);
+    if (parent[v] >= 0) up[v] = m.find_halfedge(v, parent[v]);
   std::vector<int> rot_index(nh, 0), degree(nv, 0);
   for (int v = 0; v < nv; ++v) {
     const int h0 = m.vertex_halfedge(v);
@@ -161,7 +138,7 @@ std::vector<std::vector<int>> one_vertex_loops(CanonicalSchema& s) {
   std::vector<Exit> exits;
   std::vector<int> exit_of(nh, -1);
   for (std::size_t k = 0; k < generators.size(); ++k) {
-    const int g = halfedge_between(m, generators[k].first, generators[k].second);
+    const int g = m.find_halfedge(generators[k].first, generators[k].second);
     if (g < 0) throw std::logic_error("one_vertex_loops: a generator edge was split");
     for (int slot : {g, m.twin(g)}) {
       Exit e;
@@ -342,7 +319,7 @@ std::vector<std::vector<int>> one_vertex_loops(CanonicalSchema& s) {
     bool touched = !chords[f].empty();
     for (int k = 0; k < 3; ++k) {
       ring.push_back(t[k]);
-      const int h = halfedge_between(m, t[k], t[(k + 1) % 3]);
+      const int h = m.find_halfedge(t[k], t[(k + 1) % 3]);
       touched = touched || !edge_points[h].empty();
       ring.insert(ring.end(), edge_points[h].begin(), edge_points[h].end());
     }

@@ -20,12 +20,6 @@
 namespace manifold_uv {
 namespace {
 
-PolygonMesh cgal_mesh(const std::string& name) {
-  const std::string dir = testing::cgal_meshes_dir();
-  EXPECT_FALSE(dir.empty()) << "tests/cgal_data.py could not extract CGAL's meshes";
-  return read_mesh(dir + "/" + name);
-}
-
 // The smooth surface's area over the flat triangles' of its component.
 double area_ratio(const PolygonMesh& mesh, const ComponentEmbedding& e) {
   double flat = 0;
@@ -47,7 +41,7 @@ TEST(CoarseStray, CoarseMeshesStayNearTheirFacesWithTheirArea) {
        {"corner_tris_with_hole.off", "corner_with_hole.off", "corner_with_sharp_edge.off",
         "cube-ouvert.off", "open_cube.off", "triangular_hole.off", "hedra_open.off", "star.off"}) {
     SCOPED_TRACE(name);
-    const PolygonMesh mesh = cgal_mesh(name);
+    const PolygonMesh mesh = testing::read_cgal_mesh(name);
     const MeshEmbedding m = embed(mesh);
     ASSERT_EQ(m.components.size(), 1u);
     const ComponentEmbedding& e = m.components[0];
@@ -64,7 +58,7 @@ TEST(CoarseStray, CoarseMeshesStayNearTheirFacesWithTheirArea) {
 // The mechanism: without the refinement the spline has 29 samples for 49 control points per
 // coordinate, held between them by the thin-plate term alone, and balloons.
 TEST(CoarseStray, CornerTrisWithHoleBalloonsUnrefinedAndNotRefined) {
-  const PolygonMesh mesh = cgal_mesh("corner_tris_with_hole.off");
+  const PolygonMesh mesh = testing::read_cgal_mesh("corner_tris_with_hole.off");
   const double diagonal = bounding_diagonal(mesh);
   EmbedOptions plain;
   plain.refine_max_levels = 0;
@@ -85,7 +79,7 @@ TEST(CoarseStray, CornerTrisWithHoleBalloonsUnrefinedAndNotRefined) {
 // mesh_stray is the distance from the facets: shifting the mesh by δ after the fit moves it
 // by |δ| to within the fit's own stray.
 TEST(CoarseStray, StrayMeasuresTheDistanceFromTheFacets) {
-  const PolygonMesh mesh = cgal_mesh("star.off");
+  const PolygonMesh mesh = testing::read_cgal_mesh("star.off");
   const double diagonal = bounding_diagonal(mesh);
   const ComponentEmbedding e = embed(mesh).components.at(0);
   ASSERT_TRUE(e.surface) << e.failure;
@@ -100,7 +94,7 @@ TEST(CoarseStray, StrayMeasuresTheDistanceFromTheFacets) {
 // Fits that stay near their mesh are left as they are (the same surface), and so are fits
 // that cannot be refined.
 TEST(CoarseStray, FitsNearTheirMeshAndUnrefinableOnesAreKept) {
-  const PolygonMesh mesh = cgal_mesh("sphere.off");
+  const PolygonMesh mesh = testing::read_cgal_mesh("sphere.off");
   EmbedOptions options;
   const ComponentEmbedding e = embed(mesh, options).components.at(0);
   ASSERT_TRUE(e.surface) << e.failure;
@@ -109,7 +103,7 @@ TEST(CoarseStray, FitsNearTheirMeshAndUnrefinableOnesAreKept) {
   const ComponentEmbedding kept = embed_unstrayed(mesh, e, options);
   EXPECT_EQ(kept.surface.get(), e.surface.get());
 
-  const PolygonMesh coarse = cgal_mesh("corner_tris_with_hole.off");
+  const PolygonMesh coarse = testing::read_cgal_mesh("corner_tris_with_hole.off");
   EmbedOptions plain;
   plain.refine_max_levels = 0;
   const ComponentEmbedding balloon = embed(coarse, plain).components.at(0);
@@ -121,7 +115,7 @@ TEST(CoarseStray, FitsNearTheirMeshAndUnrefinableOnesAreKept) {
 }
 
 TEST(CoarseStray, ComponentsWithoutASurfaceStrayInfinitelyAndComeBackAsTheyWere) {
-  const PolygonMesh mesh = cgal_mesh("corner_tris_with_hole.off");
+  const PolygonMesh mesh = testing::read_cgal_mesh("corner_tris_with_hole.off");
   ComponentEmbedding none;
   none.failure = "no map";
   EXPECT_TRUE(std::isinf(mesh_stray(mesh, none, bounding_diagonal(mesh))));
@@ -134,7 +128,7 @@ TEST(CoarseStray, ComponentsWithoutASurfaceStrayInfinitelyAndComeBackAsTheyWere)
 // copy's map throws (multigrid's coarse matrix of level 1 loses its positive diagonal): the
 // unrefined fit is kept, as it was before fits were judged against the mesh.
 TEST(CoarseStray, ARefinementWhoseMapFailsKeepsTheFit) {
-  const PolygonMesh mesh = cgal_mesh("oblong-shuffled.off");
+  const PolygonMesh mesh = testing::read_cgal_mesh("oblong-shuffled.off");
   MeshEmbedding m;
   ASSERT_NO_THROW(m = embed(mesh));
   ASSERT_EQ(m.components.size(), 1u);
@@ -150,7 +144,7 @@ TEST(CoarseStray, ARefinementWhoseMapFailsKeepsTheFit) {
 // stray 0.32 → 0.089; 26 s.
 TEST(CoarseStray, HandFollowsItsFingersThroughTheRefinement) {
   if (std::getenv("MANIFOLD_UV_SLOW") == nullptr) GTEST_SKIP() << "set MANIFOLD_UV_SLOW=1";
-  const PolygonMesh mesh = cgal_mesh("hand.off");
+  const PolygonMesh mesh = testing::read_cgal_mesh("hand.off");
   const ComponentEmbedding e = embed(mesh).components.at(0);
   ASSERT_TRUE(e.surface) << e.failure;
   EXPECT_LE(e.vertex_error_max, 0.08);
@@ -164,7 +158,7 @@ TEST(CoarseStray, HandFollowsItsFingersThroughTheRefinement) {
 // Fails the day it closes.
 TEST(CoarseStray, KnownGapHelmetMissesItsVertices) {
   if (std::getenv("MANIFOLD_UV_SLOW") == nullptr) GTEST_SKIP() << "set MANIFOLD_UV_SLOW=1";
-  const PolygonMesh mesh = cgal_mesh("helmet.off");
+  const PolygonMesh mesh = testing::read_cgal_mesh("helmet.off");
   const ComponentEmbedding e = embed(mesh).components.at(0);
   ASSERT_TRUE(e.surface) << e.failure;
   EXPECT_GT(e.vertex_error_max, 0.3);

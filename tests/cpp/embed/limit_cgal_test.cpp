@@ -13,16 +13,10 @@
 namespace manifold_uv {
 namespace {
 
-PolygonMesh cgal_mesh(const std::string& name) {
-  const std::string dir = testing::cgal_meshes_dir();
-  EXPECT_FALSE(dir.empty()) << "tests/cgal_data.py could not extract CGAL's meshes";
-  return read_mesh(dir + "/" + name);
-}
-
 TEST(LimitCgal, OffsetsFromIrregularMeshesComeBack) {
   for (const char* name : {"elk.off", "cube_quad.off", "cube-shuffled.off"}) {
     SCOPED_TRACE(name);
-    const PolygonMesh mesh = cgal_mesh(name);
+    const PolygonMesh mesh = testing::read_cgal_mesh(name);
     const LimitSurface limit(mesh);
     const double diagonal = bounding_diagonal(mesh);
     std::mt19937 rng(41);
@@ -51,7 +45,7 @@ TEST(LimitCgal, OffsetsFromIrregularMeshesComeBack) {
 
 TEST(LimitCgal, ReorientedCubeHasOneConsistentNormalField) {
   // cube-shuffled.off has faces wound against their neighbours; the limit follows one winding.
-  const PolygonMesh mesh = cgal_mesh("cube-shuffled.off");
+  const PolygonMesh mesh = testing::read_cgal_mesh("cube-shuffled.off");
   const LimitSurface limit(mesh);
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   for (const auto& p : mesh.positions) centre += p / mesh.vertex_count();

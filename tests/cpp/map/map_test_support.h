@@ -9,9 +9,11 @@
 #include <fstream>
 #include <random>
 #include <sstream>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
+#include "manifold_uv/io/mesh_io.h"
 #include "manifold_uv/map/disk_mesh.h"
 #include "manifold_uv/mesh/polygon_mesh.h"
 #include "manifold_uv/mesh/triangulation.h"
@@ -74,6 +76,13 @@ inline std::string cgal_meshes_dir() {
     return out;
   }();
   return dir;
+}
+
+/// One of CGAL's meshes, read by the library's own reader (name as in data/meshes/).
+inline PolygonMesh read_cgal_mesh(const std::string& name) {
+  const std::string dir = cgal_meshes_dir();
+  if (dir.empty()) throw std::runtime_error("tests/cgal_data.py could not extract CGAL's meshes");
+  return read_mesh(dir + "/" + name);
 }
 
 /// The census rows of single-component, one-loop, genus-0 meshes with no non-manifold

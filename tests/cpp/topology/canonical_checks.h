@@ -84,16 +84,6 @@ inline HalfedgeMesh refined_halfedges(const CanonicalSchema& s) {
   return HalfedgeMesh(pm, std::vector<char>(pm.face_count(), 0));
 }
 
-inline int find_halfedge(const HalfedgeMesh& m, int a, int b) {
-  const int h0 = m.vertex_halfedge(a);
-  int h = h0;
-  do {
-    if (m.head(h) == b) return h;
-    h = m.rotate(h);
-  } while (h != h0);
-  return -1;
-}
-
 /// Checks everything the n-torus map relies on; `input_triangles` bounds triangle_origin.
 inline void expect_canonical(const CanonicalSchema& s, int genus, int input_triangles) {
   ASSERT_EQ(s.genus, genus);
@@ -128,7 +118,7 @@ inline void expect_canonical(const CanonicalSchema& s, int genus, int input_tria
   const HalfedgeMesh m = refined_halfedges(s);
   for (const auto* loop : loops)
     for (std::size_t k = 0; k + 1 < loop->size(); ++k)
-      ASSERT_GE(find_halfedge(m, (*loop)[k], (*loop)[k + 1]), 0) << "a loop step is no edge";
+      ASSERT_GE(m.find_halfedge((*loop)[k], (*loop)[k + 1]), 0) << "a loop step is no edge";
 
   // Cut open along them: one disk, V − E + F = 1, and its boundary edges (those of one
   // triangle) close into one loop through every boundary copy.
@@ -208,7 +198,7 @@ inline void expect_canonical(const CanonicalSchema& s, int genus, int input_tria
   std::vector<std::vector<long long>> periods(n, std::vector<long long>(n, 0));
   for (int i = 0; i < n; ++i)
     for (std::size_t k = 0; k + 1 < loops[i]->size(); ++k) {
-      const int h = find_halfedge(m, (*loops[i])[k], (*loops[i])[k + 1]);
+      const int h = m.find_halfedge((*loops[i])[k], (*loops[i])[k + 1]);
       for (int j = 0; j < n; ++j) periods[i][j] += basis.cocycles[j][h];
     }
   for (int i = 0; i < n; ++i)

@@ -71,7 +71,7 @@ std::vector<std::vector<int>> loop_periods(const CanonicalSchema& surface,
     for (std::size_t k = 0; k + 1 < side.size(); ++k) {
       const std::vector<int> chain = edge_chain(surface, side[k], side[k + 1]);
       for (std::size_t j = 0; j + 1 < chain.size(); ++j) {
-        const int h = testing::find_halfedge(m, chain[j], chain[j + 1]);
+        const int h = m.find_halfedge(chain[j], chain[j + 1]);
         EXPECT_GE(h, 0);
         if (h < 0) return periods;
         for (std::size_t c = 0; c < row.size(); ++c) row[c] += basis.cocycles[c][h];
@@ -99,7 +99,7 @@ CanonicalSchema detoured(CanonicalSchema s, int i) {
   // Interior neighbours of the base in the disk's corner after the walk step a -> base.
   auto corner = [&](int a) {
     std::vector<int> out;
-    int g = m.next(testing::find_halfedge(m, a, s.base_vertex));
+    int g = m.next(m.find_halfedge(a, s.base_vertex));
     for (; !cut.count(std::minmax(m.tail(g), m.head(g))); g = m.rotate(g)) out.push_back(m.head(g));
     return out;
   };

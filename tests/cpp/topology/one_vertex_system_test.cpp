@@ -66,7 +66,7 @@ void expect_one_vertex_system(const CanonicalSchema& input, const CanonicalSchem
     for (std::size_t k = 1; k + 1 < loop.size(); ++k)
       ASSERT_TRUE(seen.insert(loop[k]).second) << "vertex " << loop[k] << " twice";
     for (std::size_t k = 0; k + 1 < loop.size(); ++k) {
-      const int h = testing::find_halfedge(m, loop[k], loop[k + 1]);
+      const int h = m.find_halfedge(loop[k], loop[k + 1]);
       ASSERT_GE(h, 0) << "a loop step is no edge";
       cut[h] = cut[m.twin(h)] = 1;
     }
@@ -93,7 +93,7 @@ void expect_one_vertex_system(const CanonicalSchema& input, const CanonicalSchem
                                               std::vector<long long>(loops.size(), 0));
   for (std::size_t i = 0; i < loops.size(); ++i)
     for (std::size_t k = 0; k + 1 < loops[i].size(); ++k) {
-      const int h = testing::find_halfedge(m, loops[i][k], loops[i][k + 1]);
+      const int h = m.find_halfedge(loops[i][k], loops[i][k + 1]);
       for (std::size_t j = 0; j < loops.size(); ++j) periods[i][j] += basis.cocycles[j][h];
     }
   EXPECT_TRUE(testing::unimodular(periods)) << "genus " << genus;
@@ -138,7 +138,7 @@ void expect_one_vertex_system(const CanonicalSchema& input, const CanonicalSchem
       const Eigen::Vector3d d = input.positions[b] - input.positions[a];
       double last = -1;
       for (std::size_t j = 0; j + 1 < chain.size(); ++j) {
-        ASSERT_GE(testing::find_halfedge(m, chain[j], chain[j + 1]), 0);
+        ASSERT_GE(m.find_halfedge(chain[j], chain[j + 1]), 0);
         const Eigen::Vector3d x = s.positions[chain[j + 1]] - input.positions[a];
         const double t = x.dot(d) / d.squaredNorm();
         EXPECT_GT(t, last);

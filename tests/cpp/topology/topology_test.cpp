@@ -65,7 +65,8 @@ TEST(Topology, ThreeHolesAreCappedIntoASphere) {
   holed.positions = m.positions;
   for (int f = 0; f < m.face_count(); ++f) {
     if (f == 8 || f == 12) continue;  // cells (1,1) and (5,1)
-    holed.add_face(std::vector<int>(m.corner_vertex.begin() + m.face_start[f], m.corner_vertex.begin() + m.face_start[f + 1]));
+    holed.add_face(std::vector<int>(m.corner_vertex.begin() + m.face_start[f],
+                                    m.corner_vertex.begin() + m.face_start[f + 1]));
   }
   const ComponentTopology c = only(analyze(holed));
   EXPECT_EQ(c.boundary_loops, 3);
@@ -90,7 +91,8 @@ TEST(Topology, InconsistentWindingIsRepairedFlippingTheFewerFaces) {
   for (int flips : {1, 7, 50}) {
     PolygonMesh m = base;
     for (int f = 0; f < flips; ++f)
-      std::reverse(m.corner_vertex.begin() + m.face_start[f], m.corner_vertex.begin() + m.face_start[f + 1]);
+      std::reverse(m.corner_vertex.begin() + m.face_start[f],
+                   m.corner_vertex.begin() + m.face_start[f + 1]);
     const Topology t = analyze(m);
     EXPECT_EQ(t.reoriented_faces, std::min(flips, 80 - flips));
     EXPECT_EQ(*only(t).genus, 0);
@@ -108,7 +110,8 @@ TEST(Topology, SeveralComponentsUnreferencedAndZeroAreaFaces) {
   m.positions.insert(m.positions.end(), torus.positions.begin(), torus.positions.end());
   for (int f = 0; f < torus.face_count(); ++f) {
     std::vector<int> face;
-    for (int k = torus.face_start[f]; k < torus.face_start[f + 1]; ++k) face.push_back(torus.corner_vertex[k] + offset);
+    for (int k = torus.face_start[f]; k < torus.face_start[f + 1]; ++k)
+      face.push_back(torus.corner_vertex[k] + offset);
     m.add_face(face);
   }
   m.positions.push_back({9, 9, 9});  // unreferenced
@@ -129,18 +132,21 @@ TEST(Topology, SeveralComponentsUnreferencedAndZeroAreaFaces) {
 }
 
 TEST(Topology, CappedSurfaceIsClosedWithTheSameGenus) {
-  for (const PolygonMesh& m : {testing::quad_grid(8, 3, true, false), testing::quad_grid(5, 5, false, false)}) {
+  for (const PolygonMesh& m :
+       {testing::quad_grid(8, 3, true, false), testing::quad_grid(5, 5, false, false)}) {
     const Topology t = analyze(m, CapHoles::all);
     const Triangulation tri = triangulate(m);
     const CappedComponent capped = cap_holes(m, t, 0, tri);
-    ASSERT_EQ(capped.virtual_positions.size(), static_cast<std::size_t>(t.components[0].boundary_loops));
+    ASSERT_EQ(capped.virtual_positions.size(),
+              static_cast<std::size_t>(t.components[0].boundary_loops));
     // Closed and consistently oriented: every directed edge once, its reverse once.
     std::map<std::pair<int, int>, int> directed;
     for (const auto& tr : capped.triangles)
       for (int k = 0; k < 3; ++k) ++directed[{tr[k], tr[(k + 1) % 3]}];
     for (const auto& [e, n] : directed) {
       EXPECT_EQ(n, 1);
-      EXPECT_EQ(directed.count({e.second, e.first}), 1u) << "edge " << e.first << "-" << e.second << " is open";
+      EXPECT_EQ(directed.count({e.second, e.first}), 1u)
+          << "edge " << e.first << "-" << e.second << " is open";
     }
     const long long V = m.vertex_count() + capped.virtual_positions.size();
     const long long E = directed.size() / 2, F = capped.triangles.size();
@@ -199,7 +205,8 @@ TEST(TopologyErrors, RepeatedIndexOutOfRangeNanEmptyAndShortFaces) {
 
   PolygonMesh o = m;
   o.add_face({0, 1, 7});
-  EXPECT_NE(error_of(o).find("face 0 uses vertex 7, expected 0 <= index < 3"), std::string::npos) << error_of(o);
+  EXPECT_NE(error_of(o).find("face 0 uses vertex 7, expected 0 <= index < 3"), std::string::npos)
+      << error_of(o);
   PolygonMesh neg = m;
   neg.add_face({0, -1, 2});
   EXPECT_NE(error_of(neg).find("out of range"), std::string::npos);
@@ -207,7 +214,8 @@ TEST(TopologyErrors, RepeatedIndexOutOfRangeNanEmptyAndShortFaces) {
   PolygonMesh n = m;
   n.add_face({0, 1, 2});
   n.positions[2].y() = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(error_of(n).find("NaN or infinite coordinates: 1 (first: 2)"), std::string::npos) << error_of(n);
+  EXPECT_NE(error_of(n).find("NaN or infinite coordinates: 1 (first: 2)"), std::string::npos)
+      << error_of(n);
   n.positions[2].y() = std::numeric_limits<double>::infinity();
   EXPECT_NE(error_of(n).find("NaN or infinite"), std::string::npos);
 

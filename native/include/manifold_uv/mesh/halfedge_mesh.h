@@ -41,6 +41,18 @@ class HalfedgeMesh {
   /// clockwise for counter-clockwise faces.
   int rotate(int h) const { return next_[twin_[h]]; }
 
+  /// The halfedge from a to b, -1 where they share no edge. O(valence of a).
+  int find_halfedge(int a, int b) const {
+    const int h0 = vertex_halfedge_[a];
+    if (h0 < 0) return -1;
+    int h = h0;
+    do {
+      if (head(h) == b) return h;
+      h = rotate(h);
+    } while (h != h0);
+    return -1;
+  }
+
  private:
   std::vector<int> next_, twin_, tail_, face_, corner_;
   std::vector<int> vertex_halfedge_, face_halfedge_;

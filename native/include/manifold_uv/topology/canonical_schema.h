@@ -15,6 +15,8 @@
 #include <utility>
 #include <vector>
 
+#include "manifold_uv/mesh/halfedge_mesh.h"
+
 namespace manifold_uv {
 
 struct CanonicalSchema {
@@ -76,9 +78,10 @@ struct CanonicalSchemaOptions {
 /// slides and tightening are made and two more bases tried, the shortest loops kept. From
 /// genus options.one_vertex_min_genus (17) up there are no vertex moves: the greedy loops are
 /// made disjoint by parallel strands (one_vertex_system.h) and only the word moves follow,
-/// each taken where the shorter boundary arc between its corners is shortest. Cost O(moves · #T' log #T'); moves grow with the genus and the branching of the
-/// tree–cotree cut graph (2 to 100 on the tested meshes), #T' with the refinement the moves
-/// need; three times that for a twisted marking.
+/// each taken where the shorter boundary arc between its corners is shortest. Cost O(moves · #T'
+/// log #T'); moves grow with the genus and the branching of the tree–cotree cut graph (2 to 100 on
+/// the tested meshes), #T' with the refinement the moves need; three times that for a twisted
+/// marking.
 CanonicalSchema canonical_schema(const std::vector<Eigen::Vector3d>& positions,
                                  const std::vector<std::array<int, 3>>& triangles,
                                  const CanonicalSchemaOptions& options = {});
@@ -116,6 +119,9 @@ void split_edges(CanonicalSchema& schema, const std::vector<std::array<int, 2>>&
 /// The vertices along edge {a, b} of the surface before refinement (or of any earlier state),
 /// from a to b, through the midpoints it was split at. O(length).
 std::vector<int> edge_chain(const CanonicalSchema& schema, int a, int b);
+
+/// The halfedges of the refined surface (schema.triangles), none flipped. O(#T).
+HalfedgeMesh surface_halfedges(const CanonicalSchema& schema);
 
 /// The surface cut open along the loops: a disk over disk vertices, the refined vertices
 /// first (their own copies) and then one more copy of a loop vertex per extra side of the
