@@ -340,8 +340,10 @@ MeshEmbedding embed(const PolygonMesh& mesh, const EmbedOptions& options) {
         if (!folds(refined) || folds(e)) e = std::move(refined);
       }
     }
-    // A refined copy's own map counts as part of its fit.
+    // A refined copy's own map counts as part of its fit, and the whole holds the map and the
+    // fit with its checks and refits.
     e.fit_seconds = seconds_since(fit_start);
+    e.seconds = map.seconds + e.fit_seconds;
     result.components.push_back(std::move(e));
   }
   if (options.compare_limit) {
