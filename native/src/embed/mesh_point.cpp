@@ -20,21 +20,6 @@ void check_mesh_point(int triangle, int triangles, const Eigen::Vector3d& bary) 
 }
 
 namespace {
-Complex inside_disk_point(Complex z);
-}  // namespace
-
-Eigen::Vector2d mesh_point_st(const Atlas& atlas, const MeshPointChart& p,
-                              const Eigen::Vector3d& bary) {
-  if (!p.frame) return atlas.triangle_point(p.chart, p.corners, bary);
-  if (!bary.allFinite()) throw InputError("barycentric coordinates must be finite");
-  Complex k = 0.0;
-  for (int v = 0; v < 3; ++v) k += bary(v) * poincare_to_klein(p.frame->corners[v]);
-  if (!std::isfinite(std::norm(k)) || std::norm(k) >= 1 + 1e-9)
-    throw InputError("barycentric coordinates reach past the Klein disk (use a convex combination)");
-  return to_vector(p.frame->to_chart(klein_to_poincare(inside_disk_point(k))));
-}
-
-namespace {
 
 // Crowded maps' copies reach the rim to within rounding (couplingdown: 1 − |z| ≈ 1e-16), where
 // a convex combination or an isometry can round onto it: such a point is put just inside.
@@ -61,6 +46,17 @@ MeshPointChart::Frame centred_frame(const ComponentMap& map, int t, Lft& back) {
 }
 
 }  // namespace
+
+Eigen::Vector2d mesh_point_st(const Atlas& atlas, const MeshPointChart& p,
+                              const Eigen::Vector3d& bary) {
+  if (!p.frame) return atlas.triangle_point(p.chart, p.corners, bary);
+  if (!bary.allFinite()) throw InputError("barycentric coordinates must be finite");
+  Complex k = 0.0;
+  for (int v = 0; v < 3; ++v) k += bary(v) * poincare_to_klein(p.frame->corners[v]);
+  if (!std::isfinite(std::norm(k)) || std::norm(k) >= 1 + 1e-9)
+    throw InputError("barycentric coordinates reach past the Klein disk (use a convex combination)");
+  return to_vector(p.frame->to_chart(klein_to_poincare(inside_disk_point(k))));
+}
 
 MeshPointChart mesh_point_chart(const Atlas& atlas, const ComponentMap& map, int triangle,
                                 const Eigen::Vector3d& bary) {
